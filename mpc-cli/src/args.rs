@@ -1,0 +1,106 @@
+//! The command line: the chapter's flags, with its defaults.
+
+use std::path::PathBuf;
+
+use clap::{Parser, ValueEnum};
+use mpc_core::{Method, PlannerConfig};
+
+/// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
+/// with zero learning. Prints the chapter's table: the planner against a no-plan
+/// random baseline from the same start.
+#[derive(Debug, Parser)]
+#[command(name = "mpc", version, about)]
+pub struct Args {
+    /// Seed of the planner's noise (the baseline uses its own stream of the same seed).
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean.
+    #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
+    pub method: MethodArg,
+    /// Look-ahead H, control steps.
+    #[arg(long, default_value_t = 25)]
+    pub horizon: usize,
+    /// Sampled sequences N per iteration.
+    #[arg(long, default_value_t = 64)]
+    pub samples: usize,
+    /// Refinement iterations per control step.
+    #[arg(long, default_value_t = 2)]
+    pub iters: usize,
+    /// Sampling std at the start of every plan call.
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    pub init_std: f64,
+    /// CEM elite fraction, in (0, 1].
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    pub elite_frac: f64,
+    /// MPPI softmax temperature, > 0.
+    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
+    pub temperature: f64,
+    /// Episode length, control steps (50 Hz).
+    #[arg(long, default_value_t = 120)]
+    pub steps: usize,
+    /// Cripple the planner: `horizon` sets H = 3, `samples` sets N = 3.
+    #[arg(long = "break", value_enum)]
+    pub break_: Option<Break>,
+    /// MJCF model [default: assets/cartpole.xml, found from the current directory upward].
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
+    #[arg(long, value_enum, default_value_t = Device::Cpu)]
+    pub device: Device,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
+    #[arg(long, value_name = "FILE.csv")]
+    pub trajectory: Option<PathBuf>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum MethodArg {
+    Cem,
+    Mppi,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Break {
+    Horizon,
+    Samples,
+}
+
+impl Break {
+    pub fn name(self) -> &'static str {
+        match self {
+            Break::Horizon => "horizon",
+            Break::Samples => "samples",
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Device {
+    Cpu,
+}
+
+impl Args {
+    /// The planner configuration these flags ask for, `--break` applied.
+    pub fn planner_config(&self) -> PlannerConfig {
+        let mut config = PlannerConfig {
+            method: match self.method {
+                MethodArg::Cem => Method::Cem,
+                MethodArg::Mppi => Method::Mppi,
+            },
+            horizon: self.horizon,
+            samples: self.samples,
+            iters: self.iters,
+            init_std: self.init_std,
+            elite_frac: self.elite_frac,
+            temperature: self.temperature,
+        };
+        match self.break_ {
+            Some(Break::Horizon) => config.horizon = 3,
+            Some(Break::Samples) => config.samples = 3,
+            None => {}
+        }
+        config
+    }
+}

@@ -1,0 +1,131 @@
+//! What a run prints: the chapter's table, or one JSON object; and the trajectory CSV.
+
+use std::fmt::Write;
+use std::path::Path;
+
+use mpc_core::{Cartpole, Episode, Metrics, PlannerConfig};
+use serde::Serialize;
+
+use crate::args::Args;
+
+#[derive(Debug, Serialize)]
+pub struct MetricsJson {
+    pub mean_cost: f64,
+    pub upright_frac: f64,
+    pub first_upright_step: Option<usize>,
+}
+
+impl From<Metrics> for MetricsJson {
+    fn from(m: Metrics) -> Self {
+        MetricsJson { mean_cost: m.mean_cost, upright_frac: m.upright_frac, first_upright_step: m.first_upright_step }
+    }
+}
+
+/// Every parameter of the run and its results.
+#[derive(Debug, Serialize)]
+pub struct Report {
+    pub seed: u64,
+    pub method: String,
+    #[serde(rename = "break")]
+    pub break_: Option<&'static str>,
+    pub horizon: usize,
+    pub samples: usize,
+    pub iters: usize,
+    pub init_std: f64,
+    pub elite_frac: f64,
+    pub temperature: f64,
+    pub steps: usize,
+    pub model: String,
+    pub device: &'static str,
+    pub mpc: MetricsJson,
+    pub random: MetricsJson,
+    /// `mj_step` calls of the MPC episode: the model's and the world's.
+    pub mj_steps: u64,
+    pub sim_mj_steps: u64,
+    pub env_mj_steps: u64,
+    pub diverged_rollouts: usize,
+    /// Wall-clock seconds of the MPC episode (the only field that differs between runs).
+    pub wall_s: f64,
+}
+
+impl Report {
+    pub fn new(
+        args: &Args,
+        config: &PlannerConfig,
+        model: &Path,
+        mpc: &Episode,
+        random: &Episode,
+        threshold: f64,
+        wall_s: f64,
+    ) -> Report {
+        Report {
+            seed: args.seed,
+            method: config.method.to_string(),
+            break_: args.break_.map(|b| b.name()),
+            horizon: config.horizon,
+            samples: config.samples,
+            iters: config.iters,
+            init_std: config.init_std,
+            elite_frac: config.elite_frac,
+            temperature: config.temperature,
+            steps: args.steps,
+            model: model.display().to_string(),
+            device: "cpu",
+            mpc: mpc.metrics(threshold).into(),
+            random: random.metrics(threshold).into(),
+            mj_steps: mpc.sim_mj_steps + mpc.env_mj_steps,
+            sim_mj_steps: mpc.sim_mj_steps,
+            env_mj_steps: mpc.env_mj_steps,
+            diverged_rollouts: mpc.diverged_rollouts,
+            wall_s,
+        }
+    }
+
+    pub fn json(&self) -> String {
+        serde_json::to_string(self).expect("a report of plain numbers and strings serialises")
+    }
+
+    /// The chapter's table, then the first upright step, the wall time and the work done.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let brk = self.break_.map(|b| format!("  --break {b}")).unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{brk}",
+            self.seed, self.method, self.horizon, self.samples, self.iters, self.init_std, self.elite_frac, self.temperature, self.steps
+        );
+        let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", "upright frac");
+        let _ = writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
+        let _ = writeln!(s, "{:24}{:9.3}{:14.2}", "random (no plan)", self.random.mean_cost, self.random.upright_frac);
+        let first = self.mpc.first_upright_step.map_or("never".to_string(), |t| t.to_string());
+        let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");
+        let _ = writeln!(
+            s,
+            "MPC episode wall-clock: {:.3} s   mj_step calls: {} (model {} + world {})   {:.3} us per mj_step",
+            self.wall_s,
+            self.mj_steps,
+            self.sim_mj_steps,
+            self.env_mj_steps,
+            1e6 * self.wall_s / self.mj_steps.max(1) as f64
+        );
+        if self.diverged_rollouts > 0 {
+            let _ = writeln!(s, "diverged rollouts (scored as infinitely bad): {}", self.diverged_rollouts);
+        }
+        s
+    }
+}
+
+/// The realised MPC episode, one row per control step. Floats use Rust's shortest
+/// round-trip form, so they parse back to the same bits.
+pub fn trajectory_csv(task: &Cartpole, episode: &Episode) -> String {
+    let mut s = String::from("step,action,x,theta,xdot,thetadot,cost,upright_cos\n");
+    for (t, r) in episode.steps.iter().enumerate() {
+        let theta = mpc_core::cartpole::wrap_angle(r.qpos[task.hinge]);
+        let _ = writeln!(
+            s,
+            "{t},{},{},{theta},{},{},{},{}",
+            r.action[0], r.qpos[task.slider], r.qvel[task.slider_dof], r.qvel[task.hinge_dof], r.cost, r.progress
+        );
+    }
+    s
+}

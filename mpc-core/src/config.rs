@@ -1,0 +1,146 @@
+//! The planner's settings: the chapter's defaults, and validation before any work.
+
+use std::fmt;
+use std::str::FromStr;
+
+use crate::error::{Error, Result};
+
+/// How the scores update the sampling distribution: the one place CEM and MPPI differ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// Cross-entropy method: refit a Gaussian to the elite fraction.
+    #[default]
+    Cem,
+    /// Model-predictive path integral: softmax-weighted mean of every sample.
+    Mppi,
+}
+
+impl Method {
+    /// The lower-case name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Cem => "cem",
+            Method::Mppi => "mppi",
+        }
+    }
+}
+
+impl fmt::Display for Method {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for Method {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "cem" => Ok(Method::Cem),
+            "mppi" => Ok(Method::Mppi),
+            _ => Err(Error::InvalidConfig(format!("unknown method `{s}` (expected cem or mppi)"))),
+        }
+    }
+}
+
+/// The largest number of actions (N x H x nu) one iteration may sample: 2^27 f64s is
+/// 1 GiB per array. Past it, the configuration is rejected before anything is allocated.
+pub const MAX_SAMPLED_ACTIONS: usize = 1 << 27;
+
+/// Settings of [`crate::plan`]. `Default` gives the chapter's configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannerConfig {
+    pub method: Method,
+    /// Look-ahead H, in control steps.
+    pub horizon: usize,
+    /// Sequences N sampled per iteration.
+    pub samples: usize,
+    /// Refinement iterations per control step.
+    pub iters: usize,
+    /// Sampling std at the start of every plan call.
+    pub init_std: f64,
+    /// CEM: share of the samples kept as elites; n_elite = max(1, floor(elite_frac x N)).
+    pub elite_frac: f64,
+    /// MPPI: softmax temperature; lower is greedier.
+    pub temperature: f64,
+}
+
+impl Default for PlannerConfig {
+    fn default() -> Self {
+        PlannerConfig { method: Method::Cem, horizon: 25, samples: 64, iters: 2, init_std: 1.0, elite_frac: 0.1, temperature: 0.25 }
+    }
+}
+
+impl PlannerConfig {
+    /// Checks every setting; the first one out of range is named in the error.
+    pub fn validate(&self) -> Result<()> {
+        let bad = |msg: String| Err(Error::InvalidConfig(msg));
+        if self.horizon == 0 {
+            return bad("horizon must be at least 1".into());
+        }
+        if self.samples == 0 {
+            return bad("samples must be at least 1".into());
+        }
+        if self.iters == 0 {
+            return bad("iters must be at least 1".into());
+        }
+        if !(self.init_std.is_finite() && self.init_std >= 0.0) {
+            return bad(format!("init_std must be finite and >= 0, got {}", self.init_std));
+        }
+        if !(self.elite_frac > 0.0 && self.elite_frac <= 1.0) {
+            return bad(format!("elite_frac must be in (0, 1], got {}", self.elite_frac));
+        }
+        if !(self.temperature.is_finite() && self.temperature > 0.0) {
+            return bad(format!("temperature must be finite and > 0, got {}", self.temperature));
+        }
+        match self.samples.checked_mul(self.horizon) {
+            Some(actions) if actions <= MAX_SAMPLED_ACTIONS => Ok(()),
+            _ => bad(format!(
+                "samples x horizon = {} x {} is too large (at most {MAX_SAMPLED_ACTIONS} actions per iteration)",
+                self.samples, self.horizon
+            )),
+        }
+    }
+
+    /// Number of elites CEM keeps: max(1, floor(elite_frac x N)).
+    pub fn n_elite(&self) -> usize {
+        ((self.elite_frac * self.samples as f64).floor() as usize).clamp(1, self.samples)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_the_chapters_and_valid() {
+        let c = PlannerConfig::default();
+        assert_eq!((c.horizon, c.samples, c.iters), (25, 64, 2));
+        assert_eq!(c.n_elite(), 6);
+        c.validate().unwrap();
+    }
+
+    #[test]
+    fn out_of_range_settings_are_rejected() {
+        let base = PlannerConfig::default();
+        let cases = [
+            PlannerConfig { horizon: 0, ..base.clone() },
+            PlannerConfig { samples: 0, ..base.clone() },
+            PlannerConfig { iters: 0, ..base.clone() },
+            PlannerConfig { init_std: f64::NAN, ..base.clone() },
+            PlannerConfig { init_std: -1.0, ..base.clone() },
+            PlannerConfig { elite_frac: 0.0, ..base.clone() },
+            PlannerConfig { elite_frac: 1.5, ..base.clone() },
+            PlannerConfig { temperature: 0.0, ..base.clone() },
+            PlannerConfig { samples: usize::MAX, ..base.clone() },
+        ];
+        for c in cases {
+            assert!(matches!(c.validate(), Err(Error::InvalidConfig(_))), "{c:?}");
+        }
+    }
+
+    #[test]
+    fn n_elite_is_at_least_one() {
+        let c = PlannerConfig { samples: 3, elite_frac: 0.1, ..Default::default() };
+        assert_eq!(c.n_elite(), 1);
+    }
+}

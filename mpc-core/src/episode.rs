@@ -1,0 +1,183 @@
+//! The receding-horizon loop, the no-plan baseline, and the numbers they are judged by.
+
+use std::ops::Deref;
+
+use ndarray::Array2;
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::config::PlannerConfig;
+use crate::error::{Error, Result};
+use crate::mujoco::{Data, Model, State};
+use crate::planner::{plan, shift_mean, Plan};
+use crate::task::{step_model, Task};
+
+/// One realised control step, recorded after the world advanced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StepRecord {
+    /// The action applied (clipped to the actuator range), length nu.
+    pub action: Vec<f64>,
+    /// The world's state after the step.
+    pub qpos: Vec<f64>,
+    pub qvel: Vec<f64>,
+    /// `state_cost` of the realised step.
+    pub cost: f64,
+    /// The task's progress readout (the cartpole's upright cos).
+    pub progress: f64,
+}
+
+/// A realised episode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Episode {
+    pub steps: Vec<StepRecord>,
+    /// `mj_step` calls on the model (`sim`) and on the world (`env`).
+    pub sim_mj_steps: u64,
+    pub env_mj_steps: u64,
+    /// Rollouts that diverged (NaN/inf) and were scored as infinitely bad.
+    pub diverged_rollouts: usize,
+}
+
+impl Episode {
+    /// Costs of the realised steps.
+    pub fn costs(&self) -> Vec<f64> {
+        self.steps.iter().map(|s| s.cost).collect()
+    }
+    /// Progress readouts of the realised steps.
+    pub fn progress(&self) -> Vec<f64> {
+        self.steps.iter().map(|s| s.progress).collect()
+    }
+    /// Summary numbers against a success threshold on the progress readout.
+    pub fn metrics(&self, threshold: f64) -> Metrics {
+        Metrics::of(&self.costs(), &self.progress(), threshold)
+    }
+}
+
+/// The chapter's summary of an episode.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Metrics {
+    /// Mean `state_cost` over the realised steps.
+    pub mean_cost: f64,
+    /// Share of the settle window (the last quarter of the episode) at or above threshold.
+    pub upright_frac: f64,
+    /// First step at or above threshold, if any.
+    pub first_upright_step: Option<usize>,
+}
+
+impl Metrics {
+    pub fn of(costs: &[f64], progress: &[f64], threshold: f64) -> Metrics {
+        let n = progress.len();
+        let window = &progress[n - (n / 4).max(1).min(n)..];
+        let up = window.iter().filter(|&&p| p >= threshold).count();
+        Metrics {
+            mean_cost: costs.iter().sum::<f64>() / costs.len().max(1) as f64,
+            upright_frac: if window.is_empty() { 0.0 } else { up as f64 / window.len() as f64 },
+            first_upright_step: progress.iter().position(|&p| p >= threshold),
+        }
+    }
+}
+
+/// Sees the planner's internals as the episode runs, instead of a private hook.
+pub trait Observer {
+    /// Called after each control step's plan, before its first action is executed.
+    fn on_plan(&mut self, _step: usize, _start: &State, _plan: &Plan) {}
+    /// Called after each realised step.
+    fn on_step(&mut self, _step: usize, _record: &StepRecord) {}
+}
+
+/// An observer that watches nothing.
+impl Observer for () {}
+
+/// The generator of the planner's noise for `seed`.
+pub fn planner_rng(seed: u64) -> ChaCha8Rng {
+    ChaCha8Rng::seed_from_u64(seed)
+}
+
+/// The baseline's generator: same seed, its own stream, so the baseline does not depend
+/// on how many draws the planner consumed.
+pub fn baseline_rng(seed: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(1);
+    rng
+}
+
+fn advance_world<M, T>(env: &mut Data<M>, task: &T, action: &[f64], step: usize) -> Result<StepRecord>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    step_model(env, action, task.frame_skip())?;
+    if env.diverged() {
+        return Err(Error::WorldDiverged { step, message: "NaN, inf or a huge value in the world's state".into() });
+    }
+    let applied = env.ctrl().to_vec();
+    Ok(StepRecord {
+        cost: task.state_cost(env, &applied),
+        progress: task.progress(env),
+        action: applied,
+        qpos: env.qpos().to_vec(),
+        qvel: env.qvel().to_vec(),
+    })
+}
+
+/// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
+/// first action on `env`, score the realised step with the same `state_cost`, shift the
+/// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
+pub fn run_mpc<M, T>(
+    env: &mut Data<M>,
+    sim: &mut Data<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    seed: u64,
+    observer: &mut dyn Observer,
+) -> Result<Episode>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    config.validate()?;
+    let mut rng = planner_rng(seed);
+    task.reset(env)?;
+    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let mut mean = Array2::zeros((config.horizon, sim.model().nu()));
+    let mut records = Vec::with_capacity(steps);
+    let mut diverged_rollouts = 0;
+    for step in 0..steps {
+        let start = env.snapshot();
+        let planned = plan(sim, task, &start, mean.view(), config, &mut rng)?;
+        observer.on_plan(step, &start, &planned);
+        diverged_rollouts += planned.diverged;
+        mean = planned.mean;
+        let first = mean.row(0).to_vec();
+        let record = advance_world(env, task, &first, step)?;
+        observer.on_step(step, &record);
+        records.push(record);
+        shift_mean(&mut mean);
+    }
+    Ok(Episode {
+        steps: records,
+        sim_mj_steps: sim.mj_steps() - sim_start,
+        env_mj_steps: env.mj_steps() - env_start,
+        diverged_rollouts,
+    })
+}
+
+/// The no-plan baseline: uniform-random actions in [-1, 1] from the same start, for the
+/// same number of steps, from its own seeded generator.
+pub fn run_random<M, T>(env: &mut Data<M>, task: &T, steps: usize, seed: u64) -> Result<Episode>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let mut rng = baseline_rng(seed);
+    task.reset(env)?;
+    let env_start = env.mj_steps();
+    let nu = env.model().nu();
+    let mut records = Vec::with_capacity(steps);
+    let mut action = vec![0.0; nu];
+    for step in 0..steps {
+        action.iter_mut().for_each(|a| *a = rng.random_range(-1.0..=1.0));
+        records.push(advance_world(env, task, &action, step)?);
+    }
+    Ok(Episode { steps: records, sim_mj_steps: 0, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 })
+}

@@ -1,0 +1,39 @@
+//! The one error type of the library.
+
+use std::path::PathBuf;
+
+/// Everything that can go wrong in `mpc-core`, as one typed enum.
+#[derive(Debug, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// MuJoCo could not load the model; `message` is MuJoCo's own text.
+    #[error("cannot load model {}: {message}", path.display())]
+    Load { path: PathBuf, message: String },
+    /// MuJoCo raised an error while running (its message). The data was reset.
+    #[error("MuJoCo error: {0}")]
+    Mujoco(String),
+    /// The model has no joint with this name.
+    #[error("the model has no joint named `{0}`")]
+    MissingJoint(String),
+    /// The model has no actuator with this name.
+    #[error("the model has no actuator named `{0}`")]
+    MissingActuator(String),
+    /// The model has no actuator at all: there is nothing to plan.
+    #[error("the model has no actuator: there is nothing to plan")]
+    NoActuator,
+    /// A planner or episode setting is out of range.
+    #[error("invalid configuration: {0}")]
+    InvalidConfig(String),
+    /// A state or plan does not fit the model it is used with.
+    #[error("shape mismatch: {0}")]
+    Shape(String),
+    /// Every rollout of one planning iteration diverged (NaN/inf): no plan to refine toward.
+    #[error("every rollout of a planning iteration diverged (NaN or inf in the simulation)")]
+    AllRolloutsDiverged,
+    /// The world itself diverged during the realised episode.
+    #[error("the world diverged at control step {step}: {message}")]
+    WorldDiverged { step: usize, message: String },
+}
+
+/// `Result` with [`Error`].
+pub type Result<T, E = Error> = std::result::Result<T, E>;

@@ -1,0 +1,39 @@
+//! Sampling-based model-predictive control (CEM and MPPI) that plans through real
+//! MuJoCo: chapter 3.9 of the zero2robot course, "Plan Through Your Engine", in Rust.
+//!
+//! At every control step, from the state the world is actually in: sample N action
+//! sequences over a horizon H, roll each through a model of the world, score them with a
+//! cost you write down, refine the sampling distribution a couple of times, execute the
+//! first action and re-plan from where you land.
+//!
+//! - [`mujoco`]: safe handles, [`Model`] and [`Data`] (the only `unsafe` of this crate);
+//! - [`planner`]: [`plan`], where CEM and MPPI differ in one visible place;
+//! - [`episode`]: the receding-horizon loop [`run_mpc`] and the baseline [`run_random`];
+//! - [`cartpole`]: the chapter's task and cost.
+//!
+//! ```no_run
+//! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Task};
+//! let model = Model::from_xml("assets/cartpole.xml")?;
+//! let task = Cartpole::new(&model)?;
+//! let (mut env, mut sim) = (Data::new(&model)?, Data::new(&model)?); // the world, the model
+//! let episode = run_mpc(&mut env, &mut sim, &task, &PlannerConfig::default(), 120, 0, &mut ())?;
+//! println!("{:?}", episode.metrics(task.success_threshold()));
+//! # Ok::<(), mpc_core::Error>(())
+//! ```
+#![warn(missing_debug_implementations)]
+
+pub mod cartpole;
+pub mod config;
+pub mod episode;
+pub mod error;
+pub mod mujoco;
+pub mod planner;
+pub mod task;
+
+pub use cartpole::Cartpole;
+pub use config::{Method, PlannerConfig};
+pub use episode::{run_mpc, run_random, Episode, Metrics, Observer, StepRecord};
+pub use error::{Error, Result};
+pub use mujoco::{Data, Model, State};
+pub use planner::{cem_update, mppi_update, plan, rollout_cost, Plan};
+pub use task::{step_model, Task};

@@ -1,0 +1,145 @@
+//! The one function MPC turns on: [`plan`].
+//!
+//! Given the current true state and a warm-started mean plan, it samples N action
+//! sequences, rolls each through the MODEL (`sim`), scores them, and refines the
+//! sampling distribution `iters` times. CEM and MPPI differ ONLY in how the scores
+//! update the mean ([`cem_update`] and [`mppi_update`], side by side below);
+//! everything around them is identical: the course's "same file, one idea differs".
+
+use std::ops::Deref;
+
+use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView2, ArrayView3, Axis};
+use ndarray_rand::rand_distr::StandardNormal;
+use ndarray_rand::RandomExt;
+use rand_chacha::ChaCha8Rng;
+
+use crate::config::{Method, PlannerConfig};
+use crate::error::{Error, Result};
+use crate::mujoco::{Data, Model, State};
+use crate::task::{step_model, Task};
+
+/// The std floor of CEM's refit: keeps the search from collapsing to zero width.
+pub const CEM_STD_FLOOR: f64 = 0.05;
+
+/// What one control step's planning returns.
+#[derive(Debug, Clone)]
+pub struct Plan {
+    /// The refined mean plan, `(H, nu)`; its first row is the action to execute now.
+    pub mean: Array2<f64>,
+    /// The first iteration's samples, `(N, H, nu)`, kept only to show the fan-out.
+    pub first_samples: Array3<f64>,
+    /// How many rollouts diverged (NaN/inf) and were scored as infinitely bad.
+    pub diverged: usize,
+}
+
+/// Total cost of one candidate action sequence `seq` `(H, nu)`, IMAGINED through the
+/// model from `start`: rewind the model to the shared start, then step the whole
+/// horizon, accumulating `state_cost`. A rollout that diverged costs `+inf`.
+pub fn rollout_cost<M, T>(sim: &mut Data<M>, task: &T, start: &State, seq: ArrayView2<f64>) -> Result<f64>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    sim.restore(start)?;
+    let mut total = 0.0;
+    for action in seq.rows() {
+        let action = action.as_slice().expect("rows of a standard-layout plan are contiguous");
+        step_model(sim, action, task.frame_skip())?;
+        total += task.state_cost(sim, action);
+    }
+    Ok(if sim.diverged() || total.is_nan() { f64::INFINITY } else { total })
+}
+
+/// Returns the refined plan for ONE control step from `start`. `mean` `(H, nu)` is
+/// warm-started from last step's plan, shifted one tick: most of the thinking carries
+/// over, so a couple of iterations is enough. The planner only ever touches `sim`.
+pub fn plan<M, T>(
+    sim: &mut Data<M>,
+    task: &T,
+    start: &State,
+    mean: ArrayView2<f64>,
+    config: &PlannerConfig,
+    rng: &mut ChaCha8Rng,
+) -> Result<Plan>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    config.validate()?;
+    let (n, h, nu) = (config.samples, config.horizon, sim.model().nu());
+    if mean.dim() != (h, nu) {
+        return Err(Error::Shape(format!("mean plan is {:?}, expected (horizon {h}, nu {nu})", mean.dim())));
+    }
+    let mut mean = mean.to_owned();
+    let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
+    let mut first_samples = None;
+    let mut diverged = 0;
+    for _ in 0..config.iters {
+        // sample N sequences around the current mean, clipped to the actuator range
+        let noise = Array3::<f64>::random_using((n, h, nu), StandardNormal, rng);
+        let samples = clip_to_ctrl_range(&mean + &std * &noise, sim.model());
+        let mut costs = Array1::zeros(n); // (N,) score each plan
+        for (cost, seq) in costs.iter_mut().zip(samples.outer_iter()) {
+            *cost = rollout_cost(sim, task, start, seq)?;
+        }
+        diverged += costs.iter().filter(|c| c.is_infinite()).count();
+        if costs.iter().all(|c| c.is_infinite()) {
+            return Err(Error::AllRolloutsDiverged);
+        }
+        match config.method {
+            Method::Cem => (mean, std) = cem_update(samples.view(), costs.view(), config.n_elite()),
+            Method::Mppi => mean = mppi_update(samples.view(), costs.view(), config.temperature),
+        }
+        first_samples.get_or_insert(samples);
+    }
+    let first_samples = first_samples.expect("validate() guarantees iters >= 1");
+    Ok(Plan { mean, first_samples, diverged })
+}
+
+/// CEM: keep the ELITE (the `n_elite` lowest-cost plans) and refit the Gaussian to
+/// them. The mean marches toward the elites; the std shrinks as they agree, so the
+/// search focuses in on the good region. Returns `(mean, std)`, each `(H, nu)`.
+pub fn cem_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, n_elite: usize) -> (Array2<f64>, Array2<f64>) {
+    let mut order: Vec<usize> = (0..costs.len()).collect();
+    order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
+    let elite = samples.select(Axis(0), &order[..n_elite]);
+    let mean = elite.mean_axis(Axis(0)).expect("n_elite >= 1");
+    let std = elite.std_axis(Axis(0), 0.0) + CEM_STD_FLOOR; // floor keeps it from collapsing
+    (mean, std)
+}
+
+/// MPPI: no hard cutoff. Weight EVERY sample by exp(-(cost - min) / temperature), a
+/// softmax over negative cost, and take the weighted average. Good plans dominate
+/// smoothly; nothing is thrown away. Returns the new mean `(H, nu)`.
+pub fn mppi_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, temperature: f64) -> Array2<f64> {
+    let best = costs.fold(f64::INFINITY, |m, &c| m.min(c));
+    let weights = costs.mapv(|c| (-(c - best) / temperature).exp());
+    let total = weights.sum();
+    let (_, h, nu) = samples.dim();
+    let mut mean = Array2::zeros((h, nu));
+    for (w, seq) in weights.iter().zip(samples.outer_iter()) {
+        mean.scaled_add(w / total, &seq);
+    }
+    mean
+}
+
+/// Clips every action of `samples` `(N, H, nu)` to its actuator's `ctrlrange`.
+fn clip_to_ctrl_range(mut samples: Array3<f64>, model: &Model) -> Array3<f64> {
+    for (u, &(lo, hi)) in model.ctrl_ranges().iter().enumerate() {
+        samples.index_axis_mut(Axis(2), u).mapv_inplace(|a| a.clamp(lo, hi));
+    }
+    samples
+}
+
+/// Warm start for the next tick: drop the action just executed, move every later
+/// action one slot earlier, and fill the new last slot with 0.
+pub fn shift_mean(mean: &mut Array2<f64>) {
+    let h = mean.nrows();
+    for t in 1..h {
+        let (mut earlier, later) = mean.multi_slice_mut((s![t - 1, ..], s![t, ..]));
+        earlier.assign(&later);
+    }
+    if h > 0 {
+        mean.row_mut(h - 1).fill(0.0);
+    }
+}

@@ -1,0 +1,78 @@
+#include "shim.h"
+
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define MSG_LEN 1024
+
+static _Thread_local jmp_buf* guard = NULL;  // set only while a guarded call runs
+static _Thread_local char last_error[MSG_LEN];
+static _Thread_local char last_warning[MSG_LEN];
+static _Thread_local unsigned long warning_count = 0;
+
+static void on_error(const char* msg) {
+  snprintf(last_error, MSG_LEN, "%s", msg ? msg : "unknown MuJoCo error");
+  if (guard) {
+    longjmp(*guard, 1);
+  }
+  // An error outside a guarded call: MuJoCo expects the handler not to return, and
+  // there is no frame to return to. Fail loudly rather than block or run on.
+  fprintf(stderr, "fatal MuJoCo error outside a guarded call: %s\n", last_error);
+  abort();
+}
+
+static void on_warning(const char* msg) {
+  snprintf(last_warning, MSG_LEN, "%s", msg ? msg : "unknown MuJoCo warning");
+  warning_count++;
+}
+
+void mjshim_install_handlers(void) {
+  mju_user_error = on_error;
+  mju_user_warning = on_warning;
+}
+
+const char* mjshim_last_error(void) { return last_error; }
+const char* mjshim_last_warning(void) { return last_warning; }
+unsigned long mjshim_warning_count(void) { return warning_count; }
+
+// Runs BODY with the error guard set. On a MuJoCo error control comes back here from
+// the longjmp; ON_ERROR then runs (for example, resetting the data) and the call fails.
+#define GUARDED(BODY, ON_ERROR)      \
+  do {                               \
+    jmp_buf buf;                     \
+    jmp_buf* saved = guard;          \
+    last_error[0] = '\0';            \
+    if (setjmp(buf) == 0) {          \
+      guard = &buf;                  \
+      BODY;                          \
+      guard = saved;                 \
+      return 0;                      \
+    }                                \
+    guard = saved;                   \
+    ON_ERROR;                        \
+    return 1;                        \
+  } while (0)
+
+int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out) {
+  *out = NULL;
+  GUARDED(*out = mj_loadXML(path, NULL, error, error_sz), (void)0);
+}
+
+int mjshim_make_data(const mjModel* m, mjData** out) {
+  *out = NULL;
+  GUARDED(*out = mj_makeData(m), (void)0);
+}
+
+int mjshim_step(const mjModel* m, mjData* d, int nstep) {
+  GUARDED(for (int i = 0; i < nstep; i++) mj_step(m, d), mj_resetData(m, d));
+}
+
+int mjshim_forward(const mjModel* m, mjData* d) {
+  GUARDED(mj_forward(m, d), mj_resetData(m, d));
+}
+
+int mjshim_reset_data(const mjModel* m, mjData* d) {
+  GUARDED(mj_resetData(m, d), (void)0);
+}

@@ -1,0 +1,31 @@
+// A small C shim over MuJoCo 2.2 that makes its errors recoverable.
+//
+// MuJoCo's default error handler prints "Press Enter to exit", blocks on stdin, appends
+// to MUJOCO_LOG.TXT and exits the process. The shim installs process-wide handlers that
+// never print, never block and never write files: an error inside a guarded call
+// longjmps back to that call's setjmp (both in C frames of this file, so no Rust frame
+// is ever skipped), the mjData is reset, and the call returns non-zero with the message
+// kept per thread. Warnings are counted and kept per thread, not printed.
+#ifndef MUJOCO_SHIM_H
+#define MUJOCO_SHIM_H
+
+#include <mujoco/mujoco.h>
+
+// Installs the handlers; idempotent. Call before any other MuJoCo function.
+void mjshim_install_handlers(void);
+
+// The last error message of this thread ("" if none).
+const char* mjshim_last_error(void);
+// The last warning message of this thread ("" if none) and this thread's warning count.
+const char* mjshim_last_warning(void);
+unsigned long mjshim_warning_count(void);
+
+// Guarded calls: 0 on success, 1 if MuJoCo raised an error (message in mjshim_last_error;
+// the data, where there is one, has been reset with mj_resetData).
+int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out);
+int mjshim_make_data(const mjModel* m, mjData** out);
+int mjshim_step(const mjModel* m, mjData* d, int nstep);
+int mjshim_forward(const mjModel* m, mjData* d);
+int mjshim_reset_data(const mjModel* m, mjData* d);
+
+#endif
