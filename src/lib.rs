@@ -1,1 +1,32 @@
+//! Support for the end-to-end tests in `tests/`: where the `mpc` binary and the
+//! shipped assets are. The tests themselves run the real binary on `assets/`.
 
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+/// The `mpc` binary built by `mpc-cli` into this profile's target directory.
+pub fn mpc_binary() -> PathBuf {
+    PathBuf::from(env!("MPC_PROFILE_DIR")).join(format!("mpc{}", std::env::consts::EXE_SUFFIX))
+}
+
+/// A file shipped in `assets/`.
+pub fn asset(name: &str) -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
+}
+
+/// Runs `mpc` with `args` and returns its output. Panics with a hint if the binary is
+/// missing (it is built by `cargo test --workspace`, which builds `mpc-cli`'s tests).
+pub fn run_mpc(args: &[&str]) -> Output {
+    let bin = mpc_binary();
+    assert!(bin.is_file(), "{} is missing: run the workspace's tests (cargo test --release --workspace)", bin.display());
+    Command::new(&bin).args(args).output().expect("the mpc binary runs")
+}
+
+/// Runs `mpc --json` with `args`, asserts success, and parses the JSON object.
+pub fn run_json(args: &[&str]) -> serde_json::Value {
+    let mut all = vec!["--json"];
+    all.extend_from_slice(args);
+    let out = run_mpc(&all);
+    assert!(out.status.success(), "mpc {all:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&out.stdout).expect("mpc --json prints one JSON object")
+}

@@ -1,0 +1,81 @@
+//! The library on the shipped model: exact rewinds, the update rules, named errors.
+
+use mpc_core::{cem_update, mppi_update, rollout_cost, Cartpole, Data, Error, Model, Task};
+use mpc_swingup::asset;
+use ndarray::{array, Array2, Array3};
+
+fn cartpole() -> Model {
+    Model::from_xml(asset("cartpole.xml")).expect("the shipped model loads")
+}
+
+fn sequence(h: usize, phase: f64) -> Array2<f64> {
+    Array2::from_shape_fn((h, 1), |(t, _)| (0.3 * t as f64 + phase).sin())
+}
+
+#[test]
+fn a_rollout_depends_only_on_its_start_and_its_actions() {
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    // a start somewhere in the middle of a swing
+    for t in 0..30 {
+        mpc_core::step_model(&mut world, &[if t % 10 < 5 { 1.0 } else { -1.0 }], 2).unwrap();
+    }
+    let start = world.snapshot();
+    let seq = sequence(25, 0.0);
+
+    let mut fresh = Data::new(&model).unwrap();
+    let fresh_cost = rollout_cost(&mut fresh, &task, &start, seq.view()).unwrap();
+    let fresh_end = fresh.snapshot();
+
+    let mut used = Data::new(&model).unwrap();
+    for k in 0..20 {
+        rollout_cost(&mut used, &task, &start, sequence(25, k as f64).view()).unwrap();
+    }
+    let used_cost = rollout_cost(&mut used, &task, &start, seq.view()).unwrap();
+    assert_eq!(fresh_cost.to_bits(), used_cost.to_bits());
+    assert_eq!(fresh_end, used.snapshot());
+    assert!(fresh_end.qpos.iter().zip(&start.qpos).any(|(a, b)| a != b), "the rollout moved the model");
+}
+
+#[test]
+fn cem_with_one_elite_and_mppi_near_zero_temperature_both_pick_the_best_sample() {
+    let samples = Array3::from_shape_fn((5, 4, 1), |(i, t, _)| ((i * 7 + t * 3) % 11) as f64 / 5.0 - 1.0);
+    let costs = array![3.0, 1.5, 0.25, 2.0, 0.75];
+    let best = samples.index_axis(ndarray::Axis(0), 2).to_owned();
+    let (cem_mean, cem_std) = cem_update(samples.view(), costs.view(), 1);
+    let mppi_mean = mppi_update(samples.view(), costs.view(), 1e-3);
+    assert_eq!(cem_mean, best);
+    assert!(cem_std.iter().all(|&s| s == mpc_core::planner::CEM_STD_FLOOR));
+    assert!((&mppi_mean - &best).iter().all(|d| d.abs() < 1e-12), "{mppi_mean} vs {best}");
+    // and at a warm temperature MPPI really averages: it is not the best sample
+    let warm = mppi_update(samples.view(), costs.view(), 10.0);
+    assert!((&warm - &best).iter().any(|d| d.abs() > 1e-3));
+}
+
+#[test]
+fn cem_refits_to_the_elites() {
+    let samples = Array3::from_shape_vec((4, 1, 1), vec![1.0, 3.0, -2.0, 10.0]).unwrap();
+    let costs = array![1.0, 2.0, 5.0, 0.5];
+    let (mean, std) = cem_update(samples.view(), costs.view(), 2); // elites: 10 and 1
+    assert_eq!(mean[[0, 0]], 5.5);
+    assert_eq!(std[[0, 0]], 4.5 + mpc_core::planner::CEM_STD_FLOOR);
+}
+
+#[test]
+fn missing_joints_and_files_are_named_errors() {
+    let dir = tempfile::tempdir().unwrap();
+    let no_hinge = dir.path().join("no_hinge.xml");
+    let xml = std::fs::read_to_string(asset("cartpole.xml")).unwrap().replace("name=\"hinge\"", "name=\"elbow\"");
+    std::fs::write(&no_hinge, xml).unwrap();
+    let model = Model::from_xml(&no_hinge).unwrap();
+    assert!(matches!(Cartpole::new(&model), Err(Error::MissingJoint(name)) if name == "hinge"));
+
+    let err = Model::from_xml(dir.path().join("absent.xml")).unwrap_err();
+    assert!(matches!(err, Error::Load { .. }), "{err}");
+    let bad = dir.path().join("bad.xml");
+    std::fs::write(&bad, "<mujoco><worldbody><body></mujoco>").unwrap();
+    let err = Model::from_xml(&bad).unwrap_err().to_string();
+    assert!(err.contains("bad.xml") && err.len() > 30, "{err}");
+}
