@@ -4,9 +4,6 @@
 fn main() {
     println!("cargo:rerun-if-changed=build.rs");
     let out_dir = std::path::PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
-    let profile_dir = out_dir
-        .ancestors()
-        .nth(3)
-        .expect("OUT_DIR is <target>/<profile>/build/<pkg>-<hash>/out");
+    let profile_dir = out_dir.ancestors().nth(3).expect("OUT_DIR is <target>/<profile>/build/<pkg>-<hash>/out");
     println!("cargo:rustc-env=MPC_PROFILE_DIR={}", profile_dir.display());
 }

@@ -7,7 +7,8 @@
 use std::env;
 use std::path::{Path, PathBuf};
 
-const INSTALL_HINT: &str = "install MuJoCo and libclang: `apt-get update && apt-get install -y libmujoco-dev libclang-dev` \
+const INSTALL_HINT: &str =
+    "install MuJoCo and libclang: `apt-get update && apt-get install -y libmujoco-dev libclang-dev` \
      (or point MUJOCO_INCLUDE_DIR / MUJOCO_LIB_DIR at another MuJoCo 2.2 install)";
 
 /// One clear message, then a failed build (a build script's panic would add a backtrace).
@@ -78,7 +79,5 @@ fn main() {
     let _ = std::panic::take_hook();
     let bindings = bindings.unwrap_or_else(|e| fail(&format!("bindgen failed on {}: {e}", header.display())));
     let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("bindings.rs");
-    bindings
-        .write_to_file(&out)
-        .unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", out.display())));
+    bindings.write_to_file(&out).unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", out.display())));
 }

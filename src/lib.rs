@@ -18,7 +18,11 @@ pub fn asset(name: &str) -> PathBuf {
 /// missing (it is built by `cargo test --workspace`, which builds `mpc-cli`'s tests).
 pub fn run_mpc(args: &[&str]) -> Output {
     let bin = mpc_binary();
-    assert!(bin.is_file(), "{} is missing: run the workspace's tests (cargo test --release --workspace)", bin.display());
+    assert!(
+        bin.is_file(),
+        "{} is missing: run the workspace's tests (cargo test --release --workspace)",
+        bin.display()
+    );
     Command::new(&bin).args(args).output().expect("the mpc binary runs")
 }
 

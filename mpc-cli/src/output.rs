@@ -27,10 +27,8 @@ impl PendingFile {
             _ => PathBuf::from("."),
         };
         fs::create_dir_all(&parent).map_err(|e| fail(e.to_string()))?;
-        let temp = tempfile::Builder::new()
-            .prefix(".mpc-partial-")
-            .tempfile_in(&parent)
-            .map_err(|e| fail(e.to_string()))?;
+        let temp =
+            tempfile::Builder::new().prefix(".mpc-partial-").tempfile_in(&parent).map_err(|e| fail(e.to_string()))?;
         Ok(PendingFile { target: target.to_path_buf(), temp })
     }
 

@@ -92,10 +92,19 @@ impl Report {
         let _ = writeln!(
             s,
             "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{brk}",
-            self.seed, self.method, self.horizon, self.samples, self.iters, self.init_std, self.elite_frac, self.temperature, self.steps
+            self.seed,
+            self.method,
+            self.horizon,
+            self.samples,
+            self.iters,
+            self.init_std,
+            self.elite_frac,
+            self.temperature,
+            self.steps
         );
         let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", "upright frac");
-        let _ = writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
+        let _ =
+            writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
         let _ = writeln!(s, "{:24}{:9.3}{:14.2}", "random (no plan)", self.random.mean_cost, self.random.upright_frac);
         let first = self.mpc.first_upright_step.map_or("never".to_string(), |t| t.to_string());
         let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");

@@ -91,7 +91,7 @@ impl Task for Cartpole {
             + 0.1 * x * x                            // keep the cart near centre
             + 0.01 * qvel[self.hinge_dof].powi(2)    // settle the pole (don't spin through the top)
             + 0.005 * qvel[self.slider_dof].powi(2)  // settle the cart
-            + 0.001 * effort                         // mild effort penalty
+            + 0.001 * effort // mild effort penalty
     }
 
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {

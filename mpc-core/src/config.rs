@@ -66,7 +66,15 @@ pub struct PlannerConfig {
 
 impl Default for PlannerConfig {
     fn default() -> Self {
-        PlannerConfig { method: Method::Cem, horizon: 25, samples: 64, iters: 2, init_std: 1.0, elite_frac: 0.1, temperature: 0.25 }
+        PlannerConfig {
+            method: Method::Cem,
+            horizon: 25,
+            samples: 64,
+            iters: 2,
+            init_std: 1.0,
+            elite_frac: 0.1,
+            temperature: 0.25,
+        }
     }
 }
 

@@ -151,7 +151,9 @@ impl Model {
         let limited = self.byte_slice(self.raw().actuator_ctrllimited, nu);
         let range = self.num_slice(self.raw().actuator_ctrlrange, 2 * nu);
         (0..nu as usize)
-            .map(|i| if limited[i] != 0 { (range[2 * i], range[2 * i + 1]) } else { (f64::NEG_INFINITY, f64::INFINITY) })
+            .map(
+                |i| if limited[i] != 0 { (range[2 * i], range[2 * i + 1]) } else { (f64::NEG_INFINITY, f64::INFINITY) },
+            )
             .collect()
     }
 
@@ -339,14 +341,22 @@ impl<M: Deref<Target = Model>> Data<M> {
         // model); the guard turns a MuJoCo error into rc = 1 and resets the data.
         let rc = unsafe { sys::mjshim_step(self.model.ptr.as_ptr(), self.ptr.as_ptr(), n) };
         self.mj_steps += nstep as u64;
-        if rc == 0 { Ok(()) } else { Err(Error::Mujoco(last_error())) }
+        if rc == 0 {
+            Ok(())
+        } else {
+            Err(Error::Mujoco(last_error()))
+        }
     }
 
     /// Recomputes every derived quantity (positions of bodies, sites, ...) from the state.
     pub fn forward(&mut self) -> Result<()> {
         // SAFETY: as in step.
         let rc = unsafe { sys::mjshim_forward(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
-        if rc == 0 { Ok(()) } else { Err(Error::Mujoco(last_error())) }
+        if rc == 0 {
+            Ok(())
+        } else {
+            Err(Error::Mujoco(last_error()))
+        }
     }
 
     /// Resets to the model's default state (`qpos0`, at rest, time 0). Clears the
@@ -354,7 +364,11 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn reset(&mut self) -> Result<()> {
         // SAFETY: as in step.
         let rc = unsafe { sys::mjshim_reset_data(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
-        if rc == 0 { Ok(()) } else { Err(Error::Mujoco(last_error())) }
+        if rc == 0 {
+            Ok(())
+        } else {
+            Err(Error::Mujoco(last_error()))
+        }
     }
 
     /// Whether MuJoCo found NaN, inf or a huge value in qpos, qvel or qacc since the last
@@ -383,7 +397,11 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// the divergence counters, so the next `mj_step` continues from exactly there.
     pub fn restore(&mut self, state: &State) -> Result<()> {
         let m = &self.model;
-        if state.qpos.len() != m.nq() || state.qvel.len() != m.nv() || state.act.len() != m.na() || state.qacc_warmstart.len() != m.nv() {
+        if state.qpos.len() != m.nq()
+            || state.qvel.len() != m.nv()
+            || state.act.len() != m.na()
+            || state.qacc_warmstart.len() != m.nv()
+        {
             return Err(Error::Shape("the state was taken from a model of another size".into()));
         }
         self.qpos_mut().copy_from_slice(&state.qpos);
