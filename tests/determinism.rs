@@ -46,3 +46,20 @@ fn trajectory_rows_parse_back_and_match_the_summary() {
     let mean_cost = rows.iter().map(|r| r[6]).sum::<f64>() / rows.len() as f64;
     assert_eq!(mean_cost.to_bits(), json["mpc"]["mean_cost"].as_f64().unwrap().to_bits());
 }
+
+#[test]
+fn any_thread_count_gives_the_same_bytes() {
+    let dir = tempfile::tempdir().unwrap();
+    for method in ["cem", "mppi"] {
+        let one = run_with_trajectory(dir.path(), &format!("{method}-1.csv"), &["--method", method, "--threads", "1"]);
+        for threads in ["2", "3", "8"] {
+            let name = format!("{method}-{threads}.csv");
+            let (csv, mut json) = run_with_trajectory(dir.path(), &name, &["--method", method, "--threads", threads]);
+            assert_eq!(json.as_object_mut().unwrap().remove("threads").unwrap(), threads.parse::<u64>().unwrap());
+            let mut expected = one.1.clone();
+            expected.as_object_mut().unwrap().remove("threads");
+            assert_eq!(csv, one.0, "{method}: trajectory with {threads} threads differs from 1");
+            assert_eq!(json, expected, "{method}: JSON with {threads} threads differs from 1");
+        }
+    }
+}

@@ -9,8 +9,10 @@ use mpc_core::{Method, PlannerConfig};
 /// with zero learning. Prints the chapter's table: the planner against a no-plan
 /// random baseline from the same start.
 #[derive(Debug, Parser)]
-#[command(name = "mpc", version, about)]
+#[command(name = "mpc", version, about, args_conflicts_with_subcommands = true)]
 pub struct Args {
+    #[command(subcommand)]
+    pub command: Option<Subcommand>,
     /// Seed of the planner's noise (the baseline uses its own stream of the same seed).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -47,12 +49,21 @@ pub struct Args {
     /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
     #[arg(long, value_enum, default_value_t = Device::Cpu)]
     pub device: Device,
+    /// Rollout threads [default: the machine's available parallelism]. Any count gives the same bits.
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
+    pub threads: Option<u32>,
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
     /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
     #[arg(long, value_name = "FILE.csv")]
     pub trajectory: Option<PathBuf>,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum Subcommand {
+    /// Time the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
+    Bench(crate::bench::BenchArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -82,6 +93,14 @@ pub enum Device {
 }
 
 impl Args {
+    /// The rollout thread count: `--threads`, or the machine's available parallelism.
+    pub fn threads(&self) -> usize {
+        match self.threads {
+            Some(n) => n as usize,
+            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+        }
+    }
+
     /// The planner configuration these flags ask for, `--break` applied.
     pub fn planner_config(&self) -> PlannerConfig {
         let mut config = PlannerConfig {

@@ -1,6 +1,7 @@
 //! `mpc`: the chapter's receding-horizon loop on the cartpole, from the command line.
 
 mod args;
+mod bench;
 mod output;
 mod report;
 
@@ -9,7 +10,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use clap::Parser;
-use mpc_core::{run_mpc, run_random, Cartpole, Data, Model, Task};
+use mpc_core::{run_mpc, run_random, Cartpole, Data, Model, Sim, Task};
 
 use crate::args::Args;
 use crate::output::PendingFile;
@@ -41,7 +42,7 @@ fn run(args: &Args) -> Result<(), String> {
     let task = Cartpole::new(&model).map_err(|e| e.to_string())?;
     // Two separate data: `env` is the real world, `sim` the model the planner rolls through.
     let mut env = Data::new(&model).map_err(|e| e.to_string())?;
-    let mut sim = Data::new(&model).map_err(|e| e.to_string())?;
+    let mut sim = Sim::new(&model, args.threads()).map_err(|e| e.to_string())?;
 
     let t0 = Instant::now();
     let mpc = run_mpc(&mut env, &mut sim, &task, &config, args.steps, args.seed, &mut ()).map_err(|e| e.to_string())?;
@@ -62,7 +63,11 @@ fn run(args: &Args) -> Result<(), String> {
 
 fn main() -> ExitCode {
     let args = Args::parse();
-    match run(&args) {
+    let result = match &args.command {
+        Some(args::Subcommand::Bench(bench)) => bench::run(bench, &bench.model.clone().unwrap_or_else(default_model)),
+        None => run(&args),
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("error: {message}");

@@ -44,6 +44,8 @@ pub struct Report {
     pub sim_mj_steps: u64,
     pub env_mj_steps: u64,
     pub diverged_rollouts: usize,
+    /// Rollout threads. Not a result: any count gives the same bits.
+    pub threads: usize,
     /// Wall-clock seconds of the MPC episode (the only field that differs between runs).
     pub wall_s: f64,
 }
@@ -77,6 +79,7 @@ impl Report {
             sim_mj_steps: mpc.sim_mj_steps,
             env_mj_steps: mpc.env_mj_steps,
             diverged_rollouts: mpc.diverged_rollouts,
+            threads: args.threads(),
             wall_s,
         }
     }

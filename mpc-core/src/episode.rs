@@ -10,6 +10,7 @@ use crate::config::PlannerConfig;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, State};
 use crate::planner::{plan, shift_mean, Plan};
+use crate::sim::Sim;
 use crate::task::{step_model, Task};
 
 /// One realised control step, recorded after the world advanced.
@@ -78,6 +79,11 @@ impl Metrics {
 
 /// Sees the planner's internals as the episode runs, instead of a private hook.
 pub trait Observer {
+    /// Whether the planner should record its first iteration's rollout paths
+    /// ([`Plan::first_paths`]) for [`Observer::on_plan`].
+    fn wants_rollout_paths(&self) -> bool {
+        false
+    }
     /// Called after each control step's plan, before its first action is executed.
     fn on_plan(&mut self, _step: usize, _start: &State, _plan: &Plan) {}
     /// Called after each realised step.
@@ -124,7 +130,7 @@ where
 /// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
 pub fn run_mpc<M, T>(
     env: &mut Data<M>,
-    sim: &mut Data<M>,
+    sim: &mut Sim<M>,
     task: &T,
     config: &PlannerConfig,
     steps: usize,
@@ -132,8 +138,8 @@ pub fn run_mpc<M, T>(
     observer: &mut dyn Observer,
 ) -> Result<Episode>
 where
-    M: Deref<Target = Model>,
-    T: Task,
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
 {
     config.validate()?;
     let mut rng = planner_rng(seed);
@@ -144,7 +150,7 @@ where
     let mut diverged_rollouts = 0;
     for step in 0..steps {
         let start = env.snapshot();
-        let planned = plan(sim, task, &start, mean.view(), config, &mut rng)?;
+        let planned = plan(sim, task, &start, mean.view(), config, &mut rng, observer.wants_rollout_paths())?;
         observer.on_plan(step, &start, &planned);
         diverged_rollouts += planned.diverged;
         mean = planned.mean;

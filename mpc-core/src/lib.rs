@@ -8,14 +8,16 @@
 //!
 //! - [`mujoco`]: safe handles, [`Model`] and [`Data`] (the only `unsafe` of this crate);
 //! - [`planner`]: [`plan`], where CEM and MPPI differ in one visible place;
+//! - [`sim`]: [`Sim`], the model the planner rolls through, one data per thread;
 //! - [`episode`]: the receding-horizon loop [`run_mpc`] and the baseline [`run_random`];
 //! - [`cartpole`]: the chapter's task and cost.
 //!
 //! ```no_run
-//! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Task};
+//! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Sim, Task};
 //! let model = Model::from_xml("assets/cartpole.xml")?;
 //! let task = Cartpole::new(&model)?;
-//! let (mut env, mut sim) = (Data::new(&model)?, Data::new(&model)?); // the world, the model
+//! let mut env = Data::new(&model)?; // the real world: read its state, apply one action per tick
+//! let mut sim = Sim::new(&model, 2)?; // the model the planner rolls through, on 2 threads
 //! let episode = run_mpc(&mut env, &mut sim, &task, &PlannerConfig::default(), 120, 0, &mut ())?;
 //! println!("{:?}", episode.metrics(task.success_threshold()));
 //! # Ok::<(), mpc_core::Error>(())
@@ -28,6 +30,7 @@ pub mod episode;
 pub mod error;
 pub mod mujoco;
 pub mod planner;
+pub mod sim;
 pub mod task;
 
 pub use cartpole::Cartpole;
@@ -35,5 +38,6 @@ pub use config::{Method, PlannerConfig};
 pub use episode::{run_mpc, run_random, Episode, Metrics, Observer, StepRecord};
 pub use error::{Error, Result};
 pub use mujoco::{Data, Model, State};
-pub use planner::{cem_update, mppi_update, plan, rollout_cost, Plan};
+pub use planner::{cem_update, mppi_update, plan, Plan};
+pub use sim::{rollout_cost, Sim};
 pub use task::{step_model, Task};

@@ -15,8 +15,9 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
-use crate::mujoco::{Data, Model, State};
-use crate::task::{step_model, Task};
+use crate::mujoco::{Model, State};
+use crate::sim::Sim;
+use crate::task::Task;
 
 /// The std floor of CEM's refit: keeps the search from collapsing to zero width.
 pub const CEM_STD_FLOOR: f64 = 0.05;
@@ -28,59 +29,49 @@ pub struct Plan {
     pub mean: Array2<f64>,
     /// The first iteration's samples, `(N, H, nu)`, kept only to show the fan-out.
     pub first_samples: Array3<f64>,
+    /// With `record_paths`: the first iteration's rollouts, `qpos` after every control
+    /// step, `(N, H, nq)`: the model's own predictions, to show the fan-out.
+    pub first_paths: Option<Array3<f64>>,
     /// How many rollouts diverged (NaN/inf) and were scored as infinitely bad.
     pub diverged: usize,
-}
-
-/// Total cost of one candidate action sequence `seq` `(H, nu)`, IMAGINED through the
-/// model from `start`: rewind the model to the shared start, then step the whole
-/// horizon, accumulating `state_cost`. A rollout that diverged costs `+inf`.
-pub fn rollout_cost<M, T>(sim: &mut Data<M>, task: &T, start: &State, seq: ArrayView2<f64>) -> Result<f64>
-where
-    M: Deref<Target = Model>,
-    T: Task,
-{
-    sim.restore(start)?;
-    let mut total = 0.0;
-    for action in seq.rows() {
-        let action = action.as_slice().expect("rows of a standard-layout plan are contiguous");
-        step_model(sim, action, task.frame_skip())?;
-        total += task.state_cost(sim, action);
-    }
-    Ok(if sim.diverged() || total.is_nan() { f64::INFINITY } else { total })
 }
 
 /// Returns the refined plan for ONE control step from `start`. `mean` `(H, nu)` is
 /// warm-started from last step's plan, shifted one tick: most of the thinking carries
 /// over, so a couple of iterations is enough. The planner only ever touches `sim`.
 pub fn plan<M, T>(
-    sim: &mut Data<M>,
+    sim: &mut Sim<M>,
     task: &T,
     start: &State,
     mean: ArrayView2<f64>,
     config: &PlannerConfig,
     rng: &mut ChaCha8Rng,
+    record_paths: bool,
 ) -> Result<Plan>
 where
-    M: Deref<Target = Model>,
-    T: Task,
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
 {
     config.validate()?;
-    let (n, h, nu) = (config.samples, config.horizon, sim.model().nu());
+    let (n, h, nu, nq) = (config.samples, config.horizon, sim.model().nu(), sim.model().nq());
     if mean.dim() != (h, nu) {
         return Err(Error::Shape(format!("mean plan is {:?}, expected (horizon {h}, nu {nu})", mean.dim())));
     }
     let mut mean = mean.to_owned();
     let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
     let mut first_samples = None;
+    let mut first_paths = None;
     let mut diverged = 0;
     for _ in 0..config.iters {
         // sample N sequences around the current mean, clipped to the actuator range
         let noise = Array3::<f64>::random_using((n, h, nu), StandardNormal, rng);
         let samples = clip_to_ctrl_range(&mean + &std * &noise, sim.model());
-        let mut costs = Array1::zeros(n); // (N,) score each plan
-        for (cost, seq) in costs.iter_mut().zip(samples.outer_iter()) {
-            *cost = rollout_cost(sim, task, start, seq)?;
+        let mut costs = Array1::zeros(n); // (N,) score each plan, across the worker threads
+        let mut paths =
+            if record_paths && first_samples.is_none() { Array3::zeros((n, h, nq)) } else { Array3::zeros((0, 0, 0)) };
+        sim.rollout_costs(task, start, samples.view(), costs.as_slice_mut().unwrap(), paths.as_slice_mut().unwrap())?;
+        if paths.len() > 0 {
+            first_paths = Some(paths);
         }
         diverged += costs.iter().filter(|c| c.is_infinite()).count();
         if costs.iter().all(|c| c.is_infinite()) {
@@ -93,7 +84,7 @@ where
         first_samples.get_or_insert(samples);
     }
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
-    Ok(Plan { mean, first_samples, diverged })
+    Ok(Plan { mean, first_samples, first_paths, diverged })
 }
 
 /// CEM: keep the ELITE (the `n_elite` lowest-cost plans) and refit the Gaussian to

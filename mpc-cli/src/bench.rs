@@ -1,0 +1,179 @@
+//! `mpc bench`: what one episode costs, against the physics floor and the Python
+//! reference, and whether a plan call fits the 20 ms control period. A benchmark, not a
+//! test: it reports numbers and judges nothing.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::Instant;
+
+use clap::Args as ClapArgs;
+use mpc_core::{plan, rollout_cost, run_mpc, step_model, Cartpole, Data, Method, Model, PlannerConfig, Sim, Task};
+use ndarray::Array2;
+
+use crate::output::PendingFile;
+
+/// Measure the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
+#[derive(Debug, ClapArgs)]
+pub struct BenchArgs {
+    /// MJCF model [default: assets/cartpole.xml, found from the current directory upward].
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Episodes timed per (method, threads); the median is reported.
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
+    pub repeats: u32,
+    /// Thread counts to time the episode with.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    pub threads: Vec<usize>,
+    /// Plan calls timed for the latency percentiles.
+    #[arg(long, default_value_t = 400, value_parser = clap::value_parser!(u32).range(1..))]
+    pub plan_calls: u32,
+    /// A Python with `mujoco` and `numpy` (see the README) to time the chapter's reference alongside.
+    #[arg(long, value_name = "PYTHON")]
+    pub python: Option<PathBuf>,
+    /// The reference's `mpc.py`.
+    #[arg(long, default_value = "../shared/reference/python-peer/mpc.py")]
+    pub python_peer: PathBuf,
+    /// Machine tier named in the CSV's rows.
+    #[arg(long, default_value = "cpu-2core")]
+    pub tier: String,
+    /// Where to write the wall-clock table.
+    #[arg(long, default_value = "wallclock.csv")]
+    pub csv: PathBuf,
+}
+
+fn median(xs: &mut [f64]) -> f64 {
+    xs.sort_by(f64::total_cmp);
+    xs[xs.len() / 2]
+}
+
+fn percentile(sorted: &[f64], p: f64) -> f64 {
+    sorted[((p * (sorted.len() - 1) as f64).round() as usize).min(sorted.len() - 1)]
+}
+
+/// The floor: `n` `mj_step`s on one data in MuJoCo's own C loop, us per step.
+fn floor_us(model: &Model, task: &Cartpole, n: usize) -> mpc_core::Result<f64> {
+    let mut data = Data::new(model)?;
+    task.reset(&mut data)?;
+    data.ctrl_mut()[0] = 0.3;
+    data.step(1000)?; // warm up
+    task.reset(&mut data)?;
+    data.ctrl_mut()[0] = 0.3;
+    let t0 = Instant::now();
+    data.step(n)?;
+    Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
+}
+
+/// A start in the middle of a swing, where plans are not trivial.
+fn mid_swing(model: &Model, task: &Cartpole) -> mpc_core::Result<mpc_core::State> {
+    let mut data = Data::new(model)?;
+    task.reset(&mut data)?;
+    for t in 0..40 {
+        step_model(&mut data, &[if t % 16 < 8 { 1.0 } else { -1.0 }], task.frame_skip())?;
+    }
+    Ok(data.snapshot())
+}
+
+fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Method) -> Result<f64, String> {
+    let out = Command::new(python)
+        .arg(&args.python_peer)
+        .args(["--model", &model.display().to_string(), "--method", method.name(), "--seed", "0"])
+        .args(["--json", "--floor-steps", "0"])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
+    if !out.status.success() {
+        return Err(format!("the Python reference failed: {}", String::from_utf8_lossy(&out.stderr)));
+    }
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().last().unwrap_or_default();
+    let json: serde_json::Value = serde_json::from_str(line).map_err(|e| format!("reference JSON: {e}"))?;
+    json["wall_s"].as_f64().ok_or_else(|| "the reference printed no wall_s".into())
+}
+
+pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
+    let csv = PendingFile::reserve(&args.csv)?;
+    let model = Model::from_xml(model_path).map_err(|e| e.to_string())?;
+    let task = Cartpole::new(&model).map_err(|e| e.to_string())?;
+    let err = |e: mpc_core::Error| e.to_string();
+    let config = PlannerConfig::default();
+    let (h, nu) = (config.horizon, model.nu());
+
+    let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
+    let floor = median(&mut floor.clone());
+    println!("floor: mj_step in a C loop                {floor:8.3} us per step");
+
+    let start = mid_swing(&model, &task).map_err(err)?;
+    let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
+    let mut data = Data::new(&model).map_err(err)?;
+    let reps = 2000;
+    let t0 = Instant::now();
+    for _ in 0..reps {
+        rollout_cost(&mut data, &task, &start, seq.view()).map_err(err)?;
+    }
+    let rollout_s = t0.elapsed().as_secs_f64() / reps as f64;
+    let rollout_steps = (h * task.frame_skip()) as f64;
+    println!(
+        "one rollout (H {h} = {rollout_steps} mj_steps)       {:8.1} us  = {:.3} us per mj_step, {:.2}x floor",
+        1e6 * rollout_s,
+        1e6 * rollout_s / rollout_steps,
+        1e6 * rollout_s / rollout_steps / floor
+    );
+
+    for &threads in &args.threads {
+        let mut sim = Sim::new(&model, threads).map_err(err)?;
+        let mut rng = mpc_core::episode::planner_rng(0);
+        let mean = Array2::zeros((h, nu));
+        let mut lat = Vec::with_capacity(args.plan_calls as usize);
+        for _ in 0..args.plan_calls {
+            let t0 = Instant::now();
+            plan(&mut sim, &task, &start, mean.view(), &config, &mut rng, false).map_err(err)?;
+            lat.push(1e3 * t0.elapsed().as_secs_f64());
+        }
+        lat.sort_by(f64::total_cmp);
+        println!(
+            "plan() call, {threads} thread(s), {} rollouts: p50 {:.2} ms  p99 {:.2} ms  (control period 20 ms)",
+            config.samples * config.iters,
+            percentile(&lat, 0.5),
+            percentile(&lat, 0.99)
+        );
+    }
+
+    let mut rows = String::from("tier,implementation,method,threads,episode_s,mj_steps,us_per_mj_step\n");
+    for method in [Method::Cem, Method::Mppi] {
+        let config = PlannerConfig { method, ..PlannerConfig::default() };
+        let mut one_thread_s = None;
+        for &threads in &args.threads {
+            let mut times = Vec::new();
+            let mut mj_steps = 0;
+            for _ in 0..args.repeats {
+                let mut env = Data::new(&model).map_err(err)?;
+                let mut sim = Sim::new(&model, threads).map_err(err)?;
+                let t0 = Instant::now();
+                let ep = run_mpc(&mut env, &mut sim, &task, &config, 120, 0, &mut ()).map_err(err)?;
+                times.push(t0.elapsed().as_secs_f64());
+                mj_steps = ep.sim_mj_steps + ep.env_mj_steps;
+            }
+            let s = median(&mut times);
+            let us = 1e6 * s / mj_steps as f64;
+            let speedup = one_thread_s.map(|one: f64| format!("  {:.2}x one thread", one / s)).unwrap_or_default();
+            one_thread_s.get_or_insert(s);
+            println!(
+                "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor){speedup}",
+                s / (mj_steps as f64 * floor * 1e-6)
+            );
+            rows += &format!("{},rust,{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
+        }
+        if let Some(python) = &args.python {
+            let mut times = (0..args.repeats.min(3))
+                .map(|_| python_episode_s(args, python, model_path, method))
+                .collect::<Result<Vec<_>, _>>()?;
+            let s = median(&mut times);
+            let mj_steps = 120 * 2 * 64 * 25 * 2 + 240;
+            let one = one_thread_s.unwrap_or(f64::NAN);
+            println!("episode {method:4} python reference: {s:.3} s  -> Rust one thread is {:.1}x faster", s / one);
+            rows += &format!("{},python,{method},1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
+        }
+    }
+    csv.commit_bytes(rows.as_bytes())?;
+    println!("wrote {}", args.csv.display());
+    Ok(())
+}
