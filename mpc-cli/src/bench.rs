@@ -125,7 +125,7 @@ pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
         let mut lat = Vec::with_capacity(args.plan_calls as usize);
         for _ in 0..args.plan_calls {
             let t0 = Instant::now();
-            plan(&mut sim, &task, &start, mean.view(), &config, &mut rng, false).map_err(err)?;
+            plan(&mut sim, &task, &start, mean.view(), &config, &mut rng, &mut ()).map_err(err)?;
             lat.push(1e3 * t0.elapsed().as_secs_f64());
         }
         lat.sort_by(f64::total_cmp);

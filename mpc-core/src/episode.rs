@@ -8,8 +8,9 @@ use rand_chacha::ChaCha8Rng;
 
 use crate::config::PlannerConfig;
 use crate::error::{Error, Result};
-use crate::mujoco::{Data, Model, State};
-use crate::planner::{plan, shift_mean, Plan};
+use crate::mujoco::{Data, Model};
+use crate::observer::Observer;
+use crate::planner::{plan, shift_mean};
 use crate::sim::Sim;
 use crate::task::{step_model, Task};
 
@@ -77,22 +78,6 @@ impl Metrics {
     }
 }
 
-/// Sees the planner's internals as the episode runs, instead of a private hook.
-pub trait Observer {
-    /// Whether the planner should record its first iteration's rollout paths
-    /// ([`Plan::first_paths`]) for [`Observer::on_plan`].
-    fn wants_rollout_paths(&self) -> bool {
-        false
-    }
-    /// Called after each control step's plan, before its first action is executed.
-    fn on_plan(&mut self, _step: usize, _start: &State, _plan: &Plan) {}
-    /// Called after each realised step.
-    fn on_step(&mut self, _step: usize, _record: &StepRecord) {}
-}
-
-/// An observer that watches nothing.
-impl Observer for () {}
-
 /// The generator of the planner's noise for `seed`.
 pub fn planner_rng(seed: u64) -> ChaCha8Rng {
     ChaCha8Rng::seed_from_u64(seed)
@@ -150,7 +135,7 @@ where
     let mut diverged_rollouts = 0;
     for step in 0..steps {
         let start = env.snapshot();
-        let planned = plan(sim, task, &start, mean.view(), config, &mut rng, observer.wants_rollout_paths())?;
+        let planned = plan(sim, task, &start, mean.view(), config, &mut rng, observer)?;
         observer.on_plan(step, &start, &planned);
         diverged_rollouts += planned.diverged;
         mean = planned.mean;

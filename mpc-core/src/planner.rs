@@ -16,6 +16,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
 use crate::mujoco::{Model, State};
+use crate::observer::{Iteration, Observer};
 use crate::sim::Sim;
 use crate::task::Task;
 
@@ -29,9 +30,6 @@ pub struct Plan {
     pub mean: Array2<f64>,
     /// The first iteration's samples, `(N, H, nu)`, kept only to show the fan-out.
     pub first_samples: Array3<f64>,
-    /// With `record_paths`: the first iteration's rollouts, `qpos` after every control
-    /// step, `(N, H, nq)`: the model's own predictions, to show the fan-out.
-    pub first_paths: Option<Array3<f64>>,
     /// How many rollouts diverged (NaN/inf) and were scored as infinitely bad.
     pub diverged: usize,
 }
@@ -46,7 +44,7 @@ pub fn plan<M, T>(
     mean: ArrayView2<f64>,
     config: &PlannerConfig,
     rng: &mut ChaCha8Rng,
-    record_paths: bool,
+    observer: &mut dyn Observer,
 ) -> Result<Plan>
 where
     M: Deref<Target = Model> + Send,
@@ -59,20 +57,16 @@ where
     }
     let mut mean = mean.to_owned();
     let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
+    let mut costs = Array1::zeros(n);
+    let mut paths = Array3::zeros(if observer.wants_rollout_paths() { (n, h, nq) } else { (0, 0, 0) });
     let mut first_samples = None;
-    let mut first_paths = None;
     let mut diverged = 0;
-    for _ in 0..config.iters {
+    for index in 0..config.iters {
         // sample N sequences around the current mean, clipped to the actuator range
         let noise = Array3::<f64>::random_using((n, h, nu), StandardNormal, rng);
         let samples = clip_to_ctrl_range(&mean + &std * &noise, sim.model());
-        let mut costs = Array1::zeros(n); // (N,) score each plan, across the worker threads
-        let mut paths =
-            if record_paths && first_samples.is_none() { Array3::zeros((n, h, nq)) } else { Array3::zeros((0, 0, 0)) };
-        sim.rollout_costs(task, start, samples.view(), costs.as_slice_mut().unwrap(), paths.as_slice_mut().unwrap())?;
-        if paths.len() > 0 {
-            first_paths = Some(paths);
-        }
+        // (N,) score each plan, across the worker threads
+        sim.rollout_costs(task, start, samples.view(), as_slice(&mut costs), as_slice(&mut paths))?;
         diverged += costs.iter().filter(|c| c.is_infinite()).count();
         if costs.iter().all(|c| c.is_infinite()) {
             return Err(Error::AllRolloutsDiverged);
@@ -81,19 +75,31 @@ where
             Method::Cem => (mean, std) = cem_update(samples.view(), costs.view(), config.n_elite()),
             Method::Mppi => mean = mppi_update(samples.view(), costs.view(), config.temperature),
         }
+        let paths = (!paths.is_empty()).then(|| paths.view());
+        let (samples_v, costs_v, mean_v, std_v) = (samples.view(), costs.view(), mean.view(), std.view());
+        observer.on_iteration(&Iteration {
+            index,
+            samples: samples_v,
+            costs: costs_v,
+            paths,
+            mean: mean_v,
+            std: std_v,
+        });
         first_samples.get_or_insert(samples);
     }
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
-    Ok(Plan { mean, first_samples, first_paths, diverged })
+    Ok(Plan { mean, first_samples, diverged })
+}
+
+fn as_slice<D: ndarray::Dimension>(a: &mut ndarray::Array<f64, D>) -> &mut [f64] {
+    a.as_slice_mut().expect("freshly made arrays are contiguous")
 }
 
 /// CEM: keep the ELITE (the `n_elite` lowest-cost plans) and refit the Gaussian to
 /// them. The mean marches toward the elites; the std shrinks as they agree, so the
 /// search focuses in on the good region. Returns `(mean, std)`, each `(H, nu)`.
 pub fn cem_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, n_elite: usize) -> (Array2<f64>, Array2<f64>) {
-    let mut order: Vec<usize> = (0..costs.len()).collect();
-    order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
-    let elite = samples.select(Axis(0), &order[..n_elite]);
+    let elite = samples.select(Axis(0), &elite_indices(costs, n_elite));
     let mean = elite.mean_axis(Axis(0)).expect("n_elite >= 1");
     let std = elite.std_axis(Axis(0), 0.0) + CEM_STD_FLOOR; // floor keeps it from collapsing
     (mean, std)
@@ -103,15 +109,29 @@ pub fn cem_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, n_elite: usi
 /// softmax over negative cost, and take the weighted average. Good plans dominate
 /// smoothly; nothing is thrown away. Returns the new mean `(H, nu)`.
 pub fn mppi_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, temperature: f64) -> Array2<f64> {
-    let best = costs.fold(f64::INFINITY, |m, &c| m.min(c));
-    let weights = costs.mapv(|c| (-(c - best) / temperature).exp());
-    let total = weights.sum();
+    let weights = mppi_weights(costs, temperature);
     let (_, h, nu) = samples.dim();
     let mut mean = Array2::zeros((h, nu));
     for (w, seq) in weights.iter().zip(samples.outer_iter()) {
-        mean.scaled_add(w / total, &seq);
+        mean.scaled_add(*w, &seq);
     }
     mean
+}
+
+/// Indices of the `n_elite` lowest costs, best first (ties keep sample order).
+pub fn elite_indices(costs: ArrayView1<f64>, n_elite: usize) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..costs.len()).collect();
+    order.sort_by(|&a, &b| costs[a].total_cmp(&costs[b]));
+    order.truncate(n_elite);
+    order
+}
+
+/// MPPI's normalised weights, exp(-(cost - min) / temperature) / sum.
+pub fn mppi_weights(costs: ArrayView1<f64>, temperature: f64) -> Array1<f64> {
+    let best = costs.fold(f64::INFINITY, |m, &c| m.min(c));
+    let weights = costs.mapv(|c| (-(c - best) / temperature).exp());
+    let total = weights.sum();
+    weights / total
 }
 
 /// Clips every action of `samples` `(N, H, nu)` to its actuator's `ctrlrange`.

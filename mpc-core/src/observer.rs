@@ -1,0 +1,43 @@
+//! Observers: see the planner's internals as it runs, instead of private hooks.
+
+use ndarray::{ArrayView1, ArrayView2, ArrayView3};
+
+use crate::episode::StepRecord;
+use crate::mujoco::State;
+use crate::planner::Plan;
+
+/// One refinement iteration of [`crate::plan`], as the planner saw it.
+#[derive(Debug, Clone, Copy)]
+pub struct Iteration<'a> {
+    /// 0-based iteration within this plan call.
+    pub index: usize,
+    /// The sampled sequences, clipped, `(N, H, nu)`.
+    pub samples: ArrayView3<'a, f64>,
+    /// Their rollout costs, `(N,)`; `+inf` for a rollout that diverged.
+    pub costs: ArrayView1<'a, f64>,
+    /// If the observer asked for them: each rollout's `qpos` after every control step,
+    /// `(N, H, nq)`, straight from the planner's own rollouts.
+    pub paths: Option<ArrayView3<'a, f64>>,
+    /// The mean after this iteration's update, `(H, nu)`.
+    pub mean: ArrayView2<'a, f64>,
+    /// The std the next iteration samples with, `(H, nu)`.
+    pub std: ArrayView2<'a, f64>,
+}
+
+/// Sees every iteration, every plan and every realised step. All methods default to
+/// doing nothing; `()` is the observer that watches nothing.
+pub trait Observer {
+    /// Whether the planner should record rollout paths for [`Iteration::paths`]
+    /// (costs one copy of `qpos` per control step of every rollout).
+    fn wants_rollout_paths(&self) -> bool {
+        false
+    }
+    /// After each refinement iteration of a plan call.
+    fn on_iteration(&mut self, _iteration: &Iteration<'_>) {}
+    /// After each control step's plan, before its first action is executed.
+    fn on_plan(&mut self, _step: usize, _start: &State, _plan: &Plan) {}
+    /// After each realised step of the world.
+    fn on_step(&mut self, _step: usize, _record: &StepRecord) {}
+}
+
+impl Observer for () {}
