@@ -1,7 +1,7 @@
 //! Support for the end-to-end tests in `tests/`: where the `mpc` binary and the
 //! shipped assets are. The tests themselves run the real binary on `assets/`.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
 /// The `mpc` binary built by `mpc-cli` into this profile's target directory.
@@ -14,16 +14,23 @@ pub fn asset(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
 }
 
-/// Runs `mpc` with `args` and returns its output. Panics with a hint if the binary is
-/// missing (it is built by `cargo test --workspace`, which builds `mpc-cli`'s tests).
-pub fn run_mpc(args: &[&str]) -> Output {
+/// Runs `mpc` with `args` in `dir` and returns its output. Panics with a hint if the
+/// binary is missing (`cargo test --workspace` builds it, through `mpc-cli`'s tests).
+pub fn run_mpc_in(dir: &Path, args: &[&str]) -> Output {
     let bin = mpc_binary();
     assert!(
         bin.is_file(),
         "{} is missing: run the workspace's tests (cargo test --release --workspace)",
         bin.display()
     );
-    Command::new(&bin).args(args).output().expect("the mpc binary runs")
+    Command::new(&bin).current_dir(dir).args(args).output().expect("the mpc binary runs")
+}
+
+/// Runs `mpc` with `args` in a fresh temporary directory (so its default recording,
+/// `outputs/ch3.9-mpc/mpc.rrd`, lands there) and returns its output.
+pub fn run_mpc(args: &[&str]) -> Output {
+    let dir = tempfile::tempdir().expect("a temporary directory");
+    run_mpc_in(dir.path(), args)
 }
 
 /// Runs `mpc --json` with `args`, asserts success, and parses the JSON object.

@@ -8,6 +8,9 @@ use mpc_core::{Method, PlannerConfig};
 /// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
 /// with zero learning. Prints the chapter's table: the planner against a no-plan
 /// random baseline from the same start.
+/// Where every run writes its recording unless told otherwise, as the chapter does.
+pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
+
 #[derive(Debug, Parser)]
 #[command(name = "mpc", version, about, args_conflicts_with_subcommands = true)]
 pub struct Args {
@@ -55,6 +58,21 @@ pub struct Args {
     /// Print one JSON object instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Where the Rerun recording goes (open it with `rerun FILE`).
+    #[arg(long, value_name = "FILE.rrd", default_value = DEFAULT_RRD, conflicts_with = "no_rrd")]
+    pub rrd: PathBuf,
+    /// Write no recording.
+    #[arg(long)]
+    pub no_rrd: bool,
+    /// Sampled plans shown per control step in the recording and the poster.
+    #[arg(long, default_value_t = 18)]
+    pub fan_out: usize,
+    /// Draw the chapter's "see it work" poster as SVG: the fan-out at one plan step and the realised swing-up.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// The control step whose fan-out the poster shows.
+    #[arg(long, default_value_t = 0)]
+    pub plot_step: usize,
     /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
     #[arg(long, value_name = "FILE.csv")]
     pub trajectory: Option<PathBuf>,

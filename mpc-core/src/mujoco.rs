@@ -141,6 +141,11 @@ impl Model {
         self.name_to_id(sys::mjtObj__mjOBJ_ACTUATOR, name).ok_or_else(|| Error::MissingActuator(name.into()))
     }
 
+    /// Index of the named site, if the model has one.
+    pub fn site_index(&self, name: &str) -> Option<usize> {
+        self.name_to_id(sys::mjtObj__mjOBJ_SITE, name)
+    }
+
     /// Each actuator's control range `(low, high)`; unlimited actuators get `(-inf, inf)`.
     pub fn ctrl_ranges(&self) -> &[(f64, f64)] {
         &self.ctrl_ranges
@@ -322,6 +327,14 @@ impl<M: Deref<Target = Model>> Data<M> {
     fn qacc_warmstart(&self) -> &[f64] {
         // SAFETY: as in qpos.
         unsafe { slice_or_empty(self.raw().qacc_warmstart, self.model.nv()) }
+    }
+
+    /// World position of site `i`, as of the last `forward` (or the start of the last step).
+    pub fn site_xpos(&self, i: usize) -> Option<[f64; 3]> {
+        let n = self.model.raw().nsite as usize;
+        // SAFETY: site_xpos holds 3 x nsite numbers, allocated with the data.
+        let all = unsafe { slice_or_empty(self.raw().site_xpos, 3 * n) };
+        all.get(3 * i..3 * i + 3).map(|p| [p[0], p[1], p[2]])
     }
 
     /// Sets the controls to `action`, each clipped to its actuator's `ctrlrange`.

@@ -1,0 +1,119 @@
+//! The Rerun recording of a run: plots, the fan-out of sampled plans, the scene and the
+//! summary, on the timeline `step` (no wall-clock timeline, so two runs of one seed
+//! record the same data). Written to a temporary file and renamed into place complete.
+
+use mpc_core::{Episode, StepRecord};
+use rerun::{
+    Boxes2D, Boxes3D, Color, LineStrips2D, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
+    TextLog, ViewCoordinates,
+};
+
+use crate::capture::StepFan;
+use crate::output::PendingFile;
+use crate::scene::Scene;
+
+/// What a recording is made from.
+#[derive(Debug)]
+pub struct RunData<'a> {
+    pub scene: Scene,
+    pub mpc: &'a Episode,
+    pub random: &'a Episode,
+    pub fans: &'a [StepFan],
+    pub threshold: f64,
+    pub summary: String,
+}
+
+// Colours as 0xRRGGBBAA, as rerun's `Color` stores them.
+const GREY: Color = Color(rerun::datatypes::Rgba32(0x969696a0));
+const ORANGE: Color = Color(rerun::datatypes::Rgba32(0xeb781eff));
+const BLUE: Color = Color(rerun::datatypes::Rgba32(0x3264c8ff));
+const RED: Color = Color(rerun::datatypes::Rgba32(0xc83c3cff));
+
+fn err(e: impl std::fmt::Display) -> String {
+    format!("cannot write the recording: {e}")
+}
+
+/// Rerun's 2-D views put y down: flip z so that up is up.
+fn flat(p: [f64; 2]) -> [f32; 2] {
+    [p[0] as f32, -p[1] as f32]
+}
+
+fn log_static_styles(rec: &RecordingStream) -> Result<(), String> {
+    let series = [
+        ("plots/upright_cos/mpc", "MPC", ORANGE),
+        ("plots/upright_cos/random", "random (no plan)", GREY),
+        ("plots/upright_cos/threshold", "upright (cos 0.9)", RED),
+        ("plots/cost", "realised cost", ORANGE),
+        ("plots/action", "action", BLUE),
+    ];
+    for (path, name, color) in series {
+        rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([color])).map_err(err)?;
+    }
+    rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
+    rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
+        .map_err(err)?;
+    Ok(())
+}
+
+fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> Result<(), String> {
+    let (x, tip) = (scene.cart_x(qpos), scene.tip(qpos));
+    rec.log("scene/cart", &Boxes2D::from_centers_and_half_sizes([(x as f32, 0.0)], [(0.2, 0.1)]).with_colors([BLUE]))
+        .map_err(err)?;
+    rec.log("scene/pole", &LineStrips2D::new([[flat([x, 0.0]), flat(tip)]]).with_colors([ORANGE]).with_radii([0.045]))
+        .map_err(err)?;
+    let (x, tip) = (x as f32, [tip[0] as f32, tip[1] as f32]);
+    rec.log(
+        "scene3d/cart",
+        &Boxes3D::from_centers_and_half_sizes([(x, 0.0, 0.0)], [(0.2, 0.15, 0.1)]).with_colors([BLUE]),
+    )
+    .map_err(err)?;
+    rec.log("scene3d/pole", &LineStrips3D::new([[[x, 0.0, 0.0], [tip[0], 0.0, tip[1]]]]).with_colors([ORANGE]))
+        .map_err(err)?;
+    Ok(())
+}
+
+fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), String> {
+    let start = flat(scene.tip(&fan.start_qpos));
+    let strip = |path: &ndarray::Array2<f64>| -> Vec<[f32; 2]> {
+        std::iter::once(start).chain(path.outer_iter().map(|q| flat(scene.tip(q.as_slice().unwrap())))).collect()
+    };
+    rec.log(
+        "scene/plans/sampled",
+        &LineStrips2D::new(fan.fan.iter().map(strip)).with_colors([GREY]).with_radii([0.01]),
+    )
+    .map_err(err)?;
+    rec.log("scene/plans/best", &LineStrips2D::new([strip(&fan.best)]).with_colors([RED]).with_radii([0.02]))
+        .map_err(err)?;
+    Ok(())
+}
+
+fn log_step(rec: &RecordingStream, scene: &Scene, r: &StepRecord, threshold: f64) -> Result<(), String> {
+    rec.log("plots/upright_cos/mpc", &Scalars::single(r.progress)).map_err(err)?;
+    rec.log("plots/upright_cos/threshold", &Scalars::single(threshold)).map_err(err)?;
+    rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
+    rec.log("plots/action", &Scalars::single(r.action[0])).map_err(err)?;
+    log_scene(rec, scene, &r.qpos)
+}
+
+/// Writes the whole recording to `file`'s temporary path, then renames it into place.
+pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
+    let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
+    rec.set_log_time_enabled(false);
+    log_static_styles(&rec)?;
+    rec.log_static("summary", &TextLog::new(data.summary.clone())).map_err(err)?;
+    for (step, r) in data.mpc.steps.iter().enumerate() {
+        rec.set_time_sequence("step", step as i64);
+        log_step(&rec, &data.scene, r, data.threshold)?;
+        if let Some(fan) = data.fans.get(step) {
+            log_fan(&rec, &data.scene, fan)?;
+        }
+    }
+    for (step, r) in data.random.steps.iter().enumerate() {
+        rec.set_time_sequence("step", step as i64);
+        rec.log("plots/upright_cos/random", &Scalars::single(r.progress)).map_err(err)?;
+    }
+    // The footer is written when the last handle drops: flush, drop, then rename.
+    rec.flush_blocking().map_err(err)?;
+    drop(rec);
+    file.commit()
+}

@@ -1,0 +1,83 @@
+//! The recording, read back with rerun's own decoder: the entities a viewer shows, one
+//! row per control step on the `step` timeline, and no wall-clock timeline.
+#![cfg(feature = "rerun")]
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::BufReader;
+use std::path::Path;
+use std::process::Command;
+
+use re_log_encoding::DecoderApp;
+use rerun::log::{Chunk, LogMsg};
+
+fn mpc(dir: &Path, args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_mpc")).current_dir(dir).args(args).output().unwrap()
+}
+
+/// Rows per entity path on the `step` timeline (static rows under key "static").
+fn rows_per_entity(path: &Path) -> BTreeMap<String, BTreeMap<String, usize>> {
+    let mut rows: BTreeMap<String, BTreeMap<String, usize>> = BTreeMap::new();
+    for msg in DecoderApp::decode_lazy(BufReader::new(File::open(path).unwrap())) {
+        let LogMsg::ArrowMsg(_, arrow) = msg.expect("the file decodes") else { continue };
+        let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+        let entity = chunk.entity_path().to_string();
+        let timelines: Vec<String> = chunk.timelines().keys().map(|t| t.to_string()).collect();
+        let key = if chunk.is_static() { "static".to_string() } else { timelines.join("+") };
+        *rows.entry(entity).or_default().entry(key).or_default() += chunk.num_rows();
+    }
+    rows
+}
+
+#[test]
+fn the_default_recording_round_trips_through_rerun() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = mpc(dir.path(), &["--seed", "0", "--method", "mppi", "--steps", "40", "--samples", "16"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = dir.path().join("outputs/ch3.9-mpc/mpc.rrd");
+    let rows = rows_per_entity(&file);
+    for entity in [
+        "/plots/upright_cos/mpc",
+        "/plots/upright_cos/random",
+        "/plots/upright_cos/threshold",
+        "/plots/cost",
+        "/plots/action",
+        "/scene/cart",
+        "/scene/pole",
+        "/scene/plans/sampled",
+        "/scene/plans/best",
+        "/scene3d/cart",
+        "/scene3d/pole",
+    ] {
+        assert_eq!(rows.get(entity).and_then(|r| r.get("step")), Some(&40), "{entity}: {rows:?}");
+    }
+    assert!(rows["/summary"].contains_key("static"), "{rows:?}");
+    // Only the control-step timeline: no wall-clock one that would differ between runs.
+    assert!(rows.values().flat_map(|r| r.keys()).all(|k| k == "step" || k == "static"), "{rows:?}");
+    let leftovers: Vec<_> =
+        std::fs::read_dir(file.parent().unwrap()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(leftovers, ["mpc.rrd"], "no temporary file is left beside the recording");
+}
+
+#[test]
+fn a_failed_run_leaves_no_recording_and_keeps_the_old_one() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("runs/old.rrd");
+    std::fs::create_dir_all(target.parent().unwrap()).unwrap();
+    std::fs::write(&target, b"previous recording").unwrap();
+    let missing = dir.path().join("missing.xml");
+    let out = mpc(dir.path(), &["--rrd", target.to_str().unwrap(), "--model", missing.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    assert_eq!(std::fs::read(&target).unwrap(), b"previous recording");
+    let names: Vec<_> = std::fs::read_dir(target.parent().unwrap()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert_eq!(names, ["old.rrd"], "no partial file");
+    assert!(!dir.path().join("outputs").exists(), "--rrd moved the recording elsewhere");
+}
+
+#[test]
+fn no_rrd_writes_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = mpc(dir.path(), &["--no-rrd", "--steps", "5", "--samples", "4"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+}
