@@ -5,12 +5,12 @@ use std::path::PathBuf;
 use clap::{Parser, ValueEnum};
 use mpc_core::{Method, PlannerConfig};
 
-/// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
-/// with zero learning. Prints the chapter's table: the planner against a no-plan
-/// random baseline from the same start.
 /// Where every run writes its recording unless told otherwise, as the chapter does.
 pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
 
+/// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
+/// with zero learning. Prints the chapter's table: the planner against a no-plan
+/// random baseline from the same start.
 #[derive(Debug, Parser)]
 #[command(name = "mpc", version, about, args_conflicts_with_subcommands = true)]
 pub struct Args {
@@ -22,6 +22,34 @@ pub struct Args {
     /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean.
     #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
     pub method: MethodArg,
+    #[command(flatten)]
+    pub run: RunArgs,
+    /// Print one JSON object instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Where the Rerun recording goes (open it with `rerun FILE`).
+    #[arg(long, value_name = "FILE.rrd", default_value = DEFAULT_RRD, conflicts_with = "no_rrd")]
+    pub rrd: PathBuf,
+    /// Write no recording.
+    #[arg(long)]
+    pub no_rrd: bool,
+    /// Sampled plans shown per control step in the recording and the poster.
+    #[arg(long, default_value_t = 18)]
+    pub fan_out: usize,
+    /// Draw the chapter's "see it work" poster as SVG: the fan-out at one plan step and the realised swing-up.
+    #[arg(long, value_name = "FILE.svg")]
+    pub plot: Option<PathBuf>,
+    /// The control step whose fan-out the poster shows.
+    #[arg(long, default_value_t = 0)]
+    pub plot_step: usize,
+    /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
+    #[arg(long, value_name = "FILE.csv")]
+    pub trajectory: Option<PathBuf>,
+}
+
+/// The flags every episode takes, whichever command plays it.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunArgs {
     /// Look-ahead H, control steps.
     #[arg(long, default_value_t = 25)]
     pub horizon: usize,
@@ -55,39 +83,29 @@ pub struct Args {
     /// Rollout threads [default: the machine's available parallelism]. Any count gives the same bits.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1024))]
     pub threads: Option<u32>,
-    /// Print one JSON object instead of the table.
-    #[arg(long)]
-    pub json: bool,
-    /// Where the Rerun recording goes (open it with `rerun FILE`).
-    #[arg(long, value_name = "FILE.rrd", default_value = DEFAULT_RRD, conflicts_with = "no_rrd")]
-    pub rrd: PathBuf,
-    /// Write no recording.
-    #[arg(long)]
-    pub no_rrd: bool,
-    /// Sampled plans shown per control step in the recording and the poster.
-    #[arg(long, default_value_t = 18)]
-    pub fan_out: usize,
-    /// Draw the chapter's "see it work" poster as SVG: the fan-out at one plan step and the realised swing-up.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-    /// The control step whose fan-out the poster shows.
-    #[arg(long, default_value_t = 0)]
-    pub plot_step: usize,
-    /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
-    #[arg(long, value_name = "FILE.csv")]
-    pub trajectory: Option<PathBuf>,
 }
 
 #[derive(Debug, clap::Subcommand)]
 pub enum Subcommand {
     /// Time the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
     Bench(crate::bench::BenchArgs),
+    /// Run a grid of seeds x methods and print one table (or one JSON object per run).
+    Sweep(crate::sweep::SweepArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
     Cem,
     Mppi,
+}
+
+impl From<MethodArg> for Method {
+    fn from(m: MethodArg) -> Method {
+        match m {
+            MethodArg::Cem => Method::Cem,
+            MethodArg::Mppi => Method::Mppi,
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -110,7 +128,7 @@ pub enum Device {
     Cpu,
 }
 
-impl Args {
+impl RunArgs {
     /// The rollout thread count: `--threads`, or the machine's available parallelism.
     pub fn threads(&self) -> usize {
         match self.threads {
@@ -119,13 +137,10 @@ impl Args {
         }
     }
 
-    /// The planner configuration these flags ask for, `--break` applied.
-    pub fn planner_config(&self) -> PlannerConfig {
+    /// The planner configuration these flags ask for with `method`, `--break` applied.
+    pub fn planner_config(&self, method: Method) -> PlannerConfig {
         let mut config = PlannerConfig {
-            method: match self.method {
-                MethodArg::Cem => Method::Cem,
-                MethodArg::Mppi => Method::Mppi,
-            },
+            method,
             horizon: self.horizon,
             samples: self.samples,
             iters: self.iters,

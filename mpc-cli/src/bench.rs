@@ -11,6 +11,7 @@ use mpc_core::{plan, rollout_cost, run_mpc, step_model, Cartpole, Data, Method, 
 use ndarray::Array2;
 
 use crate::output::PendingFile;
+use crate::play::Setup;
 
 /// Measure the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
 #[derive(Debug, ClapArgs)]
@@ -89,10 +90,10 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
     json["wall_s"].as_f64().ok_or_else(|| "the reference printed no wall_s".into())
 }
 
-pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
+pub fn run(args: &BenchArgs) -> Result<(), String> {
     let csv = PendingFile::reserve(&args.csv)?;
-    let model = Model::from_xml(model_path).map_err(|e| e.to_string())?;
-    let task = Cartpole::new(&model).map_err(|e| e.to_string())?;
+    let Setup { model_path, model, task } = Setup::load(args.model.as_deref())?;
+    let model_path = model_path.as_path();
     let err = |e: mpc_core::Error| e.to_string();
     let config = PlannerConfig::default();
     let (h, nu) = (config.horizon, model.nu());
@@ -141,6 +142,7 @@ pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
     for method in [Method::Cem, Method::Mppi] {
         let config = PlannerConfig { method, ..PlannerConfig::default() };
         let mut one_thread_s = None;
+        let mut last_s = f64::NAN;
         for &threads in &args.threads {
             let mut times = Vec::new();
             let mut mj_steps = 0;
@@ -156,6 +158,7 @@ pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
             let us = 1e6 * s / mj_steps as f64;
             let speedup = one_thread_s.map(|one: f64| format!("  {:.2}x one thread", one / s)).unwrap_or_default();
             one_thread_s.get_or_insert(s);
+            last_s = s;
             println!(
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor){speedup}",
                 s / (mj_steps as f64 * floor * 1e-6)
@@ -169,7 +172,12 @@ pub fn run(args: &BenchArgs, model_path: &Path) -> Result<(), String> {
             let s = median(&mut times);
             let mj_steps = 120 * 2 * 64 * 25 * 2 + 240;
             let one = one_thread_s.unwrap_or(f64::NAN);
-            println!("episode {method:4} python reference: {s:.3} s  -> Rust one thread is {:.1}x faster", s / one);
+            let last = args.threads.last().copied().unwrap_or(1);
+            println!(
+                "episode {method:4} python reference: {s:.3} s  -> Rust is {:.1}x faster on one thread, {:.1}x on {last}",
+                s / one,
+                s / last_s
+            );
             rows += &format!("{},python,{method},1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
         }
     }

@@ -47,7 +47,7 @@ pub fn poster(
             .x_desc("steps ahead")
             .y_desc("predicted upright cos")
             .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{:.1}", v + 0.0)) // + 0.0: no "-0.0"
+            .y_label_formatter(&|v| format!("{:.1}", if v.abs() < 1e-9 { 0.0 } else { *v })) // no "-0.0"
             .draw()
             .map_err(err)?;
         let start = scene.task_cos(&fan.start_qpos);
@@ -85,7 +85,7 @@ pub fn poster(
             .x_desc("control step")
             .y_desc("upright cos")
             .x_label_formatter(&|v| format!("{v:.0}"))
-            .y_label_formatter(&|v| format!("{:.1}", v + 0.0))
+            .y_label_formatter(&|v| format!("{:.1}", if v.abs() < 1e-9 { 0.0 } else { *v }))
             .draw()
             .map_err(err)?;
         let line = |e: &Episode| e.steps.iter().enumerate().map(|(t, r)| (t as f64, r.progress)).collect::<Vec<_>>();
@@ -109,6 +109,17 @@ pub fn poster(
             .map_err(err)?
             .label("upright (cos >= 0.9)")
             .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RED));
+        // where the fan-out on the left was planned
+        chart
+            .draw_series(DashedLineSeries::new(
+                [(plan_step as f64, -1.05), (plan_step as f64, 1.05)],
+                2,
+                3,
+                RGBColor(50, 100, 200).stroke_width(1),
+            ))
+            .map_err(err)?
+            .label(format!("plan step {plan_step} (left)"))
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], RGBColor(50, 100, 200)));
         if let Some(t) = first {
             chart
                 .draw_series(DashedLineSeries::new([(t as f64, -1.05), (t as f64, 1.05)], 4, 4, BLACK.stroke_width(1)))

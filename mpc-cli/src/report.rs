@@ -3,10 +3,11 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use mpc_core::{Cartpole, Episode, Metrics, PlannerConfig};
+use mpc_core::{Cartpole, Episode, Metrics};
 use serde::Serialize;
 
-use crate::args::Args;
+use crate::args::RunArgs;
+use crate::play::Played;
 
 #[derive(Debug, Serialize)]
 pub struct MetricsJson {
@@ -51,26 +52,19 @@ pub struct Report {
 }
 
 impl Report {
-    pub fn new(
-        args: &Args,
-        config: &PlannerConfig,
-        model: &Path,
-        mpc: &Episode,
-        random: &Episode,
-        threshold: f64,
-        wall_s: f64,
-    ) -> Report {
+    pub fn new(run: &RunArgs, seed: u64, model: &Path, played: &Played, threshold: f64) -> Report {
+        let (config, mpc, random) = (&played.config, &played.mpc, &played.random);
         Report {
-            seed: args.seed,
+            seed,
             method: config.method.to_string(),
-            break_: args.break_.map(|b| b.name()),
+            break_: run.break_.map(|b| b.name()),
             horizon: config.horizon,
             samples: config.samples,
             iters: config.iters,
             init_std: config.init_std,
             elite_frac: config.elite_frac,
             temperature: config.temperature,
-            steps: args.steps,
+            steps: run.steps,
             model: model.display().to_string(),
             device: "cpu",
             mpc: mpc.metrics(threshold).into(),
@@ -79,8 +73,8 @@ impl Report {
             sim_mj_steps: mpc.sim_mj_steps,
             env_mj_steps: mpc.env_mj_steps,
             diverged_rollouts: mpc.diverged_rollouts,
-            threads: args.threads(),
-            wall_s,
+            threads: run.threads(),
+            wall_s: played.wall_s,
         }
     }
 
