@@ -55,6 +55,9 @@ where
     Ok(if sim.diverged() || total.is_nan() { f64::INFINITY } else { total })
 }
 
+/// Where one rollout's results go: its cost and (maybe empty) recorded path.
+type RolloutSlot<'a> = (&'a mut f64, &'a mut [f64]);
+
 /// The planner's model: `threads` data of one model, and the pool that drives them.
 pub struct Sim<M: Deref<Target = Model>> {
     workers: Vec<Data<M>>,
@@ -134,7 +137,7 @@ impl<M: Deref<Target = Model>> Sim<M> {
         // data runs which rollout does not matter: a rollout's bits depend only on
         // (start, actions), and each result lands in its sample's own slot.
         let mut path_chunks = paths.chunks_mut(stride.max(1));
-        let slots: Vec<Mutex<Option<(&mut f64, &mut [f64])>>> = costs
+        let slots: Vec<Mutex<Option<RolloutSlot>>> = costs
             .iter_mut()
             .map(|cost| Mutex::new(Some((cost, if stride == 0 { &mut [][..] } else { path_chunks.next().unwrap() }))))
             .collect();
