@@ -84,6 +84,10 @@ fn run(args: &Args) -> Result<(), String> {
 
 fn main() -> ExitCode {
     let args = Args::parse();
+    if let Err(message) = output::clean_up_on_interrupt() {
+        eprintln!("error: {message}");
+        return ExitCode::FAILURE;
+    }
     let result = match &args.command {
         Some(args::Subcommand::Bench(bench)) => bench::run(bench),
         Some(args::Subcommand::Sweep(sweep)) => sweep::run(sweep),

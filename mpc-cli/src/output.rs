@@ -1,17 +1,39 @@
 //! Output files that are never half-written: each goes to a temporary file beside its
-//! target, which is renamed into place only once it is complete.
+//! target, which is renamed into place only once it is complete. An interrupted run
+//! (SIGINT, SIGTERM) removes its temporary files, so the previous file at each target
+//! stays untouched and nothing partial is left.
 
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 use tempfile::NamedTempFile;
+
+/// Temporary files of this process not yet renamed into place.
+static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+fn pending() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+    PENDING.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// On SIGINT or SIGTERM: remove every pending temporary file, then exit with 130.
+pub fn clean_up_on_interrupt() -> Result<(), String> {
+    ctrlc::set_handler(|| {
+        for path in pending().drain(..) {
+            let _ = fs::remove_file(path);
+        }
+        eprintln!("error: interrupted; outputs left as they were");
+        std::process::exit(130);
+    })
+    .map_err(|e| format!("cannot install the interrupt handler: {e}"))
+}
 
 /// An output file reserved before the episode runs, so a bad path fails early.
 #[derive(Debug)]
 pub struct PendingFile {
     target: PathBuf,
-    temp: NamedTempFile,
+    temp: Option<NamedTempFile>,
 }
 
 impl PendingFile {
@@ -29,37 +51,51 @@ impl PendingFile {
         fs::create_dir_all(&parent).map_err(|e| fail(e.to_string()))?;
         let temp =
             tempfile::Builder::new().prefix(".mpc-partial-").tempfile_in(&parent).map_err(|e| fail(e.to_string()))?;
-        Ok(PendingFile { target: target.to_path_buf(), temp })
+        pending().push(temp.path().to_path_buf());
+        Ok(PendingFile { target: target.to_path_buf(), temp: Some(temp) })
+    }
+
+    fn temp(&self) -> &NamedTempFile {
+        self.temp.as_ref().expect("present until committed")
     }
 
     /// The temporary file's path (where a writer that needs a path writes).
     pub fn temp_path(&self) -> &Path {
-        self.temp.path()
+        self.temp().path()
     }
 
     /// Writes `bytes` and renames the file into place.
     pub fn commit_bytes(mut self, bytes: &[u8]) -> Result<(), String> {
-        let target = self.target.clone();
-        self.temp
-            .write_all(bytes)
-            .and_then(|_| self.temp.as_file().sync_all())
-            .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+        let fail = |e: io::Error| format!("cannot write {}: {e}", self.target.display());
+        let temp = self.temp.as_mut().expect("present until committed");
+        temp.write_all(bytes).and_then(|_| temp.as_file().sync_all()).map_err(fail)?;
         self.commit()
     }
 
     /// Renames what was written to the temporary path into place.
-    pub fn commit(self) -> Result<(), String> {
-        let target = self.target;
+    pub fn commit(mut self) -> Result<(), String> {
+        let fail = |e: io::Error| format!("cannot write {}: {e}", self.target.display());
+        let temp = self.temp.take().expect("present until committed");
         // tempfile creates 0600 files; an output is an ordinary file for its user.
         #[cfg(unix)]
         {
             use std::os::unix::fs::PermissionsExt;
-            fs::set_permissions(self.temp.path(), fs::Permissions::from_mode(0o644))
-                .map_err(|e| format!("cannot write {}: {e}", target.display()))?;
+            fs::set_permissions(temp.path(), fs::Permissions::from_mode(0o644)).map_err(fail)?;
         }
-        self.temp
-            .persist(&target)
-            .map(|_| ())
-            .map_err(|e: tempfile::PersistError| format!("cannot write {}: {}", target.display(), io::Error::from(e)))
+        let temp_path = temp.path().to_path_buf();
+        let result = temp.persist(&self.target).map(|_| ()).map_err(|e| fail(e.error));
+        pending().retain(|p| *p != temp_path);
+        result
+    }
+}
+
+impl Drop for PendingFile {
+    /// An output never committed (a failed run) is removed with its temporary file.
+    fn drop(&mut self) {
+        if let Some(temp) = self.temp.take() {
+            let path = temp.path().to_path_buf();
+            drop(temp); // deletes the file
+            pending().retain(|p| *p != path);
+        }
     }
 }

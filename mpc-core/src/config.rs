@@ -42,9 +42,10 @@ impl FromStr for Method {
     }
 }
 
-/// The largest number of actions (N x H x nu) one iteration may sample: 2^27 f64s is
-/// 1 GiB per array. Past it, the configuration is rejected before anything is allocated.
-pub const MAX_SAMPLED_ACTIONS: usize = 1 << 27;
+/// The largest number of actions (N x H x nu) one iteration may sample: 2^24 f64s is
+/// 128 MiB per array (the planner holds a few). Past it, the configuration is rejected
+/// before anything is allocated.
+pub const MAX_SAMPLED_ACTIONS: usize = 1 << 24;
 
 /// Settings of [`crate::plan`]. `Default` gives the chapter's configuration.
 #[derive(Debug, Clone, PartialEq)]

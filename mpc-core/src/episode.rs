@@ -14,6 +14,10 @@ use crate::planner::{plan, shift_mean};
 use crate::sim::Sim;
 use crate::task::{step_model, Task};
 
+/// Steps of room reserved up front: a longer episode grows its record as it goes, so a
+/// huge `steps` costs time, not an allocation failure at the start.
+const PREALLOCATED_STEPS: usize = 1 << 12;
+
 /// One realised control step, recorded after the world advanced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StepRecord {
@@ -131,7 +135,7 @@ where
     task.reset(env)?;
     let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
     let mut mean = Array2::zeros((config.horizon, sim.model().nu()));
-    let mut records = Vec::with_capacity(steps);
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut diverged_rollouts = 0;
     for step in 0..steps {
         let start = env.snapshot();
@@ -164,7 +168,7 @@ where
     task.reset(env)?;
     let env_start = env.mj_steps();
     let nu = env.model().nu();
-    let mut records = Vec::with_capacity(steps);
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut action = vec![0.0; nu];
     for step in 0..steps {
         action.iter_mut().for_each(|a| *a = rng.random_range(-1.0..=1.0));

@@ -34,6 +34,11 @@ fn last_error() -> String {
     unsafe { CStr::from_ptr(sys::mjshim_last_error()) }.to_string_lossy().into_owned()
 }
 
+/// MuJoCo's messages span lines; an error is one line.
+fn one_line(text: &str) -> String {
+    text.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
 /// The library's MuJoCo version, e.g. 222 for 2.2.2.
 pub fn mujoco_version() -> i32 {
     // SAFETY: mj_version has no preconditions.
@@ -71,6 +76,9 @@ impl Model {
         if path.is_dir() {
             return Err(load_error("is a directory, not an MJCF file".into()));
         }
+        if !path.exists() {
+            return Err(load_error("no such file".into()));
+        }
         let c_path = path_to_cstring(path).ok_or_else(|| load_error("the path contains a NUL byte".into()))?;
         let mut buf = vec![0 as std::os::raw::c_char; 1024];
         let mut raw: *mut sys::mjModel = std::ptr::null_mut();
@@ -78,14 +86,14 @@ impl Model {
         // is a valid out pointer; the guard catches MuJoCo errors raised while compiling.
         let rc = unsafe { sys::mjshim_load_xml(c_path.as_ptr(), buf.as_mut_ptr(), buf.len() as i32, &mut raw) };
         // SAFETY: MuJoCo NUL-terminates what it writes into buf (zeroed to begin with).
-        let text = unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy().trim().to_string();
+        let text = one_line(&unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy());
         match NonNull::new(raw) {
             Some(ptr) if rc == 0 => {
                 let mut model = Model { ptr, ctrl_ranges: Vec::new() };
                 model.ctrl_ranges = model.read_ctrl_ranges();
                 Ok(model)
             }
-            _ if rc != 0 => Err(load_error(last_error())),
+            _ if rc != 0 => Err(load_error(one_line(&last_error()))),
             _ if text.is_empty() => Err(load_error("MuJoCo returned no model and no message".into())),
             _ => Err(load_error(text)),
         }
