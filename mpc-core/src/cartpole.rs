@@ -7,6 +7,7 @@ use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model};
 use crate::task::Task;
 
+// region: model
 /// Physics steps per control step: 2 x 10 ms = 50 Hz control.
 pub const FRAME_SKIP: usize = 2;
 
@@ -102,6 +103,7 @@ impl Task for Cartpole {
         UPRIGHT_COS
     }
 }
+// endregion: model
 
 #[cfg(test)]
 mod tests {

@@ -91,6 +91,7 @@ pub fn baseline_rng(seed: u64) -> ChaCha8Rng {
     rng
 }
 
+// region: control
 fn advance_world<M, T>(env: &mut Data<M>, task: &T, action: &[f64], step: usize) -> Result<StepRecord>
 where
     M: Deref<Target = Model>,
@@ -172,3 +173,4 @@ where
     }
     Ok(Episode { steps: records, sim_mj_steps: 0, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 })
 }
+// endregion: control

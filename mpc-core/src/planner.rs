@@ -20,6 +20,7 @@ use crate::observer::{Iteration, Observer};
 use crate::sim::Sim;
 use crate::task::Task;
 
+// region: planner
 /// The std floor of CEM's refit: keeps the search from collapsing to zero width.
 pub const CEM_STD_FLOOR: f64 = 0.05;
 
@@ -133,6 +134,7 @@ pub fn mppi_weights(costs: ArrayView1<f64>, temperature: f64) -> Array1<f64> {
     let total = weights.sum();
     weights / total
 }
+// endregion: planner
 
 /// Clips every action of `samples` `(N, H, nu)` to its actuator's `ctrlrange`.
 fn clip_to_ctrl_range(mut samples: Array3<f64>, model: &Model) -> Array3<f64> {
