@@ -1,0 +1,466 @@
+//! Docs that cannot drift from the code: the source regions the README shows, their
+//! sha256 fingerprints, and the README's code panels rendered from them.
+//!
+//! A region is the run of lines between two comment lines of one `.rs` file:
+//!
+//! ```text
+//! // region: planner
+//! ...the code the docs show...
+//! // endregion: planner
+//! ```
+//!
+//! Its text is those lines exactly (each with its newline, markers excluded), and its
+//! fingerprint is the sha256 of that text. A README panel is the block
+//!
+//! ````text
+//! <!-- region: planner sha256:<64 hex> src:mpc-core/src/planner.rs -->
+//! *`planner`* from `mpc-core/src/planner.rs`, sha256 `<first 12 hex>…`
+//! ```rust
+//! ...the region's text...
+//! ```
+//! <!-- endregion: planner -->
+//! ````
+//!
+//! [`render_readme`] rewrites every such block from the source; [`check_readme`] lists
+//! every block that differs from what rendering would write, naming its region.
+
+use std::fmt::Write as _;
+use std::fs;
+use std::path::Path;
+
+use sha2::{Digest, Sha256};
+
+/// The command that re-renders the README's panels, quoted in every drift message.
+pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";
+
+/// The README the panels live in, relative to the workspace root.
+pub const README: &str = "README.md";
+
+/// Directories never searched for regions: build output, and this tool (its tests hold
+/// sample markers).
+const SKIP_DIRS: &[&str] = &["target", "xtask"];
+
+/// One marked region of the source.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Region {
+    pub name: String,
+    /// The file, relative to the workspace root, with `/` separators.
+    pub file: String,
+    /// First and last line of the region's text, 1-based, inclusive (markers excluded).
+    pub first_line: usize,
+    pub last_line: usize,
+    /// The lines between the markers, exactly, each with its newline.
+    pub text: String,
+}
+
+impl Region {
+    /// The sha256 of the region's text, lower-case hex.
+    pub fn sha256(&self) -> String {
+        sha256_hex(&self.text)
+    }
+}
+
+/// The sha256 of `text`'s UTF-8 bytes, lower-case hex (64 characters).
+pub fn sha256_hex(text: &str) -> String {
+    let digest = Sha256::digest(text.as_bytes());
+    let mut hex = String::with_capacity(64);
+    for byte in digest {
+        write!(hex, "{byte:02x}").expect("writing to a String cannot fail");
+    }
+    hex
+}
+
+/// The workspace root: the parent of this crate's directory.
+pub fn workspace_root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask/ lives in the workspace root")
+}
+
+fn marker<'a>(line: &'a str, open: &str, close: &str) -> Option<&'a str> {
+    line.trim().strip_prefix(open)?.strip_suffix(close).map(str::trim)
+}
+
+fn valid_name(name: &str) -> bool {
+    !name.is_empty() && name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-')
+}
+
+/// The regions marked in one source file (`file` is only used in messages and in the
+/// regions it returns). Markers must be whole comment lines, regions may not nest, and
+/// every region must be closed, by name, in the same file.
+pub fn parse_regions(file: &str, source: &str) -> Result<Vec<Region>, String> {
+    let mut regions = Vec::new();
+    let mut open: Option<(String, usize, String)> = None; // (name, marker line, text so far)
+    for (index, line) in source.split_inclusive('\n').enumerate() {
+        let number = index + 1;
+        if let Some(name) = marker(line, "// region:", "") {
+            if !valid_name(name) {
+                return Err(format!("{file}:{number}: bad region name `{name}` (letters, digits, `_`, `-`)"));
+            }
+            if let Some((outer, at, _)) = &open {
+                return Err(format!("{file}:{number}: region `{name}` opens inside region `{outer}` (opened at line {at}); regions do not nest"));
+            }
+            open = Some((name.to_string(), number, String::new()));
+        } else if let Some(name) = marker(line, "// endregion:", "") {
+            match open.take() {
+                Some((opened, at, text)) if opened == name => {
+                    if text.is_empty() {
+                        return Err(format!("{file}:{at}: region `{name}` is empty"));
+                    }
+                    regions.push(Region {
+                        name: opened,
+                        file: file.to_string(),
+                        first_line: at + 1,
+                        last_line: number - 1,
+                        text,
+                    });
+                }
+                Some((opened, at, _)) => {
+                    return Err(format!(
+                        "{file}:{number}: `endregion: {name}` closes region `{opened}` (opened at line {at})"
+                    ));
+                }
+                None => return Err(format!("{file}:{number}: `endregion: {name}` without a region open")),
+            }
+        } else if let Some((_, _, text)) = &mut open {
+            text.push_str(line);
+        }
+    }
+    if let Some((name, at, _)) = open {
+        return Err(format!("{file}:{at}: region `{name}` is never closed in this file (a region spans one file)"));
+    }
+    Ok(regions)
+}
+
+fn rust_files(root: &Path, dir: &Path, files: &mut Vec<String>) -> Result<(), String> {
+    let entries = fs::read_dir(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    for entry in entries {
+        let entry = entry.map_err(|e| format!("{}: {e}", dir.display()))?;
+        let path = entry.path();
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let kind = entry.file_type().map_err(|e| format!("{}: {e}", path.display()))?;
+        if kind.is_dir() {
+            let top_level_skip = dir == root && SKIP_DIRS.contains(&name.as_str());
+            if !name.starts_with('.') && !top_level_skip && name != "target" {
+                rust_files(root, &path, files)?;
+            }
+        } else if kind.is_file() && name.ends_with(".rs") {
+            let relative = path.strip_prefix(root).expect("walked from root");
+            let parts: Vec<_> = relative.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+            files.push(parts.join("/"));
+        }
+    }
+    Ok(())
+}
+
+/// Every region marked in the `.rs` files under `root` (hidden directories, `target`
+/// and `xtask/` excepted), by file then line. Region names are unique workspace-wide.
+pub fn find_regions(root: &Path) -> Result<Vec<Region>, String> {
+    let mut files = Vec::new();
+    rust_files(root, root, &mut files)?;
+    files.sort();
+    let mut regions: Vec<Region> = Vec::new();
+    for file in files {
+        let source = fs::read_to_string(root.join(&file)).map_err(|e| format!("{file}: {e}"))?;
+        for region in parse_regions(&file, &source)? {
+            if let Some(first) = regions.iter().find(|r| r.name == region.name) {
+                return Err(format!(
+                    "region `{}` is marked twice: {}:{} and {}:{}",
+                    region.name, first.file, first.first_line, region.file, region.first_line
+                ));
+            }
+            regions.push(region);
+        }
+    }
+    Ok(regions)
+}
+
+/// The README block for `region`, markers included, each line ending in a newline.
+pub fn render_panel(region: &Region) -> String {
+    let sha = region.sha256();
+    let longest_backtick_run = region.text.split(|c| c != '`').map(str::len).max().unwrap_or(0);
+    let fence = "`".repeat(longest_backtick_run.max(2) + 1);
+    format!(
+        "<!-- region: {name} sha256:{sha} src:{file} -->\n\
+         *`{name}`* from `{file}`, sha256 `{short}…`\n\
+         {fence}rust\n{text}{fence}\n\
+         <!-- endregion: {name} -->\n",
+        name = region.name,
+        file = region.file,
+        short = &sha[..12],
+        text = region.text,
+    )
+}
+
+/// One panel block found in the README: its region's name, its lines (0-based,
+/// inclusive, markers included), and its text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Panel {
+    pub name: String,
+    pub first_line: usize,
+    pub last_line: usize,
+    pub text: String,
+    /// The `sha256:` and `src:` fields of its opening marker, where present.
+    pub sha256: Option<String>,
+    pub src: Option<String>,
+}
+
+/// The panel blocks of `readme`: from `<!-- region: NAME ... -->` to
+/// `<!-- endregion: NAME -->`. The opening marker may carry nothing but the name (a
+/// panel not rendered yet).
+pub fn parse_panels(readme: &str) -> Result<Vec<Panel>, String> {
+    let mut panels = Vec::new();
+    let mut open: Option<Panel> = None;
+    for (index, line) in readme.split_inclusive('\n').enumerate() {
+        if let Some(fields) = marker(line, "<!-- region:", "-->") {
+            let mut words = fields.split_whitespace();
+            let name = words.next().unwrap_or_default().to_string();
+            if let Some(outer) = &open {
+                return Err(format!("{README}:{}: panel `{name}` opens inside panel `{}`", index + 1, outer.name));
+            }
+            let (mut sha256, mut src) = (None, None);
+            for word in words {
+                if let Some(v) = word.strip_prefix("sha256:") {
+                    sha256 = Some(v.to_string());
+                } else if let Some(v) = word.strip_prefix("src:") {
+                    src = Some(v.to_string());
+                }
+            }
+            open = Some(Panel { name, first_line: index, last_line: index, text: line.to_string(), sha256, src });
+        } else if let Some(name) = marker(line, "<!-- endregion:", "-->") {
+            let Some(mut panel) = open.take() else {
+                return Err(format!("{README}:{}: `endregion: {name}` without a panel open", index + 1));
+            };
+            if panel.name != name {
+                return Err(format!("{README}:{}: `endregion: {name}` closes panel `{}`", index + 1, panel.name));
+            }
+            panel.last_line = index;
+            panel.text.push_str(line);
+            panels.push(panel);
+        } else if let Some(panel) = &mut open {
+            panel.text.push_str(line);
+        }
+    }
+    if let Some(panel) = open {
+        return Err(format!("{README}:{}: panel `{}` is never closed", panel.first_line + 1, panel.name));
+    }
+    Ok(panels)
+}
+
+/// The code between the first fence and its closing fence in a panel's text.
+fn panel_code(panel_text: &str) -> Option<String> {
+    let mut lines = panel_text.split_inclusive('\n');
+    let fence = lines.by_ref().find_map(|l| {
+        let t = l.trim_end();
+        let ticks = t.len() - t.trim_start_matches('`').len();
+        (ticks >= 3).then(|| t[..ticks].to_string())
+    })?;
+    let mut code = String::new();
+    for line in lines {
+        if line.trim_end() == fence {
+            return Some(code);
+        }
+        code.push_str(line);
+    }
+    None
+}
+
+/// Why a panel differs from what rendering its region would write.
+fn diagnose(panel: &Panel, region: &Region) -> String {
+    let place = format!("its region in {}:{}-{}", region.file, region.first_line, region.last_line);
+    let mut why = Vec::new();
+    match panel_code(&panel.text) {
+        None => why.push("it holds no complete fenced code block".to_string()),
+        Some(code) if code != region.text => {
+            let (readme, source): (Vec<_>, Vec<_>) = (code.lines().collect(), region.text.lines().collect());
+            let at = readme.iter().zip(&source).position(|(a, b)| a != b).unwrap_or(readme.len().min(source.len()));
+            let show = |lines: &[&str]| lines.get(at).map_or("(nothing)".to_string(), |l| format!("`{}`", l.trim()));
+            why.push(format!(
+                "its code differs from the source at line {} of the region (README: {}; source: {})",
+                at + 1,
+                show(&readme),
+                show(&source)
+            ));
+        }
+        Some(_) => {}
+    }
+    let sha = region.sha256();
+    match &panel.sha256 {
+        Some(s) if *s == sha => {}
+        Some(s) => why.push(format!("its sha256 is {s}, the region's is {sha}")),
+        None => why.push(format!("it has no sha256 (the region's is {sha})")),
+    }
+    match &panel.src {
+        Some(s) if *s == region.file => {}
+        Some(s) => why.push(format!("it says src:{s}, the region is in {}", region.file)),
+        None => why.push(format!("it has no src: (the region is in {})", region.file)),
+    }
+    if why.is_empty() {
+        why.push("its caption or layout differs from the rendered panel".to_string());
+    }
+    format!(
+        "{README}:{}: the panel of region `{}` differs from {place}: {}. Re-render the panels: {RENDER_COMMAND}",
+        panel.first_line + 1,
+        region.name,
+        why.join("; ")
+    )
+}
+
+/// Every way `readme`'s panels differ from `regions`, one message per problem, each
+/// naming its region and how to re-render. Empty when the docs match the code.
+pub fn check_readme(readme: &str, regions: &[Region]) -> Vec<String> {
+    let panels = match parse_panels(readme) {
+        Ok(panels) => panels,
+        Err(e) => return vec![e],
+    };
+    let known: Vec<&str> = regions.iter().map(|r| r.name.as_str()).collect();
+    let mut problems = Vec::new();
+    for (i, panel) in panels.iter().enumerate() {
+        if panels[..i].iter().any(|p| p.name == panel.name) {
+            problems.push(format!(
+                "{README}:{}: region `{}` has a second panel (one panel per region)",
+                panel.first_line + 1,
+                panel.name
+            ));
+            continue;
+        }
+        match regions.iter().find(|r| r.name == panel.name) {
+            None => problems.push(format!(
+                "{README}:{}: the panel `{}` names no region in the source (marked regions: {})",
+                panel.first_line + 1,
+                panel.name,
+                known.join(", ")
+            )),
+            Some(region) if panel.text != render_panel(region) => problems.push(diagnose(panel, region)),
+            Some(_) => {}
+        }
+    }
+    for region in regions {
+        if !panels.iter().any(|p| p.name == region.name) {
+            problems.push(format!(
+                "{README} has no panel for region `{}` ({}:{}-{}): add the two lines `<!-- region: {} -->` and \
+                 `<!-- endregion: {} -->` under `## The code, by region`, then run: {RENDER_COMMAND}",
+                region.name, region.file, region.first_line, region.last_line, region.name, region.name
+            ));
+        }
+    }
+    problems
+}
+
+/// `readme` with every panel re-rendered from its region; everything outside the
+/// panels is kept byte for byte. A panel naming no region is an error.
+pub fn render_readme(readme: &str, regions: &[Region]) -> Result<String, String> {
+    let panels = parse_panels(readme)?;
+    let lines: Vec<&str> = readme.split_inclusive('\n').collect();
+    let mut out = String::with_capacity(readme.len());
+    let mut next = 0;
+    for panel in &panels {
+        let region = regions.iter().find(|r| r.name == panel.name).ok_or_else(|| {
+            format!("{README}:{}: the panel `{}` names no region in the source", panel.first_line + 1, panel.name)
+        })?;
+        out.push_str(&lines[next..panel.first_line].concat());
+        out.push_str(&render_panel(region));
+        next = panel.last_line + 1;
+    }
+    out.push_str(&lines[next..].concat());
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SOURCE: &str = "use x;\n// region: alpha\nfn a() {}\n\nfn b() {}\n// endregion: alpha\nfn c() {}\n    // region: beta\n    let y = 1;\n    // endregion: beta\n";
+
+    fn regions() -> Vec<Region> {
+        parse_regions("src/demo.rs", SOURCE).unwrap()
+    }
+
+    #[test]
+    fn regions_are_the_lines_between_their_markers() {
+        let r = regions();
+        assert_eq!(r.len(), 2);
+        assert_eq!((r[0].name.as_str(), r[0].first_line, r[0].last_line), ("alpha", 3, 5));
+        assert_eq!(r[0].text, "fn a() {}\n\nfn b() {}\n");
+        assert_eq!((r[1].name.as_str(), r[1].text.as_str()), ("beta", "    let y = 1;\n"));
+        assert_eq!(r[1].file, "src/demo.rs");
+    }
+
+    #[test]
+    fn sha256_is_the_standard_one() {
+        // FIPS 180-2 test vectors
+        assert_eq!(sha256_hex(""), "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+        assert_eq!(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+        assert_eq!(regions()[0].sha256(), sha256_hex("fn a() {}\n\nfn b() {}\n"));
+    }
+
+    #[test]
+    fn malformed_markers_are_errors_naming_file_line_and_region() {
+        for (source, needle) in [
+            ("// region: a\nx\n", "src/demo.rs:1: region `a` is never closed"),
+            ("// region: a\n// region: b\n", "src/demo.rs:2: region `b` opens inside region `a`"),
+            ("// region: a\nx\n// endregion: b\n", "src/demo.rs:3: `endregion: b` closes region `a`"),
+            ("x\n// endregion: a\n", "src/demo.rs:2: `endregion: a` without a region open"),
+            ("// region: a\n// endregion: a\n", "region `a` is empty"),
+            ("// region: a b\nx\n// endregion: a b\n", "bad region name `a b`"),
+        ] {
+            let err = parse_regions("src/demo.rs", source).unwrap_err();
+            assert!(err.contains(needle), "{err:?} should contain {needle:?}");
+        }
+    }
+
+    #[test]
+    fn a_rendered_readme_checks_clean_and_renders_to_itself() {
+        let readme = "# T\n\nprose\n<!-- region: alpha -->\n<!-- endregion: alpha -->\nmid\n<!-- region: beta -->\nstale\n<!-- endregion: beta -->\nend\n";
+        let r = regions();
+        assert_eq!(check_readme(readme, &r).len(), 2, "two unrendered panels");
+        let rendered = render_readme(readme, &r).unwrap();
+        assert!(rendered.starts_with("# T\n\nprose\n<!-- region: alpha sha256:"));
+        assert!(rendered.contains("```rust\nfn a() {}\n\nfn b() {}\n```\n<!-- endregion: alpha -->\nmid\n"));
+        assert!(rendered.ends_with("<!-- endregion: beta -->\nend\n"));
+        assert!(!rendered.contains("stale"));
+        assert_eq!(check_readme(&rendered, &r), Vec::<String>::new());
+        assert_eq!(render_readme(&rendered, &r).unwrap(), rendered);
+    }
+
+    #[test]
+    fn drift_is_reported_by_region_name_with_the_render_command() {
+        let r = regions();
+        let rendered = render_readme("<!-- region: alpha -->\n<!-- endregion: alpha -->\n", &r[..1]).unwrap();
+
+        // the README's code edited by hand
+        let edited = rendered.replace("fn b() {}", "fn b() { 1 }");
+        let problems = check_readme(&edited, &r[..1]);
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert!(problems[0].contains("region `alpha`"), "{}", problems[0]);
+        assert!(problems[0].contains("at line 3 of the region"), "{}", problems[0]);
+        assert!(problems[0].contains(RENDER_COMMAND), "{}", problems[0]);
+
+        // the source edited without re-rendering: code and fingerprint are both stale
+        let mut changed = r[..1].to_vec();
+        changed[0].text = changed[0].text.replace("fn a()", "fn a2()");
+        let problems = check_readme(&rendered, &changed);
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert!(problems[0].contains("region `alpha`") && problems[0].contains("sha256"), "{}", problems[0]);
+
+        // a fingerprint edited by hand
+        let sha = r[0].sha256();
+        let forged = rendered.replacen(&sha, &sha256_hex("forged"), 1);
+        let problems = check_readme(&forged, &r[..1]);
+        assert!(problems.len() == 1 && problems[0].contains("its sha256 is"), "{problems:?}");
+
+        // a region without a panel, and a panel without a region
+        let problems = check_readme(&rendered, &r);
+        assert!(problems.len() == 1 && problems[0].contains("no panel for region `beta`"), "{problems:?}");
+        let problems = check_readme(&rendered, &r[1..]);
+        assert!(problems.iter().any(|p| p.contains("the panel `alpha` names no region")), "{problems:?}");
+        assert!(render_readme(&rendered, &r[1..]).is_err());
+    }
+
+    #[test]
+    fn a_fence_inside_the_code_gets_a_longer_fence() {
+        let r = parse_regions("a.rs", "// region: doc\n/// ```\n/// x\n/// ```\n// endregion: doc\n").unwrap();
+        let panel = render_panel(&r[0]);
+        assert!(panel.contains("\n````rust\n"), "{panel}");
+        let readme = render_readme("<!-- region: doc -->\n<!-- endregion: doc -->\n", &r).unwrap();
+        assert_eq!(check_readme(&readme, &r), Vec::<String>::new());
+    }
+}
