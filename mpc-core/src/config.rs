@@ -110,6 +110,19 @@ impl PlannerConfig {
         }
     }
 
+    /// [`PlannerConfig::validate`], and the arrays for a model with `nu` actuators and
+    /// `nq` coordinates fit: N x H x max(nu, nq) at most [`MAX_SAMPLED_ACTIONS`].
+    pub fn validate_for(&self, nu: usize, nq: usize) -> Result<()> {
+        self.validate()?;
+        let (n, h, width) = (self.samples, self.horizon, nu.max(nq));
+        match n.checked_mul(h).and_then(|a| a.checked_mul(width)) {
+            Some(size) if size <= MAX_SAMPLED_ACTIONS => Ok(()),
+            _ => Err(Error::InvalidConfig(format!(
+                "samples x horizon x max(nu, nq) = {n} x {h} x {width} is too large (at most {MAX_SAMPLED_ACTIONS})"
+            ))),
+        }
+    }
+
     /// Number of elites CEM keeps: max(1, floor(elite_frac x N)).
     pub fn n_elite(&self) -> usize {
         ((self.elite_frac * self.samples as f64).floor() as usize).clamp(1, self.samples)

@@ -13,7 +13,7 @@ use ndarray_rand::rand_distr::StandardNormal;
 use ndarray_rand::RandomExt;
 use rand_chacha::ChaCha8Rng;
 
-use crate::config::{Method, PlannerConfig, MAX_SAMPLED_ACTIONS};
+use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
 use crate::mujoco::{Model, State};
 use crate::observer::{Iteration, Observer};
@@ -51,15 +51,8 @@ where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
 {
-    config.validate()?;
     let (n, h, nu, nq) = (config.samples, config.horizon, sim.model().nu(), sim.model().nq());
-    if n.checked_mul(h).and_then(|a| a.checked_mul(nu.max(nq))).is_none_or(|a| a > MAX_SAMPLED_ACTIONS) {
-        return Err(Error::InvalidConfig(format!(
-            "samples x horizon x {} = {n} x {h} x {} is too large (at most {MAX_SAMPLED_ACTIONS})",
-            if nu >= nq { "nu" } else { "nq" },
-            nu.max(nq)
-        )));
-    }
+    config.validate_for(nu, nq)?;
     if mean.dim() != (h, nu) {
         return Err(Error::Shape(format!("mean plan is {:?}, expected (horizon {h}, nu {nu})", mean.dim())));
     }
