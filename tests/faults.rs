@@ -4,7 +4,7 @@
 
 use std::ops::Deref;
 
-use mpc_core::episode::planner_rng;
+use mpc_core::SeededNoise;
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
 use mpc_swingup::asset;
 use ndarray::Array2;
@@ -82,7 +82,8 @@ fn diverged_rollouts_score_infinitely_bad_and_are_counted() {
     for method in [Method::Cem, Method::Mppi] {
         let config = PlannerConfig { method, samples: 32, horizon: 5, iters: 1, ..Default::default() };
         let planned =
-            plan(&mut sim, &task, &start, Array2::zeros((5, 1)).view(), &config, &mut planner_rng(3), &mut ()).unwrap();
+            plan(&mut sim, &task, &start, Array2::zeros((5, 1)).view(), &config, &mut SeededNoise::new(3), &mut ())
+                .unwrap();
         assert!(planned.diverged > 0 && planned.diverged < 32, "{method}: {}", planned.diverged);
         assert!(planned.mean.iter().all(|a| a.is_finite()), "{method}: no NaN reaches the plan");
         // The plan leans away from the NaN region: CEM's elites never go there at all.

@@ -79,3 +79,51 @@ fn missing_joints_and_files_are_named_errors() {
     let err = Model::from_xml(&bad).unwrap_err().to_string();
     assert!(err.contains("bad.xml") && err.len() > 30, "{err}");
 }
+
+#[test]
+fn recorded_noise_replays_the_default_run_bit_for_bit() {
+    use mpc_core::{run_mpc_with, Method, PlannerConfig, RecordedNoise, Recorder, SeededNoise, Sim};
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    for method in [Method::Cem, Method::Mppi, Method::Ps] {
+        let config = PlannerConfig { method, samples: 16, ..Default::default() };
+        let mut env = Data::new(&model).unwrap();
+        let mut sim = Sim::new(&model, 2).unwrap();
+        let default = mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 30, 7, &mut ()).unwrap();
+        let mut recorder = Recorder::new(SeededNoise::new(7));
+        let recorded = run_mpc_with(&mut env, &mut sim, &task, &config, 30, &mut recorder, &mut ()).unwrap();
+        assert_eq!(recorder.draws.len(), 30 * 2 * 16 * 25, "{method}: one block per iteration");
+        let mut replay = RecordedNoise::new(recorder.draws.clone());
+        let replayed = run_mpc_with(&mut env, &mut sim, &task, &config, 30, &mut replay, &mut ()).unwrap();
+        assert_eq!(replay.remaining(), 0);
+        assert_eq!(default, recorded, "{method}: recording changes nothing");
+        assert_eq!(default, replayed, "{method}: the replay is the same run");
+        // and other draws give another run
+        let mut shifted = RecordedNoise::new(recorder.draws.iter().map(|d| -d).collect());
+        let other = run_mpc_with(&mut env, &mut sim, &task, &config, 30, &mut shifted, &mut ()).unwrap();
+        assert_ne!(default, other, "{method}");
+    }
+}
+
+#[test]
+fn the_controller_is_the_episode_runner_in_a_users_loop() {
+    use mpc_core::{Controller, PlannerConfig, SeededNoise, Sim};
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    let config = PlannerConfig { samples: 16, ..Default::default() };
+    let mut env = Data::new(&model).unwrap();
+    let mut sim = Sim::new(&model, 1).unwrap();
+    let episode = mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 20, 4, &mut ()).unwrap();
+    // The same episode, driven by hand the way a robot's loop would.
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let mut controller = Controller::new(&mut sim, &task, config, SeededNoise::new(4)).unwrap();
+    for record in &episode.steps {
+        let action = controller.act(&world.snapshot(), &mut ()).unwrap();
+        assert_eq!(action, record.action);
+        mpc_core::step_model(&mut world, &action, task.frame_skip()).unwrap();
+        assert_eq!(world.qpos(), &record.qpos[..]);
+    }
+    assert_eq!(controller.mean().dim(), (25, 1));
+    assert_eq!(controller.mean().row(24)[0], 0.0, "the warm start is shifted with 0 appended");
+}

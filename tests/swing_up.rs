@@ -12,8 +12,8 @@ fn cost(v: &Value, who: &str) -> f64 {
 }
 
 #[test]
-fn cem_and_mppi_swing_up_and_hold_for_seeds_0_1_2() {
-    for method in ["cem", "mppi"] {
+fn cem_mppi_and_ps_swing_up_and_hold_for_seeds_0_1_2() {
+    for method in ["cem", "mppi", "ps"] {
         for seed in ["0", "1", "2"] {
             let v = run_json(&["--method", method, "--seed", seed]);
             let tag = format!("{method} seed {seed}: {v}");

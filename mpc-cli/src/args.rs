@@ -19,7 +19,7 @@ pub struct Args {
     /// Seed of the planner's noise (the baseline uses its own stream of the same seed).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean.
+    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean, PS keeps the best.
     #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
     pub method: MethodArg,
     #[command(flatten)]
@@ -97,6 +97,8 @@ pub enum Subcommand {
 pub enum MethodArg {
     Cem,
     Mppi,
+    /// Predictive sampling, MJPC's default: the nominal is a candidate, the best wins.
+    Ps,
 }
 
 impl From<MethodArg> for Method {
@@ -104,6 +106,7 @@ impl From<MethodArg> for Method {
         match m {
             MethodArg::Cem => Method::Cem,
             MethodArg::Mppi => Method::Mppi,
+            MethodArg::Ps => Method::Ps,
         }
     }
 }

@@ -121,12 +121,12 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
 
     for &threads in &args.threads {
         let mut sim = Sim::new(&model, threads).map_err(err)?;
-        let mut rng = mpc_core::episode::planner_rng(0);
+        let mut noise = mpc_core::SeededNoise::new(0);
         let mean = Array2::zeros((h, nu));
         let mut lat = Vec::with_capacity(args.plan_calls as usize);
         for _ in 0..args.plan_calls {
             let t0 = Instant::now();
-            plan(&mut sim, &task, &start, mean.view(), &config, &mut rng, &mut ()).map_err(err)?;
+            plan(&mut sim, &task, &start, mean.view(), &config, &mut noise, &mut ()).map_err(err)?;
             lat.push(1e3 * t0.elapsed().as_secs_f64());
         }
         lat.sort_by(f64::total_cmp);

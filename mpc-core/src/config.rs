@@ -13,6 +13,8 @@ pub enum Method {
     Cem,
     /// Model-predictive path integral: softmax-weighted mean of every sample.
     Mppi,
+    /// Predictive sampling (MJPC's default): the un-noised mean is one candidate; the best wins.
+    Ps,
 }
 
 impl Method {
@@ -21,6 +23,7 @@ impl Method {
         match self {
             Method::Cem => "cem",
             Method::Mppi => "mppi",
+            Method::Ps => "ps",
         }
     }
 }
@@ -37,7 +40,8 @@ impl FromStr for Method {
         match s {
             "cem" => Ok(Method::Cem),
             "mppi" => Ok(Method::Mppi),
-            _ => Err(Error::InvalidConfig(format!("unknown method `{s}` (expected cem or mppi)"))),
+            "ps" => Ok(Method::Ps),
+            _ => Err(Error::InvalidConfig(format!("unknown method `{s}` (expected cem, mppi or ps)"))),
         }
     }
 }

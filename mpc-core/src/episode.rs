@@ -2,15 +2,15 @@
 
 use std::ops::Deref;
 
-use ndarray::Array2;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::config::PlannerConfig;
+use crate::controller::Controller;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model};
+use crate::noise::{NoiseSource, SeededNoise};
 use crate::observer::Observer;
-use crate::planner::{plan, shift_mean};
 use crate::sim::Sim;
 use crate::task::{step_model, Task};
 
@@ -82,11 +82,6 @@ impl Metrics {
     }
 }
 
-/// The generator of the planner's noise for `seed`.
-pub fn planner_rng(seed: u64) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(seed)
-}
-
 /// The baseline's generator: same seed, its own stream, so the baseline does not depend
 /// on how many draws the planner consumed.
 pub fn baseline_rng(seed: u64) -> ChaCha8Rng {
@@ -118,6 +113,7 @@ where
 /// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
 /// first action on `env`, score the realised step with the same `state_cost`, shift the
 /// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
+/// The noise is [`SeededNoise`] for `seed`; [`run_mpc_with`] takes any source.
 pub fn run_mpc<M, T>(
     env: &mut Data<M>,
     sim: &mut Sim<M>,
@@ -131,31 +127,41 @@ where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
 {
-    config.validate()?;
-    let mut rng = planner_rng(seed);
+    run_mpc_with(env, sim, task, config, steps, SeededNoise::new(seed), observer)
+}
+
+/// [`run_mpc`] with the planner's draws from `noise`.
+pub fn run_mpc_with<M, T, N>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    noise: N,
+    observer: &mut dyn Observer,
+) -> Result<Episode>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
     task.reset(env)?;
     let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
-    let mut mean = Array2::zeros((config.horizon, sim.model().nu()));
+    let mut controller = Controller::new(sim, task, config.clone(), noise)?;
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut diverged_rollouts = 0;
     for step in 0..steps {
         let start = env.snapshot();
-        let planned = plan(sim, task, &start, mean.view(), config, &mut rng, observer)?;
-        observer.on_plan(step, &start, &planned);
+        let action = controller.act(&start, observer)?;
+        let planned = controller.last_plan().expect("act just planned");
+        observer.on_plan(step, &start, planned);
         diverged_rollouts += planned.diverged;
-        mean = planned.mean;
-        let first = mean.row(0).to_vec();
-        let record = advance_world(env, task, &first, step)?;
+        let record = advance_world(env, task, &action, step)?;
         observer.on_step(step, &record);
         records.push(record);
-        shift_mean(&mut mean);
     }
-    Ok(Episode {
-        steps: records,
-        sim_mj_steps: sim.mj_steps() - sim_start,
-        env_mj_steps: env.mj_steps() - env_start,
-        diverged_rollouts,
-    })
+    let sim_mj_steps = controller.mj_steps() - sim_start;
+    Ok(Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts })
 }
 
 /// The no-plan baseline: uniform-random actions in [-1, 1] from the same start, for the

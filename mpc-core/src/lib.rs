@@ -26,9 +26,11 @@
 
 pub mod cartpole;
 pub mod config;
+pub mod controller;
 pub mod episode;
 pub mod error;
 pub mod mujoco;
+pub mod noise;
 pub mod observer;
 pub mod planner;
 pub mod sim;
@@ -36,10 +38,12 @@ pub mod task;
 
 pub use cartpole::Cartpole;
 pub use config::{Method, PlannerConfig};
-pub use episode::{run_mpc, run_random, Episode, Metrics, StepRecord};
+pub use controller::Controller;
+pub use episode::{run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
 pub use mujoco::{Data, Model, State};
+pub use noise::{NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};
-pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, Plan};
+pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
 pub use sim::{rollout_cost, Sim};
 pub use task::{step_model, Task};

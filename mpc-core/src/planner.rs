@@ -3,19 +3,18 @@
 //! Given the current true state and a warm-started mean plan, it samples N action
 //! sequences, rolls each through the MODEL (`sim`), scores them, and refines the
 //! sampling distribution `iters` times. CEM and MPPI differ ONLY in how the scores
-//! update the mean ([`cem_update`] and [`mppi_update`], side by side below);
-//! everything around them is identical: the course's "same file, one idea differs".
+//! update the mean ([`cem_update`] and [`mppi_update`], side by side below, with MJPC's
+//! predictive sampling, [`ps_update`], as a third); everything around them is
+//! identical: the course's "same file, one idea differs".
 
 use std::ops::Deref;
 
 use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView2, ArrayView3, Axis};
-use ndarray_rand::rand_distr::StandardNormal;
-use ndarray_rand::RandomExt;
-use rand_chacha::ChaCha8Rng;
 
 use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
 use crate::mujoco::{Model, State};
+use crate::noise::NoiseSource;
 use crate::observer::{Iteration, Observer};
 use crate::sim::Sim;
 use crate::task::Task;
@@ -44,7 +43,7 @@ pub fn plan<M, T>(
     start: &State,
     mean: ArrayView2<f64>,
     config: &PlannerConfig,
-    rng: &mut ChaCha8Rng,
+    noise: &mut dyn NoiseSource,
     observer: &mut dyn Observer,
 ) -> Result<Plan>
 where
@@ -58,14 +57,18 @@ where
     }
     let mut mean = mean.to_owned();
     let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
+    let mut draws = Array3::zeros((n, h, nu));
     let mut costs = Array1::zeros(n);
     let mut paths = Array3::zeros(if observer.wants_rollout_paths() { (n, h, nq) } else { (0, 0, 0) });
     let mut first_samples = None;
     let mut diverged = 0;
     for index in 0..config.iters {
         // sample N sequences around the current mean, clipped to the actuator range
-        let noise = Array3::<f64>::random_using((n, h, nu), StandardNormal, rng);
-        let samples = clip_to_ctrl_range(&mean + &std * &noise, sim.model());
+        noise.fill(draws.view_mut());
+        if config.method == Method::Ps {
+            draws.index_axis_mut(Axis(0), 0).fill(0.0); // PS: the un-noised mean is always a candidate
+        }
+        let samples = clip_to_ctrl_range(&mean + &std * &draws, sim.model());
         // (N,) score each plan, across the worker threads
         sim.rollout_costs(task, start, samples.view(), as_slice(&mut costs), as_slice(&mut paths))?;
         diverged += costs.iter().filter(|c| c.is_infinite()).count();
@@ -75,6 +78,7 @@ where
         match config.method {
             Method::Cem => (mean, std) = cem_update(samples.view(), costs.view(), config.n_elite()),
             Method::Mppi => mean = mppi_update(samples.view(), costs.view(), config.temperature),
+            Method::Ps => mean = ps_update(samples.view(), costs.view()),
         }
         let paths = (!paths.is_empty()).then(|| paths.view());
         let (samples_v, costs_v, mean_v, std_v) = (samples.view(), costs.view(), mean.view(), std.view());
@@ -117,6 +121,12 @@ pub fn mppi_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>, temperature
         mean.scaled_add(*w, &seq);
     }
     mean
+}
+
+/// Predictive sampling (MJPC's default): the nominal plan is always a candidate, and
+/// the best candidate simply becomes the new mean. No refit, no averaging.
+pub fn ps_update(samples: ArrayView3<f64>, costs: ArrayView1<f64>) -> Array2<f64> {
+    samples.index_axis(Axis(0), elite_indices(costs, 1)[0]).to_owned()
 }
 
 /// Indices of the `n_elite` lowest costs, best first (ties keep sample order).

@@ -1,0 +1,88 @@
+//! The receding-horizon handle for a real control loop: hand it the measured state, get
+//! the action to apply now. It keeps the warm-started plan between calls.
+
+use std::ops::Deref;
+
+use ndarray::Array2;
+
+use crate::config::PlannerConfig;
+use crate::error::Result;
+use crate::mujoco::{Model, State};
+use crate::noise::NoiseSource;
+use crate::observer::Observer;
+use crate::planner::{plan, shift_mean, Plan};
+use crate::sim::Sim;
+use crate::task::Task;
+
+/// Model-predictive control over `sim` for `task`.
+///
+/// ```no_run
+/// use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
+/// let model = Model::from_xml("assets/cartpole.xml")?;
+/// let task = Cartpole::new(&model)?;
+/// let mut sim = Sim::new(&model, 2)?;
+/// let mut controller = Controller::new(&mut sim, &task, PlannerConfig::default(), SeededNoise::new(0))?;
+/// let mut world = Data::new(&model)?; // stands in for the robot
+/// task.reset(&mut world)?;
+/// for _ in 0..120 {
+///     let action = controller.act(&world.snapshot(), &mut ())?;
+///     mpc_core::step_model(&mut world, &action, task.frame_skip())?;
+/// }
+/// # Ok::<(), mpc_core::Error>(())
+/// ```
+pub struct Controller<'a, M: Deref<Target = Model>, T, N> {
+    sim: &'a mut Sim<M>,
+    task: &'a T,
+    config: PlannerConfig,
+    noise: N,
+    mean: Array2<f64>,
+    last: Option<Plan>,
+}
+
+impl<M: Deref<Target = Model>, T, N> std::fmt::Debug for Controller<'_, M, T, N> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Controller").field("config", &self.config).field("mean", &self.mean).finish()
+    }
+}
+
+impl<'a, M, T, N> Controller<'a, M, T, N>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    /// A controller with an all-zero first plan; `Err` if the configuration is invalid.
+    pub fn new(sim: &'a mut Sim<M>, task: &'a T, config: PlannerConfig, noise: N) -> Result<Self> {
+        config.validate_for(sim.model().nu(), sim.model().nq())?;
+        let mean = Array2::zeros((config.horizon, sim.model().nu()));
+        Ok(Controller { sim, task, config, noise, mean, last: None })
+    }
+
+    /// Plans from the measured `state` and returns the action to apply now (length nu,
+    /// within the actuators' ranges). The plan is then shifted one tick, with 0 appended,
+    /// to warm-start the next call.
+    pub fn act(&mut self, state: &State, observer: &mut dyn Observer) -> Result<Vec<f64>> {
+        let planned = plan(self.sim, self.task, state, self.mean.view(), &self.config, &mut self.noise, observer)?;
+        self.mean.assign(&planned.mean);
+        let action: Vec<f64> =
+            self.mean.row(0).iter().zip(self.sim.model().ctrl_ranges()).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect();
+        shift_mean(&mut self.mean);
+        self.last = Some(planned);
+        Ok(action)
+    }
+
+    /// The last plan call's result, before its shift.
+    pub fn last_plan(&self) -> Option<&Plan> {
+        self.last.as_ref()
+    }
+
+    /// The warm start the next call begins from, `(H, nu)`.
+    pub fn mean(&self) -> &Array2<f64> {
+        &self.mean
+    }
+
+    /// `mj_step` calls made by the planner's model so far.
+    pub fn mj_steps(&self) -> u64 {
+        self.sim.mj_steps()
+    }
+}
