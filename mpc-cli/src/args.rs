@@ -77,6 +77,13 @@ pub struct RunArgs {
     /// MJCF model [default: assets/cartpole.xml, found from the current directory upward].
     #[arg(long)]
     pub model: Option<PathBuf>,
+    /// The model the planner rolls through, when it differs from the world's `--model`.
+    #[arg(long, value_name = "PATH")]
+    pub plan_model: Option<PathBuf>,
+    /// Scale a parameter of the planner's copy of the model only (repeatable):
+    /// pole-mass, pole-length, cart-mass, gear or damping, e.g. `pole-mass=2`.
+    #[arg(long, value_name = "NAME=FACTOR", value_parser = parse_model_error)]
+    pub model_error: Vec<(ModelError, f64)>,
     /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
     #[arg(long, value_enum, default_value_t = Device::Cpu)]
     pub device: Device,
@@ -109,6 +116,40 @@ impl From<MethodArg> for Method {
             MethodArg::Ps => Method::Ps,
         }
     }
+}
+
+/// A parameter `--model-error` can scale in the planner's model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModelError {
+    PoleMass,
+    PoleLength,
+    CartMass,
+    Gear,
+    Damping,
+}
+
+impl ModelError {
+    /// The flag's name for it.
+    pub fn name(self) -> &'static str {
+        match self {
+            ModelError::PoleMass => "pole-mass",
+            ModelError::PoleLength => "pole-length",
+            ModelError::CartMass => "cart-mass",
+            ModelError::Gear => "gear",
+            ModelError::Damping => "damping",
+        }
+    }
+}
+
+fn parse_model_error(s: &str) -> Result<(ModelError, f64), String> {
+    let (name, factor) = s.split_once('=').ok_or("expected NAME=FACTOR, e.g. pole-mass=2")?;
+    let name = ModelError::from_str(name, false)
+        .map_err(|_| format!("unknown parameter `{name}` (pole-mass, pole-length, cart-mass, gear, damping)"))?;
+    let factor: f64 = factor.parse().map_err(|e| format!("`{factor}` is not a factor: {e}"))?;
+    if !(factor.is_finite() && factor > 0.0) {
+        return Err(format!("the factor must be finite and > 0, got {factor}"));
+    }
+    Ok((name, factor))
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

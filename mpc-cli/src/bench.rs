@@ -92,7 +92,7 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let csv = PendingFile::reserve(&args.csv)?;
-    let Setup { model_path, model, task } = Setup::load(args.model.as_deref())?;
+    let Setup { model_path, model, task, .. } = Setup::load(args.model.as_deref())?;
     let model_path = model_path.as_path();
     let err = |e: mpc_core::Error| e.to_string();
     let config = PlannerConfig::default();

@@ -50,7 +50,7 @@ fn run(args: &Args) -> Result<(), String> {
     let recording = reserve_recording(args)?;
     let poster = args.plot.as_deref().map(PendingFile::reserve).transpose()?;
 
-    let setup = Setup::load(run.model.as_deref())?;
+    let setup = Setup::load(run.model.as_deref())?.with_plan_model(run)?;
     let task = setup.task;
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);

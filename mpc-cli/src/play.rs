@@ -4,9 +4,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use mpc_core::{run_mpc, run_random, Cartpole, Data, Episode, Method, Model, Observer, PlannerConfig, Sim};
+use mpc_core::{run_mpc, run_random, Cartpole, Data, Episode, Method, Model, Observer, Parameter, PlannerConfig, Sim};
 
-use crate::args::RunArgs;
+use crate::args::{ModelError, RunArgs};
 
 /// The cartpole shipped in `assets/`, looked for from the current directory upward,
 /// then in the checkout this binary was built from.
@@ -24,8 +24,11 @@ pub fn default_model() -> PathBuf {
 #[derive(Debug)]
 pub struct Setup {
     pub model_path: PathBuf,
+    /// The world's model.
     pub model: Model,
     pub task: Cartpole,
+    /// The planner's model, when it differs from the world's (`--plan-model`, `--model-error`).
+    pub plan_model: Option<Model>,
 }
 
 impl Setup {
@@ -33,7 +36,41 @@ impl Setup {
         let model_path = model.map_or_else(default_model, Path::to_path_buf);
         let model = Model::from_xml(&model_path).map_err(|e| e.to_string())?;
         let task = Cartpole::new(&model).map_err(|e| e.to_string())?;
-        Ok(Setup { model_path, model, task })
+        Ok(Setup { model_path, model, task, plan_model: None })
+    }
+
+    /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
+    /// the chapter's honest ceiling, a plan dreamed through a model the world does not follow.
+    pub fn with_plan_model(mut self, run: &RunArgs) -> Result<Setup, String> {
+        if run.plan_model.is_none() && run.model_error.is_empty() {
+            return Ok(self);
+        }
+        let path = run.plan_model.as_deref().unwrap_or(&self.model_path);
+        let mut plan_model = Model::from_xml(path).map_err(|e| e.to_string())?;
+        let same_shape =
+            (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
+        if !same_shape || Cartpole::new(&plan_model).ok() != Some(self.task) {
+            return Err(format!("the plan model {} does not have the world's joints and actuators", path.display()));
+        }
+        for &(error, factor) in &run.model_error {
+            let parameter = match error {
+                ModelError::PoleMass => Parameter::BodyMass(plan_model.body_index("pole").map_err(|e| e.to_string())?),
+                ModelError::PoleLength => {
+                    Parameter::BodyLength(plan_model.body_index("pole").map_err(|e| e.to_string())?)
+                }
+                ModelError::CartMass => Parameter::BodyMass(plan_model.body_index("cart").map_err(|e| e.to_string())?),
+                ModelError::Gear => Parameter::Gear,
+                ModelError::Damping => Parameter::Damping,
+            };
+            plan_model.scale(parameter, factor).map_err(|e| e.to_string())?;
+        }
+        self.plan_model = Some(plan_model);
+        Ok(self)
+    }
+
+    /// The model the planner rolls through.
+    pub fn planner_model(&self) -> &Model {
+        self.plan_model.as_ref().unwrap_or(&self.model)
     }
 }
 
@@ -69,7 +106,7 @@ pub fn play(
     let err = |e: mpc_core::Error| e.to_string();
     // Two separate handles: `env` is the real world, `sim` the model the planner rolls through.
     let mut env = Data::new(&setup.model).map_err(err)?;
-    let mut sim = Sim::new(&setup.model, run.threads()).map_err(err)?;
+    let mut sim = Sim::new(setup.planner_model(), run.threads()).map_err(err)?;
     let t0 = Instant::now();
     let mpc = run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?;
     let wall_s = t0.elapsed().as_secs_f64();

@@ -37,6 +37,10 @@ pub struct Report {
     pub temperature: f64,
     pub steps: usize,
     pub model: String,
+    /// The planner's own model, when it differs from the world's.
+    pub plan_model: Option<String>,
+    /// Parameters scaled in the planner's model only, as NAME=FACTOR.
+    pub model_error: Vec<String>,
     pub device: &'static str,
     pub mpc: MetricsJson,
     pub random: MetricsJson,
@@ -66,6 +70,8 @@ impl Report {
             temperature: config.temperature,
             steps: run.steps,
             model: model.display().to_string(),
+            plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
+            model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
             device: "cpu",
             mpc: mpc.metrics(threshold).into(),
             random: random.metrics(threshold).into(),

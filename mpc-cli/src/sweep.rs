@@ -48,7 +48,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     for &m in &args.methods {
         validated_config(&args.run, m.into())?;
     }
-    let setup = Setup::load(args.run.model.as_deref())?;
+    let setup = Setup::load(args.run.model.as_deref())?.with_plan_model(&args.run)?;
     let runs: Vec<(MethodArg, u64)> =
         args.methods.iter().flat_map(|&m| args.seeds.iter().map(move |&s| (m, s))).collect();
     let bar = if std::io::stderr().is_terminal() {

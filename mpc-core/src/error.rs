@@ -15,6 +15,9 @@ pub enum Error {
     /// The model has no joint with this name.
     #[error("the model has no joint named `{0}`")]
     MissingJoint(String),
+    /// The model has no body with this name.
+    #[error("the model has no body named `{0}`")]
+    MissingBody(String),
     /// The model has no actuator with this name.
     #[error("the model has no actuator named `{0}`")]
     MissingActuator(String),

@@ -41,7 +41,7 @@ pub use config::{Method, PlannerConfig};
 pub use controller::Controller;
 pub use episode::{run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
-pub use mujoco::{Data, Model, State};
+pub use mujoco::{Data, Model, Parameter, State};
 pub use noise::{NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};

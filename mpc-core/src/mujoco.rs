@@ -149,6 +149,11 @@ impl Model {
         self.name_to_id(sys::mjtObj__mjOBJ_ACTUATOR, name).ok_or_else(|| Error::MissingActuator(name.into()))
     }
 
+    /// Index of the named body.
+    pub fn body_index(&self, name: &str) -> Result<usize> {
+        self.name_to_id(sys::mjtObj__mjOBJ_BODY, name).ok_or_else(|| Error::MissingBody(name.into()))
+    }
+
     /// Index of the named site, if the model has one.
     pub fn site_index(&self, name: &str) -> Option<usize> {
         self.name_to_id(sys::mjtObj__mjOBJ_SITE, name)
@@ -168,6 +173,59 @@ impl Model {
                 |i| if limited[i] != 0 { (range[2 * i], range[2 * i + 1]) } else { (f64::NEG_INFINITY, f64::INFINITY) },
             )
             .collect()
+    }
+
+    /// Scales a model parameter, e.g. to give the planner a model that differs from the
+    /// world's. Exclusive access (`&mut self`) means no data is stepping meanwhile.
+    pub fn scale(&mut self, parameter: Parameter, factor: f64) -> Result<()> {
+        if !(factor.is_finite() && factor > 0.0) {
+            return Err(Error::InvalidConfig(format!("a model scale factor must be finite and > 0, got {factor}")));
+        }
+        let raw = self.raw();
+        let (nbody, nu, nv) = (raw.nbody as usize, raw.nu as usize, raw.nv as usize);
+        let (mass, inertia, ipos, gear, damping) =
+            (raw.body_mass, raw.body_inertia, raw.body_ipos, raw.actuator_gear, raw.dof_damping);
+        // SAFETY: each array is allocated by the compiler with the stated size and lives
+        // as long as the model; `&mut self` makes this the only access.
+        unsafe {
+            match parameter {
+                Parameter::BodyMass(b) if b < nbody => {
+                    // a denser body of the same shape: mass and inertia scale together
+                    slice_mut_or_empty(mass, nbody)[b] *= factor;
+                    slice_mut_or_empty(inertia, 3 * nbody)[3 * b..3 * b + 3].iter_mut().for_each(|i| *i *= factor);
+                }
+                Parameter::BodyLength(b) if b < nbody => {
+                    // the same mass stretched: the centre of mass moves out, inertia grows as length^2
+                    slice_mut_or_empty(ipos, 3 * nbody)[3 * b..3 * b + 3].iter_mut().for_each(|p| *p *= factor);
+                    let inertia = &mut slice_mut_or_empty(inertia, 3 * nbody)[3 * b..3 * b + 3];
+                    inertia.iter_mut().for_each(|i| *i *= factor * factor);
+                }
+                Parameter::Gear => slice_mut_or_empty(gear, 6 * nu).iter_mut().for_each(|g| *g *= factor),
+                Parameter::Damping => slice_mut_or_empty(damping, nv).iter_mut().for_each(|d| *d *= factor),
+                Parameter::BodyMass(b) | Parameter::BodyLength(b) => {
+                    return Err(Error::Shape(format!("body {b} out of range (the model has {nbody})")))
+                }
+            }
+        }
+        self.set_const()
+    }
+
+    /// Recomputes the constants MuJoCo derives from the parameters (subtree masses, ...).
+    fn set_const(&mut self) -> Result<()> {
+        let mut raw: *mut sys::mjData = std::ptr::null_mut();
+        // SAFETY: the model is valid; raw is a valid out pointer.
+        if unsafe { sys::mjshim_make_data(self.ptr.as_ptr(), &mut raw) } != 0 || raw.is_null() {
+            return Err(Error::Mujoco(last_error()));
+        }
+        // SAFETY: model and the fresh data belong together; the data is deleted right after.
+        let rc = unsafe { sys::mjshim_set_const(self.ptr.as_ptr(), raw) };
+        // SAFETY: raw came from mj_makeData and nothing else holds it.
+        unsafe { sys::mj_deleteData(raw) };
+        if rc == 0 {
+            Ok(())
+        } else {
+            Err(Error::Mujoco(last_error()))
+        }
     }
 
     fn int_slice(&self, ptr: *const i32, len: i32) -> &[i32] {
@@ -206,6 +264,19 @@ unsafe fn slice_or_empty<'a, T>(ptr: *const T, len: usize) -> &'a [T] {
         // SAFETY: guaranteed by the caller.
         unsafe { std::slice::from_raw_parts(ptr, len) }
     }
+}
+
+/// A model parameter [`Model::scale`] can change.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parameter {
+    /// A body's mass (and its inertia with it).
+    BodyMass(usize),
+    /// A body's length: its centre of mass and inertia, mass unchanged.
+    BodyLength(usize),
+    /// Every actuator's gear.
+    Gear,
+    /// Every degree of freedom's damping.
+    Damping,
 }
 
 /// A full snapshot of the dynamical state: everything `mj_step` reads to continue.

@@ -76,3 +76,7 @@ int mjshim_forward(const mjModel* m, mjData* d) {
 int mjshim_reset_data(const mjModel* m, mjData* d) {
   GUARDED(mj_resetData(m, d), (void)0);
 }
+
+int mjshim_set_const(mjModel* m, mjData* d) {
+  GUARDED(mj_setConst(m, d), mj_resetData(m, d));
+}

@@ -27,5 +27,7 @@ int mjshim_make_data(const mjModel* m, mjData** out);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);
+// Recomputes the model's derived constants (subtree masses, ...) after a parameter change.
+int mjshim_set_const(mjModel* m, mjData* d);
 
 #endif
