@@ -28,11 +28,13 @@ pub fn wrap_angle(a: f64) -> f64 {
 /// `hinge` (the pole, 0 = upright, pi = hanging down), driven by its first actuator.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Cartpole {
-    /// Cart position index in qpos; `slider_dof` is its index in qvel.
+    /// Cart position index in qpos.
     pub slider: usize,
+    /// Cart velocity index in qvel.
     pub slider_dof: usize,
-    /// Pole angle index in qpos; `hinge_dof` is its index in qvel.
+    /// Pole angle index in qpos.
     pub hinge: usize,
+    /// Pole angular velocity index in qvel.
     pub hinge_dof: usize,
 }
 

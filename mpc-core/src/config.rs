@@ -54,6 +54,7 @@ pub const MAX_SAMPLED_ACTIONS: usize = 1 << 24;
 /// Settings of [`crate::plan`]. `Default` gives the chapter's configuration.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerConfig {
+    /// How the scores update the sampling distribution.
     pub method: Method,
     /// Look-ahead H, in control steps.
     pub horizon: usize,

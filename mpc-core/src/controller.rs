@@ -16,18 +16,20 @@ use crate::task::Task;
 
 /// Model-predictive control over `sim` for `task`.
 ///
-/// ```no_run
+/// ```
 /// use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
-/// let model = Model::from_xml("assets/cartpole.xml")?;
+/// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/cartpole.xml");
+/// let model = Model::from_xml(path)?;
 /// let task = Cartpole::new(&model)?;
 /// let mut sim = Sim::new(&model, 2)?;
 /// let mut controller = Controller::new(&mut sim, &task, PlannerConfig::default(), SeededNoise::new(0))?;
 /// let mut world = Data::new(&model)?; // stands in for the robot
 /// task.reset(&mut world)?;
 /// for _ in 0..120 {
-///     let action = controller.act(&world.snapshot(), &mut ())?;
+///     let action = controller.act(&world.snapshot(), &mut ())?; // measured state in, action out
 ///     mpc_core::step_model(&mut world, &action, task.frame_skip())?;
 /// }
+/// assert!(task.upright_cos(&world) > 0.9);
 /// # Ok::<(), mpc_core::Error>(())
 /// ```
 pub struct Controller<'a, M: Deref<Target = Model>, T, N> {

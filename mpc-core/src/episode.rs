@@ -23,8 +23,9 @@ const PREALLOCATED_STEPS: usize = 1 << 12;
 pub struct StepRecord {
     /// The action applied (clipped to the actuator range), length nu.
     pub action: Vec<f64>,
-    /// The world's state after the step.
+    /// The world's positions after the step.
     pub qpos: Vec<f64>,
+    /// The world's velocities after the step.
     pub qvel: Vec<f64>,
     /// `state_cost` of the realised step.
     pub cost: f64,
@@ -35,9 +36,11 @@ pub struct StepRecord {
 /// A realised episode.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Episode {
+    /// One record per control step.
     pub steps: Vec<StepRecord>,
-    /// `mj_step` calls on the model (`sim`) and on the world (`env`).
+    /// `mj_step` calls on the model (`sim`).
     pub sim_mj_steps: u64,
+    /// `mj_step` calls on the world (`env`).
     pub env_mj_steps: u64,
     /// Rollouts that diverged (NaN/inf) and were scored as infinitely bad.
     pub diverged_rollouts: usize,
@@ -70,6 +73,7 @@ pub struct Metrics {
 }
 
 impl Metrics {
+    /// The metrics of per-step `costs` and `progress` readouts against `threshold`.
     pub fn of(costs: &[f64], progress: &[f64], threshold: f64) -> Metrics {
         let n = progress.len();
         let window = &progress[n - (n / 4).max(1).min(n)..];

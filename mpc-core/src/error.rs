@@ -8,7 +8,12 @@ use std::path::PathBuf;
 pub enum Error {
     /// MuJoCo could not load the model; `message` is MuJoCo's own text.
     #[error("cannot load model {}: {message}", path.display())]
-    Load { path: PathBuf, message: String },
+    Load {
+        /// The file that was asked for.
+        path: PathBuf,
+        /// What went wrong, in MuJoCo's words where it said something.
+        message: String,
+    },
     /// MuJoCo raised an error while running (its message). The data was reset.
     #[error("MuJoCo error: {0}")]
     Mujoco(String),
@@ -35,7 +40,12 @@ pub enum Error {
     AllRolloutsDiverged,
     /// The world itself diverged during the realised episode.
     #[error("the world diverged at control step {step}: {message}")]
-    WorldDiverged { step: usize, message: String },
+    WorldDiverged {
+        /// The 0-based control step at which it happened.
+        step: usize,
+        /// What was found.
+        message: String,
+    },
 }
 
 /// `Result` with [`Error`].

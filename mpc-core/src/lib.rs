@@ -1,28 +1,35 @@
-//! Sampling-based model-predictive control (CEM and MPPI) that plans through real
-//! MuJoCo: chapter 3.9 of the zero2robot course, "Plan Through Your Engine", in Rust.
+//! Sampling-based model-predictive control that plans through real MuJoCo: chapter 3.9
+//! of the zero2robot course, "Plan Through Your Engine", in Rust. No policy is learned;
+//! at every control step, from the state the world is actually in:
 //!
-//! At every control step, from the state the world is actually in: sample N action
-//! sequences over a horizon H, roll each through a model of the world, score them with a
-//! cost you write down, refine the sampling distribution a couple of times, execute the
-//! first action and re-plan from where you land.
+//! 1. **Sample** N candidate action sequences, each H steps long, around a mean plan
+//!    (the noise comes from a [`NoiseSource`], seeded by default).
+//! 2. **Roll** each one through the model ([`Sim`], a second copy of the world, one MuJoCo
+//!    data per thread) and **score** it with a cost you write down ([`Task::state_cost`]).
+//! 3. **Refine** the sampling distribution toward the good plans, a couple of times:
+//!    CEM refits a Gaussian to the elites ([`cem_update`]), MPPI takes a softmax-weighted
+//!    mean ([`mppi_update`]), predictive sampling keeps the best ([`ps_update`]). That is
+//!    the only place they differ: see [`plan`].
+//! 4. **Execute** only the first action on the world, and re-plan from where it lands
+//!    ([`Controller`] in your own loop, or [`run_mpc`] for a whole episode).
 //!
-//! - [`mujoco`]: safe handles, [`Model`] and [`Data`] (the only `unsafe` of this crate);
-//! - [`planner`]: [`plan`], where CEM and MPPI differ in one visible place;
-//! - [`sim`]: [`Sim`], the model the planner rolls through, one data per thread;
-//! - [`episode`]: the receding-horizon loop [`run_mpc`] and the baseline [`run_random`];
-//! - [`cartpole`]: the chapter's task and cost.
+//! The pieces: [`mujoco`] (safe [`Model`] and [`Data`] handles, the only `unsafe` of the
+//! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
+//! (see every iteration), [`task`], and [`cartpole`], the chapter's task.
 //!
-//! ```no_run
+//! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Sim, Task};
-//! let model = Model::from_xml("assets/cartpole.xml")?;
+//! # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/cartpole.xml");
+//! let model = Model::from_xml(path)?; // assets/cartpole.xml
 //! let task = Cartpole::new(&model)?;
 //! let mut env = Data::new(&model)?; // the real world: read its state, apply one action per tick
 //! let mut sim = Sim::new(&model, 2)?; // the model the planner rolls through, on 2 threads
 //! let episode = run_mpc(&mut env, &mut sim, &task, &PlannerConfig::default(), 120, 0, &mut ())?;
-//! println!("{:?}", episode.metrics(task.success_threshold()));
+//! let metrics = episode.metrics(task.success_threshold());
+//! assert_eq!(metrics.upright_frac, 1.0); // swung up and held, with zero learning
 //! # Ok::<(), mpc_core::Error>(())
 //! ```
-#![warn(missing_debug_implementations)]
+#![warn(missing_docs, missing_debug_implementations)]
 
 pub mod cartpole;
 pub mod config;

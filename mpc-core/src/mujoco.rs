@@ -286,10 +286,15 @@ pub enum Parameter {
 /// (snapshot, actions), never on what the data did before.
 #[derive(Debug, Clone, PartialEq)]
 pub struct State {
+    /// Simulation time, seconds.
     pub time: f64,
+    /// Positions, length nq.
     pub qpos: Vec<f64>,
+    /// Velocities, length nv.
     pub qvel: Vec<f64>,
+    /// Actuator activations, length na.
     pub act: Vec<f64>,
+    /// The constraint solver's warm start, length nv.
     pub qacc_warmstart: Vec<f64>,
 }
 
