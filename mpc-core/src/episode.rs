@@ -66,7 +66,8 @@ impl Episode {
 pub struct Metrics {
     /// Mean `state_cost` over the realised steps.
     pub mean_cost: f64,
-    /// Share of the settle window (the last quarter of the episode) at or above threshold.
+    /// Share of the settle window (the last quarter of the episode) with progress at or
+    /// above the threshold (named after the chapter's cartpole, where it is "upright").
     pub upright_frac: f64,
     /// First step at or above threshold, if any.
     pub first_upright_step: Option<usize>,
@@ -95,7 +96,10 @@ pub fn baseline_rng(seed: u64) -> ChaCha8Rng {
 }
 
 // region: control
-fn advance_world<M, T>(env: &mut Data<M>, task: &T, action: &[f64], step: usize) -> Result<StepRecord>
+/// Advances the world one control step with `action` and records the realised step
+/// (`step` only names it in an error): your own loop around a [`Controller`] uses this
+/// to score what happened.
+pub fn advance_world<M, T>(env: &mut Data<M>, task: &T, action: &[f64], step: usize) -> Result<StepRecord>
 where
     M: Deref<Target = Model>,
     T: Task,
@@ -168,8 +172,9 @@ where
     Ok(Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts })
 }
 
-/// The no-plan baseline: uniform-random actions in [-1, 1] from the same start, for the
-/// same number of steps, from its own seeded generator.
+/// The no-plan baseline: uniform-random actions from the same start, for the same number
+/// of steps, from its own seeded generator. Each action is uniform over its actuator's
+/// `ctrlrange`, or [-1, 1] where the actuator is unlimited.
 pub fn run_random<M, T>(env: &mut Data<M>, task: &T, steps: usize, seed: u64) -> Result<Episode>
 where
     M: Deref<Target = Model>,
@@ -182,7 +187,10 @@ where
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut action = vec![0.0; nu];
     for step in 0..steps {
-        action.iter_mut().for_each(|a| *a = rng.random_range(-1.0..=1.0));
+        for (a, &(lo, hi)) in action.iter_mut().zip(env.model().ctrl_ranges()) {
+            let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-1.0, 1.0) };
+            *a = rng.random_range(lo..=hi);
+        }
         records.push(advance_world(env, task, &action, step)?);
     }
     Ok(Episode { steps: records, sim_mj_steps: 0, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 })

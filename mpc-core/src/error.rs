@@ -29,6 +29,9 @@ pub enum Error {
     /// The model has no actuator at all: there is nothing to plan.
     #[error("the model has no actuator: there is nothing to plan")]
     NoActuator,
+    /// A user's task failed in its own terms (for [`crate::Task`] implementations).
+    #[error("task error: {0}")]
+    Task(String),
     /// A planner or episode setting is out of range.
     #[error("invalid configuration: {0}")]
     InvalidConfig(String),

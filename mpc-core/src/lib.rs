@@ -43,10 +43,10 @@ pub mod planner;
 pub mod sim;
 pub mod task;
 
-pub use cartpole::Cartpole;
+pub use cartpole::{wrap_angle, Cartpole};
 pub use config::{Method, PlannerConfig};
 pub use controller::Controller;
-pub use episode::{run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
+pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
 pub use mujoco::{Data, Model, Parameter, State};
 pub use noise::{NoiseSource, RecordedNoise, Recorder, SeededNoise};

@@ -21,9 +21,8 @@ use std::f64::consts::PI;
 use std::ops::Deref;
 use std::path::PathBuf;
 
-use mpc_core::cartpole::wrap_angle;
 use mpc_core::{
-    step_model, Controller, Data, Episode, Error, Model, PlannerConfig, Result, SeededNoise, Sim, StepRecord, Task,
+    advance_world, wrap_angle, Controller, Data, Episode, Error, Model, PlannerConfig, Result, SeededNoise, Sim, Task,
 };
 
 /// Physics steps per control step: 2 x 10 ms = 50 Hz control.
@@ -131,20 +130,9 @@ pub fn swing_up(
     let mut records = Vec::with_capacity(steps);
     let mut diverged_rollouts = 0;
     for step in 0..steps {
-        let action = controller.act(&world.snapshot(), &mut ())?;
+        let action = controller.act(&world.snapshot(), &mut ())?; // measured state in, action out
         diverged_rollouts += controller.last_plan().map_or(0, |p| p.diverged);
-        step_model(&mut world, &action, task.frame_skip())?;
-        if world.diverged() {
-            return Err(Error::WorldDiverged { step, message: "NaN or inf in the pendulum's state".into() });
-        }
-        let applied = world.ctrl().to_vec();
-        records.push(StepRecord {
-            cost: task.state_cost(&world, &applied),
-            progress: task.progress(&world),
-            action: applied,
-            qpos: world.qpos().to_vec(),
-            qvel: world.qvel().to_vec(),
-        });
+        records.push(advance_world(&mut world, task, &action, step)?); // apply it, score it
     }
     Ok(Episode {
         steps: records,
