@@ -79,3 +79,27 @@ fn missing_joints_and_files_are_named_errors() {
     let err = Model::from_xml(&bad).unwrap_err().to_string();
     assert!(err.contains("bad.xml") && err.len() > 30, "{err}");
 }
+
+#[test]
+fn a_nan_control_range_is_a_load_error_not_a_panic_when_clipping() {
+    // MuJoCo's compiler rejects a reversed range but lets NaN through (found by hand
+    // while fuzzing, fuzz/known/ctrlrange-nan.xml); clipping to it used to panic.
+    let dir = tempfile::tempdir().unwrap();
+    let shipped = std::fs::read_to_string(asset("cartpole.xml")).unwrap();
+    for (range, loads) in [("nan nan", false), ("-1 nan", false), ("nan 1", false), ("-inf inf", true)] {
+        let path = dir.path().join("range.xml");
+        std::fs::write(&path, shipped.replace("ctrlrange=\"-1 1\"", &format!("ctrlrange=\"{range}\""))).unwrap();
+        match Model::from_xml(&path) {
+            Ok(model) => {
+                assert!(loads, "ctrlrange {range} loaded");
+                let mut data = Data::new(&model).unwrap();
+                mpc_core::step_model(&mut data, &[0.5], 2).unwrap();
+                assert_eq!(data.ctrl(), [0.5]);
+            }
+            Err(e) => {
+                assert!(!loads, "ctrlrange {range}: {e}");
+                assert!(matches!(e, Error::Load { .. }) && e.to_string().contains("NaN in its ctrlrange"), "{e}");
+            }
+        }
+    }
+}

@@ -83,6 +83,11 @@ impl Model {
             Some(ptr) if rc == 0 => {
                 let mut model = Model { ptr, ctrl_ranges: Vec::new() };
                 model.ctrl_ranges = model.read_ctrl_ranges();
+                // MuJoCo rejects `ctrlrange="1 -1"` but not a NaN bound (its check is
+                // `low >= high`), and clipping an action to a NaN bound would panic.
+                if let Some(i) = model.ctrl_ranges.iter().position(|(lo, hi)| lo.is_nan() || hi.is_nan()) {
+                    return Err(load_error(format!("actuator {i} has NaN in its ctrlrange")));
+                }
                 Ok(model)
             }
             _ if rc != 0 => Err(load_error(last_error())),
