@@ -69,6 +69,9 @@ impl Drop for Model {
 impl Model {
     /// Loads and compiles an MJCF file. On failure the error carries MuJoCo's own text;
     /// a warning MuJoCo leaves in its buffer on success is not a failure.
+    ///
+    /// MuJoCo's compiler swaps the process-wide error handler for its own while it runs:
+    /// load models before other threads start stepping, not while they step.
     pub fn from_xml(path: impl AsRef<Path>) -> Result<Model> {
         ensure_handlers();
         let path = path.as_ref();
@@ -91,6 +94,11 @@ impl Model {
             Some(ptr) if rc == 0 => {
                 let mut model = Model { ptr, ctrl_ranges: Vec::new() };
                 model.ctrl_ranges = model.read_ctrl_ranges();
+                // MuJoCo rejects `ctrlrange="1 -1"` but not a NaN bound (its check is
+                // `low >= high`), and clipping an action to a NaN bound would panic.
+                if let Some(i) = model.ctrl_ranges.iter().position(|(lo, hi)| lo.is_nan() || hi.is_nan()) {
+                    return Err(load_error(format!("actuator {i} has NaN in its ctrlrange")));
+                }
                 Ok(model)
             }
             _ if rc != 0 => Err(load_error(one_line(&last_error()))),
