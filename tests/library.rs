@@ -151,3 +151,48 @@ fn a_nan_control_range_is_a_load_error_not_a_panic_when_clipping() {
         }
     }
 }
+
+#[test]
+fn an_observer_sees_every_iteration_with_the_planners_own_numbers() {
+    use mpc_core::{mppi_update, plan, Iteration, Method, Observer, PlannerConfig, SeededNoise, Sim};
+    #[derive(Default)]
+    struct Seen {
+        iterations: Vec<(usize, ndarray::Array2<f64>, bool)>,
+    }
+    impl Observer for Seen {
+        fn wants_rollout_paths(&self) -> bool {
+            true
+        }
+        fn on_iteration(&mut self, it: &Iteration<'_>) {
+            // the mean it reports is MPPI's update of the samples and costs it reports
+            let recomputed = mppi_update(it.samples, it.costs, 0.25);
+            let weights = it.weights(0.25);
+            assert!((weights.sum() - 1.0).abs() < 1e-12);
+            assert_eq!(it.elites(3).len(), 3);
+            let paths = it.paths.expect("asked for");
+            assert_eq!(paths.dim(), (it.samples.dim().0, it.samples.dim().1, 2));
+            self.iterations.push((it.index, it.mean.to_owned(), recomputed == it.mean));
+        }
+    }
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let mut sim = Sim::new(&model, 2).unwrap();
+    let config = PlannerConfig { method: Method::Mppi, samples: 12, iters: 3, ..Default::default() };
+    let mut seen = Seen::default();
+    let planned = plan(
+        &mut sim,
+        &task,
+        &world.snapshot(),
+        Array2::zeros((25, 1)).view(),
+        &config,
+        &mut SeededNoise::new(1),
+        &mut seen,
+    )
+    .unwrap();
+    let indices: Vec<usize> = seen.iterations.iter().map(|i| i.0).collect();
+    assert_eq!(indices, [0, 1, 2]);
+    assert!(seen.iterations.iter().all(|i| i.2), "every reported mean is the update of what was reported");
+    assert_eq!(seen.iterations[2].1, planned.mean, "the last iteration's mean is the plan");
+}

@@ -24,6 +24,18 @@ pub struct Iteration<'a> {
     pub std: ArrayView2<'a, f64>,
 }
 
+impl Iteration<'_> {
+    /// The elites CEM refit to this iteration: the `n_elite` lowest costs, best first.
+    pub fn elites(&self, n_elite: usize) -> Vec<usize> {
+        crate::planner::elite_indices(self.costs, n_elite)
+    }
+
+    /// The weights MPPI gave each sample this iteration, at `temperature`.
+    pub fn weights(&self, temperature: f64) -> ndarray::Array1<f64> {
+        crate::planner::mppi_weights(self.costs, temperature)
+    }
+}
+
 /// Sees every iteration, every plan and every realised step. All methods default to
 /// doing nothing; `()` is the observer that watches nothing.
 pub trait Observer {
