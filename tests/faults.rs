@@ -4,10 +4,9 @@
 
 use std::ops::Deref;
 
-use mpc_core::SeededNoise;
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
+use mpc_core::{Interp, NoiseKind, SeededNoise, WarmStart};
 use mpc_swingup::asset;
-use ndarray::Array2;
 use proptest::prelude::*;
 
 fn cartpole() -> Model {
@@ -82,8 +81,7 @@ fn diverged_rollouts_score_infinitely_bad_and_are_counted() {
     for method in [Method::Cem, Method::Mppi] {
         let config = PlannerConfig { method, samples: 32, horizon: 5, iters: 1, ..Default::default() };
         let planned =
-            plan(&mut sim, &task, &start, Array2::zeros((5, 1)).view(), &config, &mut SeededNoise::new(3), &mut ())
-                .unwrap();
+            plan(&mut sim, &task, &start, &WarmStart::zeros(5, 1), &config, &mut SeededNoise::new(3), &mut ()).unwrap();
         assert!(planned.diverged > 0 && planned.diverged < 32, "{method}: {}", planned.diverged);
         assert!(planned.mean.iter().all(|a| a.is_finite()), "{method}: no NaN reaches the plan");
         // The plan leans away from the NaN region: CEM's elites never go there at all.
@@ -109,10 +107,18 @@ proptest! {
         init_std in prop_oneof![-2.0f64..3.0, Just(f64::NAN), Just(f64::INFINITY)],
         elite_frac in prop_oneof![-0.5f64..1.5, Just(f64::NAN)],
         temperature in prop_oneof![-1.0f64..2.0, Just(0.0), Just(f64::NAN), Just(f64::INFINITY)],
-        mppi in any::<bool>(),
+        method in prop_oneof![Just(Method::Cem), Just(Method::Mppi), Just(Method::Ps)],
+        beta in prop_oneof![-1.0f64..6.0, Just(f64::NAN)],
+        keep_elites in prop_oneof![-0.5f64..1.5, Just(f64::NAN)],
+        knots in 0usize..14,
+        (nominal, colored, linear) in any::<(bool, bool, bool)>(),
     ) {
-        let method = if mppi { Method::Mppi } else { Method::Cem };
-        let config = PlannerConfig { method, horizon, samples, iters, init_std, elite_frac, temperature };
+        let noise = if colored { NoiseKind::Colored } else { NoiseKind::White };
+        let interp = if linear { Interp::Linear } else { Interp::Zero };
+        let config = PlannerConfig {
+            method, horizon, samples, iters, init_std, elite_frac, temperature,
+            noise, beta, keep_elites, nominal, knots, interp,
+        };
         let model = cartpole();
         let task = Cartpole::new(&model).unwrap();
         let mut env = Data::new(&model).unwrap();

@@ -150,6 +150,7 @@ impl RunArgs {
             init_std: self.init_std,
             elite_frac: self.elite_frac,
             temperature: self.temperature,
+            ..PlannerConfig::default()
         };
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,

@@ -7,7 +7,9 @@ use std::process::Command;
 use std::time::Instant;
 
 use clap::Args as ClapArgs;
-use mpc_core::{plan, rollout_cost, run_mpc, step_model, Cartpole, Data, Method, Model, PlannerConfig, Sim, Task};
+use mpc_core::{
+    plan, rollout_cost, run_mpc, step_model, Cartpole, Data, Method, Model, PlannerConfig, Preset, Sim, Task, WarmStart,
+};
 use ndarray::Array2;
 
 use crate::output::PendingFile;
@@ -122,11 +124,11 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     for &threads in &args.threads {
         let mut sim = Sim::new(&model, threads).map_err(err)?;
         let mut noise = mpc_core::SeededNoise::new(0);
-        let mean = Array2::zeros((h, nu));
+        let warm = WarmStart::zeros(h, nu);
         let mut lat = Vec::with_capacity(args.plan_calls as usize);
         for _ in 0..args.plan_calls {
             let t0 = Instant::now();
-            plan(&mut sim, &task, &start, mean.view(), &config, &mut noise, &mut ()).map_err(err)?;
+            plan(&mut sim, &task, &start, &warm, &config, &mut noise, &mut ()).map_err(err)?;
             lat.push(1e3 * t0.elapsed().as_secs_f64());
         }
         lat.sort_by(f64::total_cmp);
@@ -139,6 +141,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     }
 
     let mut rows = String::from("tier,implementation,method,threads,episode_s,mj_steps,us_per_mj_step\n");
+    let mut python_s = Vec::new();
     for method in [Method::Cem, Method::Mppi] {
         let config = PlannerConfig { method, ..PlannerConfig::default() };
         let mut one_thread_s = None;
@@ -179,8 +182,37 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 s / last_s
             );
             rows += &format!("{},python,{method},1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
+            python_s.push((method, s));
         }
     }
+
+    // Fewer rollouts: the icem preset's episode on one thread, beside the reference's
+    // default episodes timed above in this same run.
+    let icem = Preset::Icem.config(Method::Cem);
+    let mut times = Vec::new();
+    let (mut mj_steps, mut model_steps) = (0, 0);
+    for _ in 0..4 * args.repeats {
+        let mut env = Data::new(&model).map_err(err)?;
+        let mut sim = Sim::new(&model, 1).map_err(err)?;
+        let t0 = Instant::now();
+        let ep = run_mpc(&mut env, &mut sim, &task, &icem, 120, 0, &mut ()).map_err(err)?;
+        times.push(t0.elapsed().as_secs_f64());
+        (mj_steps, model_steps) = (ep.sim_mj_steps + ep.env_mj_steps, ep.sim_mj_steps);
+    }
+    let s = median(&mut times);
+    let default_model_steps = 120 * 2 * 64 * 25 * 2;
+    println!(
+        "episode icem preset (N {}, iters {}) 1 thread: {:.1} ms  {mj_steps} mj_steps (model {model_steps} = {:.1}% of the default's)  {:.2}x (mj_steps x floor)",
+        icem.samples,
+        icem.iters,
+        1e3 * s,
+        100.0 * model_steps as f64 / default_model_steps as f64,
+        s / (mj_steps as f64 * floor * 1e-6)
+    );
+    for (method, python) in python_s {
+        println!("  -> {:.0}x faster than the Python reference's default {method} episode ({python:.3} s)", python / s);
+    }
+    rows += &format!("{},rust,icem,1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
     csv.commit_bytes(rows.as_bytes())?;
     println!("wrote {}", args.csv.display());
     Ok(())

@@ -4,6 +4,8 @@ use std::fmt;
 use std::str::FromStr;
 
 use crate::error::{Error, Result};
+use crate::noise::NoiseKind;
+use crate::spline::{Interp, Spline};
 
 /// How the scores update the sampling distribution: the one place CEM and MPPI differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -51,7 +53,12 @@ impl FromStr for Method {
 /// before anything is allocated.
 pub const MAX_SAMPLED_ACTIONS: usize = 1 << 24;
 
-/// Settings of [`crate::plan`]. `Default` gives the chapter's configuration.
+/// The largest spectrum exponent colored noise takes (beta 2 is red; 5 is already a
+/// near-constant offset per sequence).
+pub const MAX_BETA: f64 = 5.0;
+
+/// Settings of [`crate::plan`]. `Default` gives the chapter's configuration; the
+/// settings after `temperature` are opt-in and off by default (see [`crate::Preset`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlannerConfig {
     pub method: Method,
@@ -67,6 +74,19 @@ pub struct PlannerConfig {
     pub elite_frac: f64,
     /// MPPI: softmax temperature; lower is greedier.
     pub temperature: f64,
+    /// Where [`crate::run_mpc`]'s draws come from: white (the chapter's), or colored.
+    pub noise: NoiseKind,
+    /// Colored noise: the spectrum falls as 1/f^beta, beta in [0, 5]; 0 is white, 2 red.
+    pub beta: f64,
+    /// Share of the elites (the `n_elite` best) carried into the next iteration and,
+    /// shifted one step, into the next control step, in [0, 1]; 0 keeps none.
+    pub keep_elites: f64,
+    /// Always evaluate the warm-started mean itself as one candidate (PS always does).
+    pub nominal: bool,
+    /// Knots per sequence over the horizon; 0 is one value per step, the chapter's.
+    pub knots: usize,
+    /// How the actions between knots are filled in.
+    pub interp: Interp,
 }
 
 impl Default for PlannerConfig {
@@ -79,6 +99,12 @@ impl Default for PlannerConfig {
             init_std: 1.0,
             elite_frac: 0.1,
             temperature: 0.25,
+            noise: NoiseKind::White,
+            beta: 2.0,
+            keep_elites: 0.0,
+            nominal: false,
+            knots: 0,
+            interp: Interp::Linear,
         }
     }
 }
@@ -105,6 +131,13 @@ impl PlannerConfig {
         if !(self.temperature.is_finite() && self.temperature > 0.0) {
             return bad(format!("temperature must be finite and > 0, got {}", self.temperature));
         }
+        if !(0.0..=MAX_BETA).contains(&self.beta) {
+            return bad(format!("beta must be in [0, {MAX_BETA}], got {}", self.beta));
+        }
+        if !(0.0..=1.0).contains(&self.keep_elites) {
+            return bad(format!("keep_elites must be in [0, 1], got {}", self.keep_elites));
+        }
+        self.spline()?;
         match self.samples.checked_mul(self.horizon) {
             Some(actions) if actions <= MAX_SAMPLED_ACTIONS => Ok(()),
             _ => bad(format!(
@@ -130,6 +163,26 @@ impl PlannerConfig {
     /// Number of elites CEM keeps: max(1, floor(elite_frac x N)).
     pub fn n_elite(&self) -> usize {
         ((self.elite_frac * self.samples as f64).floor() as usize).clamp(1, self.samples)
+    }
+
+    /// Whether the un-noised mean is always one of the candidates (sample 0).
+    pub fn uses_nominal(&self) -> bool {
+        self.nominal || self.method == Method::Ps
+    }
+
+    /// Number of elites carried over: ceil(keep_elites x n_elite), so any share keeps at
+    /// least one, and at most what leaves one sample (besides the nominal) freshly drawn.
+    pub fn n_kept(&self) -> usize {
+        let wanted = (self.keep_elites * self.n_elite() as f64).ceil() as usize;
+        wanted.min(self.samples.saturating_sub(1 + usize::from(self.uses_nominal())))
+    }
+
+    /// The map from a sequence's knots to its actions; one knot per step when `knots` is 0.
+    pub fn spline(&self) -> Result<Spline> {
+        match self.knots {
+            0 => Ok(Spline::every_step()),
+            k => Spline::new(k, self.interp, self.horizon),
+        }
     }
 }
 
@@ -158,10 +211,27 @@ mod tests {
             PlannerConfig { elite_frac: 1.5, ..base.clone() },
             PlannerConfig { temperature: 0.0, ..base.clone() },
             PlannerConfig { samples: usize::MAX, ..base.clone() },
+            PlannerConfig { beta: -0.5, ..base.clone() },
+            PlannerConfig { beta: f64::NAN, ..base.clone() },
+            PlannerConfig { keep_elites: 1.5, ..base.clone() },
+            PlannerConfig { keep_elites: f64::NAN, ..base.clone() },
+            PlannerConfig { knots: 26, ..base.clone() },
+            PlannerConfig { knots: 1, interp: Interp::Linear, ..base.clone() },
         ];
         for c in cases {
             assert!(matches!(c.validate(), Err(Error::InvalidConfig(_))), "{c:?}");
         }
+    }
+
+    #[test]
+    fn kept_elites_leave_one_fresh_sample() {
+        let c = PlannerConfig { samples: 64, keep_elites: 0.3, ..Default::default() };
+        assert_eq!(c.n_kept(), 2); // ceil(0.3 x 6)
+        assert_eq!(PlannerConfig { keep_elites: 0.01, ..c.clone() }.n_kept(), 1);
+        assert_eq!(PlannerConfig { keep_elites: 0.0, ..c.clone() }.n_kept(), 0);
+        let small = PlannerConfig { samples: 2, keep_elites: 1.0, nominal: true, ..c.clone() };
+        assert_eq!(small.n_kept(), 0, "nominal + kept would leave no fresh sample");
+        assert_eq!(PlannerConfig { nominal: false, ..small }.n_kept(), 1);
     }
 
     #[test]

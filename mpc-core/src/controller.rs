@@ -10,9 +10,10 @@ use crate::error::Result;
 use crate::mujoco::{Model, State};
 use crate::noise::NoiseSource;
 use crate::observer::Observer;
-use crate::planner::{plan, shift_mean, Plan};
+use crate::planner::{plan, Plan};
 use crate::sim::Sim;
 use crate::task::Task;
+use crate::warm::WarmStart;
 
 /// Model-predictive control over `sim` for `task`.
 ///
@@ -35,13 +36,13 @@ pub struct Controller<'a, M: Deref<Target = Model>, T, N> {
     task: &'a T,
     config: PlannerConfig,
     noise: N,
-    mean: Array2<f64>,
+    warm: WarmStart,
     last: Option<Plan>,
 }
 
 impl<M: Deref<Target = Model>, T, N> std::fmt::Debug for Controller<'_, M, T, N> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Controller").field("config", &self.config).field("mean", &self.mean).finish()
+        f.debug_struct("Controller").field("config", &self.config).field("warm", &self.warm).finish()
     }
 }
 
@@ -54,19 +55,21 @@ where
     /// A controller with an all-zero first plan; `Err` if the configuration is invalid.
     pub fn new(sim: &'a mut Sim<M>, task: &'a T, config: PlannerConfig, noise: N) -> Result<Self> {
         config.validate_for(sim.model().nu(), sim.model().nq())?;
-        let mean = Array2::zeros((config.horizon, sim.model().nu()));
-        Ok(Controller { sim, task, config, noise, mean, last: None })
+        let warm = WarmStart::zeros(config.horizon, sim.model().nu());
+        Ok(Controller { sim, task, config, noise, warm, last: None })
     }
 
     /// Plans from the measured `state` and returns the action to apply now (length nu,
-    /// within the actuators' ranges). The plan is then shifted one tick, with 0 appended,
-    /// to warm-start the next call.
+    /// within the actuators' ranges). The plan, and any elites it kept, are then shifted
+    /// one tick, with 0 appended, to warm-start the next call.
     pub fn act(&mut self, state: &State, observer: &mut dyn Observer) -> Result<Vec<f64>> {
-        let planned = plan(self.sim, self.task, state, self.mean.view(), &self.config, &mut self.noise, observer)?;
-        self.mean.assign(&planned.mean);
-        let action: Vec<f64> =
-            self.mean.row(0).iter().zip(self.sim.model().ctrl_ranges()).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect();
-        shift_mean(&mut self.mean);
+        let planned = plan(self.sim, self.task, state, &self.warm, &self.config, &mut self.noise, observer)?;
+        self.warm.mean.assign(&planned.mean);
+        self.warm.elites = planned.elites.clone();
+        let action: Vec<f64> = (self.warm.mean.row(0).iter().zip(self.sim.model().ctrl_ranges()))
+            .map(|(a, &(lo, hi))| a.clamp(lo, hi))
+            .collect();
+        self.warm.shift();
         self.last = Some(planned);
         Ok(action)
     }
@@ -78,7 +81,12 @@ where
 
     /// The warm start the next call begins from, `(H, nu)`.
     pub fn mean(&self) -> &Array2<f64> {
-        &self.mean
+        &self.warm.mean
+    }
+
+    /// The whole warm start of the next call: the mean and the kept elites, shifted.
+    pub fn warm(&self) -> &WarmStart {
+        &self.warm
     }
 
     /// `mj_step` calls made by the planner's model so far.

@@ -9,7 +9,7 @@ use crate::config::PlannerConfig;
 use crate::controller::Controller;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model};
-use crate::noise::{NoiseSource, SeededNoise};
+use crate::noise::NoiseSource;
 use crate::observer::Observer;
 use crate::sim::Sim;
 use crate::task::{step_model, Task};
@@ -113,7 +113,8 @@ where
 /// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
 /// first action on `env`, score the realised step with the same `state_cost`, shift the
 /// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
-/// The noise is [`SeededNoise`] for `seed`; [`run_mpc_with`] takes any source.
+/// The noise is `config.noise` for `seed` ([`crate::SeededNoise`], white, by default);
+/// [`run_mpc_with`] takes any source.
 pub fn run_mpc<M, T>(
     env: &mut Data<M>,
     sim: &mut Sim<M>,
@@ -127,7 +128,7 @@ where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
 {
-    run_mpc_with(env, sim, task, config, steps, SeededNoise::new(seed), observer)
+    run_mpc_with(env, sim, task, config, steps, config.noise.seeded(seed, config.beta), observer)
 }
 
 /// [`run_mpc`] with the planner's draws from `noise`.

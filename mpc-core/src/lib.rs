@@ -25,6 +25,7 @@
 #![warn(missing_debug_implementations)]
 
 pub mod cartpole;
+pub mod colored;
 pub mod config;
 pub mod controller;
 pub mod episode;
@@ -33,8 +34,11 @@ pub mod mujoco;
 pub mod noise;
 pub mod observer;
 pub mod planner;
+pub mod preset;
 pub mod sim;
+pub mod spline;
 pub mod task;
+pub mod warm;
 
 pub use cartpole::Cartpole;
 pub use config::{Method, PlannerConfig};
@@ -42,8 +46,11 @@ pub use controller::Controller;
 pub use episode::{run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
 pub use mujoco::{Data, Model, State};
-pub use noise::{NoiseSource, RecordedNoise, Recorder, SeededNoise};
+pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
+pub use preset::Preset;
 pub use sim::{rollout_cost, Sim};
+pub use spline::{Interp, Spline};
 pub use task::{step_model, Task};
+pub use warm::WarmStart;

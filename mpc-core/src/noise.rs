@@ -1,14 +1,21 @@
 //! Where the planner's randomness comes from: a source of standard-normal draws.
 //!
-//! The planner asks for one `(N, H, nu)` block per iteration and fills nothing else
-//! from it, so a source fully determines a run. The default is seeded ChaCha; a caller
-//! can plug in its own, e.g. [`RecordedNoise`] to replay another run's draws exactly.
+//! The planner asks for one `(N, H, nu)` block per iteration (`(N, K, nu)` for a plan of
+//! K knots) and fills nothing else from it, so a source fully determines a run. The
+//! default is seeded ChaCha, white; [`ColoredNoise`] is correlated in time; a caller can
+//! plug in its own, e.g. [`RecordedNoise`] to replay another run's draws exactly.
+
+use std::fmt;
+use std::str::FromStr;
 
 use ndarray::{Array3, ArrayViewMut3};
 use ndarray_rand::rand_distr::StandardNormal;
 use ndarray_rand::RandomExt;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
+
+pub use crate::colored::ColoredNoise;
+use crate::error::{Error, Result};
 
 /// A source of the planner's standard-normal draws.
 pub trait NoiseSource {
@@ -19,6 +26,57 @@ pub trait NoiseSource {
 impl<S: NoiseSource + ?Sized> NoiseSource for &mut S {
     fn fill(&mut self, out: ArrayViewMut3<f64>) {
         (**self).fill(out)
+    }
+}
+
+impl<S: NoiseSource + ?Sized> NoiseSource for Box<S> {
+    fn fill(&mut self, out: ArrayViewMut3<f64>) {
+        (**self).fill(out)
+    }
+}
+
+/// Which seeded source [`crate::run_mpc`] draws from (`PlannerConfig::noise`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NoiseKind {
+    /// Independent standard normals, [`SeededNoise`]: the chapter's.
+    #[default]
+    White,
+    /// Power spectrum 1/f^beta along each sequence, [`ColoredNoise`].
+    Colored,
+}
+
+impl NoiseKind {
+    /// The lower-case name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            NoiseKind::White => "white",
+            NoiseKind::Colored => "colored",
+        }
+    }
+
+    /// The source of this kind for `seed` (`beta` is the colored spectrum's exponent).
+    pub fn seeded(self, seed: u64, beta: f64) -> Box<dyn NoiseSource + Send> {
+        match self {
+            NoiseKind::White => Box::new(SeededNoise::new(seed)),
+            NoiseKind::Colored => Box::new(ColoredNoise::new(seed, beta)),
+        }
+    }
+}
+
+impl fmt::Display for NoiseKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for NoiseKind {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "white" => Ok(NoiseKind::White),
+            "colored" => Ok(NoiseKind::Colored),
+            _ => Err(Error::InvalidConfig(format!("unknown noise `{s}` (expected white or colored)"))),
+        }
     }
 }
 

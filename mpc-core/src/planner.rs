@@ -5,11 +5,13 @@
 //! sampling distribution `iters` times. CEM and MPPI differ ONLY in how the scores
 //! update the mean ([`cem_update`] and [`mppi_update`], side by side below, with MJPC's
 //! predictive sampling, [`ps_update`], as a third); everything around them is
-//! identical: the course's "same file, one idea differs".
+//! identical: the course's "same file, one idea differs". The opt-in settings (colored
+//! noise, kept elites, the nominal, spline knots) change what is sampled and remembered,
+//! not the loop.
 
 use std::ops::Deref;
 
-use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView2, ArrayView3, Axis};
+use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView3, Axis};
 
 use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
@@ -18,6 +20,7 @@ use crate::noise::NoiseSource;
 use crate::observer::{Iteration, Observer};
 use crate::sim::Sim;
 use crate::task::Task;
+use crate::warm::WarmStart;
 
 // region: planner
 /// The std floor of CEM's refit: keeps the search from collapsing to zero width.
@@ -28,20 +31,22 @@ pub const CEM_STD_FLOOR: f64 = 0.05;
 pub struct Plan {
     /// The refined mean plan, `(H, nu)`; its first row is the action to execute now.
     pub mean: Array2<f64>,
+    /// The elites kept for the next step (`keep_elites`), best first, `(K, H, nu)`, unshifted.
+    pub elites: Array3<f64>,
     /// The first iteration's samples, `(N, H, nu)`, kept only to show the fan-out.
     pub first_samples: Array3<f64>,
     /// How many rollouts diverged (NaN/inf) and were scored as infinitely bad.
     pub diverged: usize,
 }
 
-/// Returns the refined plan for ONE control step from `start`. `mean` `(H, nu)` is
-/// warm-started from last step's plan, shifted one tick: most of the thinking carries
-/// over, so a couple of iterations is enough. The planner only ever touches `sim`.
+/// Returns the refined plan for ONE control step from `start`. `warm` is last step's
+/// plan (and any elites it kept), shifted one tick: most of the thinking carries over,
+/// so a couple of iterations is enough. The planner only ever touches `sim`.
 pub fn plan<M, T>(
     sim: &mut Sim<M>,
     task: &T,
     start: &State,
-    mean: ArrayView2<f64>,
+    warm: &WarmStart,
     config: &PlannerConfig,
     noise: &mut dyn NoiseSource,
     observer: &mut dyn Observer,
@@ -52,29 +57,34 @@ where
 {
     let (n, h, nu, nq) = (config.samples, config.horizon, sim.model().nu(), sim.model().nq());
     config.validate_for(nu, nq)?;
-    if mean.dim() != (h, nu) {
-        return Err(Error::Shape(format!("mean plan is {:?}, expected (horizon {h}, nu {nu})", mean.dim())));
-    }
-    let mut mean = mean.to_owned();
+    warm.check(h, nu)?;
+    let spline = config.spline()?; // a sequence's knots -> its H actions (every step a knot by default)
+    let mut mean = warm.mean.clone();
     let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
-    let mut draws = Array3::zeros((n, h, nu));
+    let mut kept = warm.elites.slice(s![..config.n_kept().min(warm.kept()), .., ..]).to_owned();
+    let mut draws = Array3::zeros((n, spline.len(h), nu));
     let mut costs = Array1::zeros(n);
     let mut paths = Array3::zeros(if observer.wants_rollout_paths() { (n, h, nq) } else { (0, 0, 0) });
     let mut first_samples = None;
     let mut diverged = 0;
     for index in 0..config.iters {
-        // sample N sequences around the current mean, clipped to the actuator range
+        // sample N sequences around the current mean (at its knots), clipped to the actuator range
         noise.fill(draws.view_mut());
-        if config.method == Method::Ps {
-            draws.index_axis_mut(Axis(0), 0).fill(0.0); // PS: the un-noised mean is always a candidate
+        if config.uses_nominal() {
+            draws.index_axis_mut(Axis(0), 0).fill(0.0); // the un-noised mean is always a candidate
         }
-        let samples = clip_to_ctrl_range(&mean + &std * &draws, sim.model());
+        let mut knots =
+            clip_to_ctrl_range(&spline.knots_of(mean.view()) + &spline.knots_of(std.view()) * &draws, sim.model());
+        // memory: the elites kept from the last iteration (or step, shifted) take the last slots
+        knots.slice_mut(s![n - kept.len_of(Axis(0)).., .., ..]).assign(&spline.knots_of_all(kept.view()));
+        let samples = spline.actions_of(knots);
         // (N,) score each plan, across the worker threads
         sim.rollout_costs(task, start, samples.view(), as_slice(&mut costs), as_slice(&mut paths))?;
         diverged += costs.iter().filter(|c| c.is_infinite()).count();
         if costs.iter().all(|c| c.is_infinite()) {
             return Err(Error::AllRolloutsDiverged);
         }
+        kept = samples.select(Axis(0), &elite_indices(costs.view(), config.n_kept()));
         match config.method {
             Method::Cem => (mean, std) = cem_update(samples.view(), costs.view(), config.n_elite()),
             Method::Mppi => mean = mppi_update(samples.view(), costs.view(), config.temperature),
@@ -93,7 +103,7 @@ where
         first_samples.get_or_insert(samples);
     }
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
-    Ok(Plan { mean, first_samples, diverged })
+    Ok(Plan { mean, elites: kept, first_samples, diverged })
 }
 
 fn as_slice<D: ndarray::Dimension>(a: &mut ndarray::Array<f64, D>) -> &mut [f64] {
