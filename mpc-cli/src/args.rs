@@ -2,8 +2,9 @@
 
 use std::path::PathBuf;
 
-use clap::{Parser, ValueEnum};
-use mpc_core::{Method, PlannerConfig};
+use clap::parser::ValueSource;
+use clap::{ArgMatches, CommandFactory, FromArgMatches, Parser, ValueEnum};
+use mpc_core::{Interp, Method, NoiseKind, PlannerConfig, Preset};
 
 /// Where every run writes its recording unless told otherwise, as the chapter does.
 pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
@@ -83,6 +84,44 @@ pub struct RunArgs {
     /// Rollout threads [default: the machine's available parallelism]. Any count gives the same bits.
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=256))]
     pub threads: Option<u32>,
+    /// Start from a named bundle of planner settings (`icem`: N 3, iters 1, colored noise beta 1.25, the best elite kept); flags given explicitly override it.
+    #[arg(long, value_enum)]
+    pub preset: Option<PresetArg>,
+    /// Where the planner's draws come from: white (the chapter's), or colored, correlated in time.
+    #[arg(long, value_enum, default_value_t = NoiseArg::White)]
+    pub noise: NoiseArg,
+    /// Colored noise: the power spectrum falls as 1/f^beta, beta in [0, 5] (0 white, 1 pink, 2 red).
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    pub beta: f64,
+    /// Share of the elites carried into the next iteration and, shifted one step, into the next control step, in [0, 1].
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub keep_elites: f64,
+    /// Always evaluate the warm-started mean as one of the N candidates (`--nominal false` turns a preset's off).
+    #[arg(long, num_args = 0..=1, default_missing_value = "true", default_value_t = false, action = clap::ArgAction::Set)]
+    pub nominal: bool,
+    /// Knots per sampled sequence over the horizon; 0 is one value per step.
+    #[arg(long, default_value_t = 0)]
+    pub knots: usize,
+    /// How the actions between knots are filled in: held (zero) or straight lines (linear).
+    #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
+    pub interp: InterpArg,
+    /// The flags given on the command line (filled in by [`parse`]); a preset yields to them.
+    #[arg(skip)]
+    pub given: Vec<String>,
+}
+
+/// Parses the command line, noting which episode flags were given explicitly so that a
+/// `--preset` yields to them.
+pub fn parse() -> Args {
+    let matches = Args::command().get_matches();
+    let mut args = Args::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    args.run.note_given(&matches);
+    match (&mut args.command, matches.subcommand()) {
+        (Some(Subcommand::Sweep(sweep)), Some((_, m))) => sweep.run.note_given(m),
+        (Some(Subcommand::Budget(budget)), Some((_, m))) => budget.run.note_given(m),
+        _ => {}
+    }
+    args
 }
 
 #[derive(Debug, clap::Subcommand)]
@@ -91,6 +130,8 @@ pub enum Subcommand {
     Bench(crate::bench::BenchArgs),
     /// Run a grid of seeds x methods and print one table (or one JSON object per run).
     Sweep(crate::sweep::SweepArgs),
+    /// Find the fewest samples N that still swing up and hold on every seed, per method and preset.
+    Budget(crate::budget::BudgetArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -107,6 +148,56 @@ impl From<MethodArg> for Method {
             MethodArg::Cem => Method::Cem,
             MethodArg::Mppi => Method::Mppi,
             MethodArg::Ps => Method::Ps,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PresetArg {
+    /// The chapter's defaults.
+    Chapter,
+    /// 5 linear knots, N 4, iters 1.
+    Spline,
+    /// iCEM-style: colored noise (beta 2), the best elite kept and shifted, the mean a candidate; N 3, iters 1.
+    Icem,
+}
+
+impl From<PresetArg> for Preset {
+    fn from(p: PresetArg) -> Preset {
+        match p {
+            PresetArg::Chapter => Preset::Chapter,
+            PresetArg::Spline => Preset::Spline,
+            PresetArg::Icem => Preset::Icem,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum NoiseArg {
+    White,
+    Colored,
+}
+
+impl From<NoiseArg> for NoiseKind {
+    fn from(n: NoiseArg) -> NoiseKind {
+        match n {
+            NoiseArg::White => NoiseKind::White,
+            NoiseArg::Colored => NoiseKind::Colored,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum InterpArg {
+    Zero,
+    Linear,
+}
+
+impl From<InterpArg> for Interp {
+    fn from(i: InterpArg) -> Interp {
+        match i {
+            InterpArg::Zero => Interp::Zero,
+            InterpArg::Linear => Interp::Linear,
         }
     }
 }
@@ -140,9 +231,23 @@ impl RunArgs {
         }
     }
 
-    /// The planner configuration these flags ask for with `method`, `--break` applied.
+    /// Records which of `matches`' arguments came from the command line.
+    pub fn note_given(&mut self, matches: &ArgMatches) {
+        self.given = (matches.ids())
+            .filter(|id| matches.value_source(id.as_str()) == Some(ValueSource::CommandLine))
+            .map(|id| id.to_string())
+            .collect();
+    }
+
+    /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
     pub fn planner_config(&self, method: Method) -> PlannerConfig {
-        let mut config = PlannerConfig {
+        self.planner_config_with(method, self.preset.map(Preset::from))
+    }
+
+    /// [`RunArgs::planner_config`] starting from `preset` instead of `--preset`: its
+    /// settings, except those whose flags were given explicitly.
+    pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
+        let flags = PlannerConfig {
             method,
             horizon: self.horizon,
             samples: self.samples,
@@ -150,7 +255,28 @@ impl RunArgs {
             init_std: self.init_std,
             elite_frac: self.elite_frac,
             temperature: self.temperature,
-            ..PlannerConfig::default()
+            noise: self.noise.into(),
+            beta: self.beta,
+            keep_elites: self.keep_elites,
+            nominal: self.nominal,
+            knots: self.knots,
+            interp: self.interp.into(),
+        };
+        let mut config = match preset {
+            None => flags,
+            Some(preset) => {
+                let mut config = preset.config(method);
+                macro_rules! given_wins {
+                    ($($field:ident),*) => {$(
+                        if self.given.iter().any(|g| g == stringify!($field)) {
+                            config.$field = flags.$field;
+                        }
+                    )*};
+                }
+                given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
+                given_wins!(noise, beta, keep_elites, nominal, knots, interp);
+                config
+            }
         };
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,

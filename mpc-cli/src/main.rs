@@ -2,6 +2,7 @@
 
 mod args;
 mod bench;
+mod budget;
 mod capture;
 mod output;
 mod play;
@@ -15,7 +16,6 @@ mod sweep;
 use std::path::Path;
 use std::process::ExitCode;
 
-use clap::Parser;
 use mpc_core::{Observer, Task};
 
 use crate::args::Args;
@@ -83,7 +83,7 @@ fn run(args: &Args) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    let args = Args::parse();
+    let args = args::parse();
     if let Err(message) = output::clean_up_on_interrupt() {
         eprintln!("error: {message}");
         return ExitCode::FAILURE;
@@ -91,6 +91,7 @@ fn main() -> ExitCode {
     let result = match &args.command {
         Some(args::Subcommand::Bench(bench)) => bench::run(bench),
         Some(args::Subcommand::Sweep(sweep)) => sweep::run(sweep),
+        Some(args::Subcommand::Budget(budget)) => budget::run(budget),
         None => run(&args),
     };
     match result {

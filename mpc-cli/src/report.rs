@@ -35,6 +35,14 @@ pub struct Report {
     pub init_std: f64,
     pub elite_frac: f64,
     pub temperature: f64,
+    /// The preset the settings started from, if any (`--preset`).
+    pub preset: Option<&'static str>,
+    pub noise: &'static str,
+    pub beta: f64,
+    pub keep_elites: f64,
+    pub nominal: bool,
+    pub knots: usize,
+    pub interp: &'static str,
     pub steps: usize,
     pub model: String,
     pub device: &'static str,
@@ -64,6 +72,13 @@ impl Report {
             init_std: config.init_std,
             elite_frac: config.elite_frac,
             temperature: config.temperature,
+            preset: run.preset.map(|p| mpc_core::Preset::from(p).name()),
+            noise: config.noise.name(),
+            beta: config.beta,
+            keep_elites: config.keep_elites,
+            nominal: config.nominal,
+            knots: config.knots,
+            interp: config.interp.name(),
             steps: run.steps,
             model: model.display().to_string(),
             device: "cpu",
@@ -78,6 +93,27 @@ impl Report {
         }
     }
 
+    /// The opt-in settings that are on, for the table's header line; empty for the chapter's.
+    fn options(&self) -> String {
+        let mut s = String::new();
+        if let Some(preset) = self.preset {
+            let _ = write!(s, " preset={preset}");
+        }
+        if self.noise != "white" {
+            let _ = write!(s, " noise={}(beta={})", self.noise, self.beta);
+        }
+        if self.keep_elites > 0.0 {
+            let _ = write!(s, " keep_elites={}", self.keep_elites);
+        }
+        if self.nominal {
+            s += " nominal";
+        }
+        if self.knots > 0 {
+            let _ = write!(s, " knots={}({})", self.knots, self.interp);
+        }
+        s
+    }
+
     pub fn json(&self) -> String {
         serde_json::to_string(self).expect("a report of plain numbers and strings serialises")
     }
@@ -88,7 +124,7 @@ impl Report {
         let brk = self.break_.map(|b| format!("  --break {b}")).unwrap_or_default();
         let _ = writeln!(
             s,
-            "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{brk}",
+            "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{}{brk}",
             self.seed,
             self.method,
             self.horizon,
@@ -97,7 +133,8 @@ impl Report {
             self.init_std,
             self.elite_frac,
             self.temperature,
-            self.steps
+            self.steps,
+            self.options()
         );
         let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", "upright frac");
         let _ =

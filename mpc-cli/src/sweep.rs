@@ -12,7 +12,7 @@ use crate::play::{play, validated_config, Setup};
 use crate::report::Report;
 
 /// Seeds as `A..=B`, `A..B` or a comma list.
-fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
+pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
     let num = |t: &str| t.trim().parse::<u64>().map_err(|e| format!("`{t}` is not a seed: {e}"));
     let seeds: Vec<u64> = if let Some((a, b)) = s.split_once("..=") {
         (num(a)?..=num(b)?).collect()
