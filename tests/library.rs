@@ -185,7 +185,7 @@ fn an_observer_sees_every_iteration_with_the_planners_own_numbers() {
         &mut sim,
         &task,
         &world.snapshot(),
-        Array2::zeros((25, 1)).view(),
+        &mpc_core::WarmStart::zeros(25, 1),
         &config,
         &mut SeededNoise::new(1),
         &mut seen,
