@@ -2,16 +2,14 @@
 //! preset, and each iteration count, the smallest N on a grid that swings up and holds
 //! (upright_frac 1.00) on every seed. A benchmark: it reports, it judges nothing.
 
-use std::io::IsTerminal;
-
 use clap::Args as ClapArgs;
-use indicatif::{ProgressBar, ProgressStyle};
+use indicatif::ProgressBar;
 use mpc_core::{Method, PlannerConfig, Preset, Task};
 use serde::Serialize;
 
 use crate::args::{MethodArg, PresetArg, RunArgs};
 use crate::play::{play, validated_config, Setup};
-use crate::sweep::parse_seeds;
+use crate::sweep::{parse_seeds, progress_bar};
 
 /// Find the fewest samples N that still swing up and hold on every seed.
 #[derive(Debug, ClapArgs)]
@@ -149,17 +147,11 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
             validated_config(&run_for(args, search.preset, samples, search.iters), search.method.into())?;
         }
     }
-    let setup = Setup::load(args.run.model.as_deref())?;
+    let setup = Setup::load(args.run.model.as_deref())?.with_plan_model(&args.run)?;
     let default_steps =
         (args.run.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
 
-    let bar = if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(searches.len() as u64);
-        bar.set_style(ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").expect("a valid template"));
-        bar
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = progress_bar(searches.len());
     if !args.json {
         println!(
             "{:<10}{:<9}{:>6}{:>6}{:>17}{:>9}{:>11}{:>15}{:>12}",

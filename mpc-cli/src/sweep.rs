@@ -28,6 +28,17 @@ pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
     }
 }
 
+/// A bar on stderr for `len` runs when stderr is a terminal; a hidden one otherwise, so
+/// logs and pipes get no control characters.
+pub fn progress_bar(len: usize) -> ProgressBar {
+    if !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(len as u64);
+    bar.set_style(ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").expect("a valid template"));
+    bar
+}
+
 /// Run a grid of seeds x methods.
 #[derive(Debug, ClapArgs)]
 pub struct SweepArgs {
@@ -51,13 +62,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     let setup = Setup::load(args.run.model.as_deref())?.with_plan_model(&args.run)?;
     let runs: Vec<(MethodArg, u64)> =
         args.methods.iter().flat_map(|&m| args.seeds.iter().map(move |&s| (m, s))).collect();
-    let bar = if std::io::stderr().is_terminal() {
-        let bar = ProgressBar::new(runs.len() as u64);
-        bar.set_style(ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").expect("a valid template"));
-        bar
-    } else {
-        ProgressBar::hidden()
-    };
+    let bar = progress_bar(runs.len());
     let brk = args.run.break_.map(|b| format!(" --break {}", b.name())).unwrap_or_default();
     if !args.json {
         println!(
