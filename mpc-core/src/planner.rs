@@ -11,7 +11,7 @@
 
 use std::ops::Deref;
 
-use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView3, Axis};
+use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView3, ArrayViewMut2, Axis};
 
 use crate::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
@@ -166,7 +166,7 @@ fn clip_to_ctrl_range(mut samples: Array3<f64>, model: &Model) -> Array3<f64> {
 
 /// Warm start for the next tick: drop the action just executed, move every later
 /// action one slot earlier, and fill the new last slot with 0.
-pub fn shift_mean(mean: &mut Array2<f64>) {
+pub fn shift_mean(mut mean: ArrayViewMut2<f64>) {
     let h = mean.nrows();
     for t in 1..h {
         let (mut earlier, later) = mean.multi_slice_mut((s![t - 1, ..], s![t, ..]));

@@ -31,12 +31,8 @@ impl WarmStart {
     /// One tick later: every plan drops the action just executed, moves each later one
     /// slot earlier and gets 0 as its new last action.
     pub fn shift(&mut self) {
-        shift_mean(&mut self.mean);
-        for mut elite in self.elites.outer_iter_mut() {
-            let mut owned = elite.to_owned();
-            shift_mean(&mut owned);
-            elite.assign(&owned);
-        }
+        shift_mean(self.mean.view_mut());
+        self.elites.outer_iter_mut().for_each(shift_mean);
     }
 
     /// `Err` unless the mean is `(horizon, nu)` and every elite too.
