@@ -2,7 +2,7 @@
 //! shipped assets are. The tests themselves run the real binary on `assets/`.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::{Child, Command, Output};
 
 /// The `mpc` binary built by `mpc-cli` into this profile's target directory.
 pub fn mpc_binary() -> PathBuf {
@@ -40,4 +40,54 @@ pub fn run_json(args: &[&str]) -> serde_json::Value {
     let out = run_mpc(&all);
     assert!(out.status.success(), "mpc {all:?} failed: {}", String::from_utf8_lossy(&out.stderr));
     serde_json::from_slice(&out.stdout).expect("mpc --json prints one JSON object")
+}
+
+/// A spawned child process that is killed and reaped when the guard drops, on every
+/// path out of a test, a panic included: no test leaves an `mpc` running after it.
+#[derive(Debug)]
+pub struct ChildGuard(Option<Child>);
+
+impl ChildGuard {
+    /// Spawns `command` under the guard.
+    pub fn spawn(command: &mut Command) -> ChildGuard {
+        ChildGuard(Some(command.spawn().expect("the child process starts")))
+    }
+
+    /// The child's process id.
+    pub fn id(&self) -> u32 {
+        self.child().id()
+    }
+
+    /// Whether the child has exited (and reaps it if so).
+    pub fn has_exited(&mut self) -> bool {
+        self.0.as_mut().expect("the child is still guarded").try_wait().expect("try_wait").is_some()
+    }
+
+    /// Sends SIGINT (as Ctrl-C would) from this process, with no external `kill` program.
+    #[cfg(unix)]
+    pub fn interrupt(&self) {
+        use nix::sys::signal::{kill, Signal};
+        use nix::unistd::Pid;
+        let pid = Pid::from_raw(i32::try_from(self.id()).expect("a pid fits in i32"));
+        kill(pid, Signal::SIGINT).expect("SIGINT is delivered to the child");
+    }
+
+    /// Waits for the child to exit and collects its output; the guard is spent.
+    pub fn wait_with_output(mut self) -> Output {
+        self.0.take().expect("the child is still guarded").wait_with_output().expect("wait for the child")
+    }
+
+    fn child(&self) -> &Child {
+        self.0.as_ref().expect("the child is still guarded")
+    }
+}
+
+impl Drop for ChildGuard {
+    fn drop(&mut self) {
+        if let Some(mut child) = self.0.take() {
+            // Already exited is fine: kill then fails, and wait reaps it either way.
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+    }
 }

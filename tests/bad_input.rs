@@ -7,7 +7,7 @@ use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use mpc_swingup::{asset, mpc_binary, run_mpc_in};
+use mpc_swingup::{asset, mpc_binary, run_mpc_in, ChildGuard};
 
 fn cartpole_xml() -> String {
     fs::read_to_string(asset("cartpole.xml")).unwrap()
@@ -107,23 +107,21 @@ fn bad_numbers_are_rejected_before_any_work() {
 
 /// Runs `mpc` and waits at most `limit`; panics (after killing it) if it takes longer.
 fn run_bounded(dir: &Path, args: &[&str], limit: Duration) -> Output {
-    let mut child = Command::new(mpc_binary())
-        .current_dir(dir)
-        .args(args)
-        .stdin(Stdio::null())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    let mut child = ChildGuard::spawn(
+        Command::new(mpc_binary())
+            .current_dir(dir)
+            .args(args)
+            .stdin(Stdio::null())
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped()),
+    );
     let t0 = Instant::now();
-    while child.try_wait().unwrap().is_none() {
-        if t0.elapsed() > limit {
-            child.kill().unwrap();
-            panic!("mpc {args:?} ran past {limit:?}: the error did not come before the episode");
-        }
+    while !child.has_exited() {
+        // The guard kills and reaps the child as the panic unwinds.
+        assert!(t0.elapsed() <= limit, "mpc {args:?} ran past {limit:?}: the error did not come before the episode");
         std::thread::sleep(Duration::from_millis(20));
     }
-    child.wait_with_output().unwrap()
+    child.wait_with_output()
 }
 
 #[test]
@@ -169,6 +167,7 @@ fn missing_output_directories_are_created() {
     }
 }
 
+#[cfg(unix)]
 #[test]
 fn sigint_during_the_episode_leaves_the_previous_files_and_nothing_partial() {
     let dir = tempfile::tempdir().unwrap();
@@ -177,13 +176,14 @@ fn sigint_during_the_episode_leaves_the_previous_files_and_nothing_partial() {
     for name in ["t.csv", "r.rrd", "p.svg"] {
         fs::write(out_dir.join(name), format!("previous {name}")).unwrap();
     }
-    let child = Command::new(mpc_binary())
-        .current_dir(dir.path())
-        .args(["--steps", "1000000", "--trajectory", "out/t.csv", "--rrd", "out/r.rrd", "--plot", "out/p.svg"])
-        .stdout(Stdio::null())
-        .stderr(Stdio::piped())
-        .spawn()
-        .unwrap();
+    // The guard kills and reaps the child on every way out of this test, a panic included.
+    let child = ChildGuard::spawn(
+        Command::new(mpc_binary())
+            .current_dir(dir.path())
+            .args(["--steps", "1000000", "--trajectory", "out/t.csv", "--rrd", "out/r.rrd", "--plot", "out/p.svg"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped()),
+    );
     // Wait until the run has reserved its three temporary files, i.e. it is planning.
     let t0 = Instant::now();
     while fs::read_dir(&out_dir).unwrap().count() < 6 {
@@ -191,9 +191,8 @@ fn sigint_during_the_episode_leaves_the_previous_files_and_nothing_partial() {
         std::thread::sleep(Duration::from_millis(20));
     }
     std::thread::sleep(Duration::from_millis(200));
-    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
-    assert!(status.success());
-    let out = child.wait_with_output().unwrap();
+    child.interrupt();
+    let out = child.wait_with_output();
     assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
     let mut names: Vec<String> =
         fs::read_dir(&out_dir).unwrap().map(|e| e.unwrap().file_name().into_string().unwrap()).collect();

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::parser::ValueSource;
 use clap::{ArgMatches, CommandFactory, FromArgMatches, Parser, ValueEnum};
-use mpc_core::{Interp, Method, NoiseKind, PlannerConfig, Preset};
+use mpc_core::{Interp, Method, NoiseKind, PlannerConfig, Preset, TaskName};
 
 /// Where every run writes its recording unless told otherwise, as the chapter does.
 pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
@@ -51,6 +51,9 @@ pub struct Args {
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
 pub struct RunArgs {
+    /// The task (`mpc tasks` lists them); its own defaults (steps, look-ahead, ...) apply unless flags say otherwise.
+    #[arg(long, default_value = "cartpole")]
+    pub task: String,
     /// Look-ahead H, control steps.
     #[arg(long, default_value_t = 25)]
     pub horizon: usize,
@@ -69,13 +72,13 @@ pub struct RunArgs {
     /// MPPI softmax temperature, > 0.
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     pub temperature: f64,
-    /// Episode length, control steps (50 Hz).
+    /// Episode length, control steps (50 Hz) [default: the task's; 120 for the cartpole].
     #[arg(long, default_value_t = 120)]
     pub steps: usize,
     /// Cripple the planner: `horizon` sets H = 3, `samples` sets N = 3.
     #[arg(long = "break", value_enum)]
     pub break_: Option<Break>,
-    /// MJCF model [default: assets/cartpole.xml, found from the current directory upward].
+    /// MJCF model [default: the task's, e.g. assets/cartpole.xml, found from the current directory upward].
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// The model the planner rolls through, when it differs from the world's `--model`.
@@ -139,6 +142,8 @@ pub enum Subcommand {
     Sweep(crate::sweep::SweepArgs),
     /// Find the fewest samples N that still swing up and hold on every seed, per method and preset.
     Budget(crate::budget::BudgetArgs),
+    /// List the tasks `--task` takes, one line each.
+    Tasks,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -272,12 +277,23 @@ impl RunArgs {
         }
     }
 
-    /// Records which of `matches`' arguments came from the command line.
+    /// Records which of `matches`' arguments came from the command line, and gives the
+    /// task's own episode length where `--steps` was not given.
     pub fn note_given(&mut self, matches: &ArgMatches) {
         self.given = (matches.ids())
             .filter(|id| matches.value_source(id.as_str()) == Some(ValueSource::CommandLine))
             .map(|id| id.to_string())
             .collect();
+        if let Ok(task) = self.task_name() {
+            if !self.given.iter().any(|g| g == "steps") {
+                self.steps = task.defaults().steps;
+            }
+        }
+    }
+
+    /// The task `--task` names; an unknown name is an error that lists the known ones.
+    pub fn task_name(&self) -> Result<TaskName, String> {
+        self.task.parse().map_err(|e: mpc_core::Error| e.to_string())
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
@@ -285,8 +301,9 @@ impl RunArgs {
         self.planner_config_with(method, self.preset.map(Preset::from))
     }
 
-    /// [`RunArgs::planner_config`] starting from `preset` instead of `--preset`: its
-    /// settings, except those whose flags were given explicitly.
+    /// [`RunArgs::planner_config`] starting from `preset` instead of `--preset`: the
+    /// task's defaults, changed by the preset, then every flag given explicitly. For the
+    /// cartpole without a preset that is exactly the flags (its defaults are the chapter's).
     pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
         let flags = PlannerConfig {
             method,
@@ -303,10 +320,12 @@ impl RunArgs {
             knots: self.knots,
             interp: self.interp.into(),
         };
-        let mut config = match preset {
-            None => flags,
-            Some(preset) => {
-                let mut config = preset.config(method);
+        let task = self.task_name().unwrap_or_default();
+        let mut config = match (preset, task) {
+            (None, TaskName::Cartpole) => flags,
+            (preset, task) => {
+                let base = PlannerConfig { method, ..task.defaults().config };
+                let mut config = preset.map_or(base.clone(), |p| p.apply(base));
                 macro_rules! given_wins {
                     ($($field:ident),*) => {$(
                         if self.given.iter().any(|g| g == stringify!($field)) {

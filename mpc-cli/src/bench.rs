@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use clap::Args as ClapArgs;
 use mpc_core::{
-    plan, rollout_cost, run_mpc, step_model, Cartpole, Data, Method, Model, PlannerConfig, Preset, Sim, Task, WarmStart,
+    plan, rollout_cost, run_mpc, step_task, Data, Method, Model, PlannerConfig, Preset, Sim, Task, TaskName, WarmStart,
 };
 use ndarray::Array2;
 
@@ -54,24 +54,24 @@ fn percentile(sorted: &[f64], p: f64) -> f64 {
 }
 
 /// The floor: `n` `mj_step`s on one data in MuJoCo's own C loop, us per step.
-fn floor_us(model: &Model, task: &Cartpole, n: usize) -> mpc_core::Result<f64> {
+fn floor_us(model: &Model, task: &impl Task, n: usize) -> mpc_core::Result<f64> {
     let mut data = Data::new(model)?;
     task.reset(&mut data)?;
-    data.ctrl_mut()[0] = 0.3;
+    data.ctrl_mut().fill(0.3);
     data.step(1000)?; // warm up
     task.reset(&mut data)?;
-    data.ctrl_mut()[0] = 0.3;
+    data.ctrl_mut().fill(0.3);
     let t0 = Instant::now();
     data.step(n)?;
     Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
 }
 
 /// A start in the middle of a swing, where plans are not trivial.
-fn mid_swing(model: &Model, task: &Cartpole) -> mpc_core::Result<mpc_core::State> {
+fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::State> {
     let mut data = Data::new(model)?;
     task.reset(&mut data)?;
     for t in 0..40 {
-        step_model(&mut data, &[if t % 16 < 8 { 1.0 } else { -1.0 }], task.frame_skip())?;
+        step_task(&mut data, task, &vec![if t % 16 < 8 { 1.0 } else { -1.0 }; model.nu()])?;
     }
     Ok(data.snapshot())
 }
@@ -94,7 +94,7 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
     let csv = PendingFile::reserve(&args.csv)?;
-    let Setup { model_path, model, task, .. } = Setup::load(args.model.as_deref())?;
+    let Setup { model_path, model, task, .. } = Setup::load_task(args.model.as_deref(), TaskName::Cartpole)?;
     let model_path = model_path.as_path();
     let err = |e: mpc_core::Error| e.to_string();
     let config = PlannerConfig::default();

@@ -4,7 +4,7 @@
 
 use clap::Args as ClapArgs;
 use indicatif::ProgressBar;
-use mpc_core::{Method, PlannerConfig, Preset, Task};
+use mpc_core::{Method, Preset, Task};
 use serde::Serialize;
 
 use crate::args::{MethodArg, PresetArg, RunArgs};
@@ -98,9 +98,10 @@ fn try_samples(
         bar.set_message(format!("{} N {} iters {} seed {seed}", Method::from(method), run.samples, run.iters));
         let played = play(setup, run, method.into(), seed, &mut ())?;
         let metrics = played.mpc.metrics(setup.task.success_threshold());
-        let Some(up) = metrics.first_upright_step.filter(|_| metrics.upright_frac == 1.0) else {
+        if !setup.task.succeeded(&played.mpc.progress()) {
             return Ok(None);
-        };
+        }
+        let up = metrics.first_upright_step.unwrap_or(0);
         (cost, first, wall) = (cost + metrics.mean_cost, first + up as f64, wall + played.wall_s);
         model_mj_steps = played.mpc.sim_mj_steps;
     }
@@ -120,7 +121,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     if args.sample_grid.is_empty() || args.iter_grid.is_empty() {
         return Err("--sample-grid and --iter-grid need at least one value each".into());
     }
-    let default = PlannerConfig::default();
+    let default = args.run.task_name()?.defaults().config;
     let defaults = (!args.no_default).then(|| args.methods.iter()).into_iter().flatten().map(|&method| Search {
         label: "default",
         preset: PresetArg::Chapter,
@@ -147,7 +148,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
             validated_config(&run_for(args, search.preset, samples, search.iters), search.method.into())?;
         }
     }
-    let setup = Setup::load(args.run.model.as_deref())?.with_plan_model(&args.run)?;
+    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
     let default_steps =
         (args.run.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
 

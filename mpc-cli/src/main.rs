@@ -42,6 +42,9 @@ fn reserve_recording(args: &Args) -> Result<Option<PendingFile>, String> {
 fn run(args: &Args) -> Result<(), String> {
     let run = &args.run;
     validated_config(run, args.method.into())?;
+    if args.plot.is_some() && run.task_name()? != mpc_core::TaskName::Cartpole {
+        return Err(format!("--plot draws the cartpole's poster; the {} has none yet", run.task));
+    }
     if args.plot.is_some() && args.plot_step >= run.steps {
         return Err(format!("--plot-step {} is past the episode's last step ({})", args.plot_step, run.steps - 1));
     }
@@ -50,7 +53,7 @@ fn run(args: &Args) -> Result<(), String> {
     let recording = reserve_recording(args)?;
     let poster = args.plot.as_deref().map(PendingFile::reserve).transpose()?;
 
-    let setup = Setup::load(run.model.as_deref())?.with_plan_model(run)?;
+    let setup = Setup::load(run)?.with_plan_model(run)?;
     let task = setup.task;
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
@@ -58,18 +61,20 @@ fn run(args: &Args) -> Result<(), String> {
     let played = play(&setup, run, args.method.into(), args.seed, observer)?;
     let (mpc, random) = (&played.mpc, &played.random);
 
-    let report = Report::new(run, args.seed, &setup.model_path, &played, task.success_threshold());
+    let report = Report::new(run, args.seed, &setup.model_path, &played, &task);
     if let Some(file) = trajectory {
         file.commit_bytes(trajectory_csv(&task, mpc).as_bytes())?;
     }
-    let scene = Scene::new(&setup.model, task).map_err(|e| e.to_string())?;
-    if let Some(file) = poster {
-        plot::poster(file, &scene, mpc, random, &capture.steps[args.plot_step], args.plot_step, &report)?;
+    let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
+    if let (Some(file), Some(scene)) = (poster, &scene) {
+        plot::poster(file, scene, mpc, random, &capture.steps[args.plot_step], args.plot_step, &report)?;
     }
     #[cfg(feature = "rerun")]
     if let Some(file) = recording {
         let threshold = task.success_threshold();
-        let data = recording::RunData { scene, mpc, random, fans: &capture.steps, threshold, summary: report.table() };
+        let task = task.name();
+        let data =
+            recording::RunData { task, scene, mpc, random, fans: &capture.steps, threshold, summary: report.table() };
         recording::write(file, "mpc-swingup", &data)?;
     }
     #[cfg(not(feature = "rerun"))]
@@ -82,6 +87,15 @@ fn run(args: &Args) -> Result<(), String> {
     Ok(())
 }
 
+/// `mpc tasks`: each task's name, its defaults and what success means.
+fn list_tasks() {
+    for task in mpc_core::TaskName::ALL {
+        let d = task.defaults();
+        let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
+        println!("{:10} steps {:3}  H {:3}{knots:9}  {}", task.name(), d.steps, d.config.horizon, task.summary());
+    }
+}
+
 fn main() -> ExitCode {
     let args = args::parse();
     if let Err(message) = output::clean_up_on_interrupt() {
@@ -92,6 +106,10 @@ fn main() -> ExitCode {
         Some(args::Subcommand::Bench(bench)) => bench::run(bench),
         Some(args::Subcommand::Sweep(sweep)) => sweep::run(sweep),
         Some(args::Subcommand::Budget(budget)) => budget::run(budget),
+        Some(args::Subcommand::Tasks) => {
+            list_tasks();
+            Ok(())
+        }
         None => run(&args),
     };
     match result {

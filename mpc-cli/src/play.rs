@@ -4,20 +4,23 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use mpc_core::{run_mpc, run_random, Cartpole, Data, Episode, Method, Model, Observer, Parameter, PlannerConfig, Sim};
+use mpc_core::{
+    run_mpc, run_random, BuiltinTask, Data, Episode, Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
+};
 
 use crate::args::{ModelError, RunArgs};
 
-/// The cartpole shipped in `assets/`, looked for from the current directory upward,
-/// then in the checkout this binary was built from.
-pub fn default_model() -> PathBuf {
-    const ASSET: &str = "assets/cartpole.xml";
+/// The task's model shipped in `assets/` (the cartpole's is `assets/cartpole.xml`),
+/// looked for from the current directory upward, then in the checkout this binary was
+/// built from.
+pub fn default_model(task: TaskName) -> PathBuf {
+    let asset = Path::new("assets").join(task.asset());
     if let Ok(cwd) = std::env::current_dir() {
-        if let Some(found) = cwd.ancestors().map(|dir| dir.join(ASSET)).find(|p| p.is_file()) {
+        if let Some(found) = cwd.ancestors().map(|dir| dir.join(&asset)).find(|p| p.is_file()) {
             return found;
         }
     }
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(ASSET)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(asset)
 }
 
 /// The loaded model and task, shared by every episode of a command.
@@ -26,16 +29,22 @@ pub struct Setup {
     pub model_path: PathBuf,
     /// The world's model.
     pub model: Model,
-    pub task: Cartpole,
+    pub task: BuiltinTask,
     /// The planner's model, when it differs from the world's (`--plan-model`, `--model-error`).
     pub plan_model: Option<Model>,
 }
 
 impl Setup {
-    pub fn load(model: Option<&Path>) -> Result<Setup, String> {
-        let model_path = model.map_or_else(default_model, Path::to_path_buf);
+    /// Loads the model of `run` (`--model`, or the task's own) and builds its task.
+    pub fn load(run: &RunArgs) -> Result<Setup, String> {
+        Setup::load_task(run.model.as_deref(), run.task_name()?)
+    }
+
+    /// Loads `model` (or `task`'s own) and builds `task` over it.
+    pub fn load_task(model: Option<&Path>, task: TaskName) -> Result<Setup, String> {
+        let model_path = model.map_or_else(|| default_model(task), Path::to_path_buf);
         let model = Model::from_xml(&model_path).map_err(|e| e.to_string())?;
-        let task = Cartpole::new(&model).map_err(|e| e.to_string())?;
+        let task = task.build(&model).map_err(|e| e.to_string())?;
         Ok(Setup { model_path, model, task, plan_model: None })
     }
 
@@ -49,7 +58,7 @@ impl Setup {
         let mut plan_model = Model::from_xml(path).map_err(|e| e.to_string())?;
         let same_shape =
             (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
-        if !same_shape || Cartpole::new(&plan_model).ok() != Some(self.task) {
+        if !same_shape || self.task.name().build(&plan_model).ok() != Some(self.task) {
             return Err(format!("the plan model {} does not have the world's joints and actuators", path.display()));
         }
         for &(error, factor) in &run.model_error {

@@ -2,7 +2,7 @@
 //! summary, on the timeline `step` (no wall-clock timeline, so two runs of one seed
 //! record the same data). Written to a temporary file and renamed into place complete.
 
-use mpc_core::{Episode, StepRecord};
+use mpc_core::{Episode, StepRecord, TaskName};
 use rerun::{
     Boxes2D, Boxes3D, Color, LineStrips2D, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
     TextLog, ViewCoordinates,
@@ -15,7 +15,9 @@ use crate::scene::Scene;
 /// What a recording is made from.
 #[derive(Debug)]
 pub struct RunData<'a> {
-    pub scene: Scene,
+    pub task: TaskName,
+    /// The cartpole's scene; `None` for tasks that have none yet (plots only).
+    pub scene: Option<Scene>,
     pub mpc: &'a Episode,
     pub random: &'a Episode,
     pub fans: &'a [StepFan],
@@ -38,16 +40,48 @@ fn flat(p: [f64; 2]) -> [f32; 2] {
     [p[0] as f32, -p[1] as f32]
 }
 
-fn log_static_styles(rec: &RecordingStream) -> Result<(), String> {
+/// Where the progress readout goes: the cartpole's `plots/upright_cos` (the chapter's
+/// name), every other task's `plots/progress`.
+fn progress_path(task: TaskName) -> &'static str {
+    if task == TaskName::Cartpole {
+        "plots/upright_cos"
+    } else {
+        "plots/progress"
+    }
+}
+
+/// The action's plot: `plots/action` for one actuator, `plots/action/I` for several.
+fn action_paths(nu: usize) -> Vec<String> {
+    if nu == 1 {
+        vec!["plots/action".into()]
+    } else {
+        (0..nu).map(|i| format!("plots/action/{i}")).collect()
+    }
+}
+
+fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
+    let progress = progress_path(data.task);
+    let threshold_name = if data.task == TaskName::Cartpole {
+        "upright (cos 0.9)".into()
+    } else {
+        format!("threshold ({})", data.threshold)
+    };
     let series = [
-        ("plots/upright_cos/mpc", "MPC", ORANGE),
-        ("plots/upright_cos/random", "random (no plan)", GREY),
-        ("plots/upright_cos/threshold", "upright (cos 0.9)", RED),
-        ("plots/cost", "realised cost", ORANGE),
-        ("plots/action", "action", BLUE),
+        (format!("{progress}/mpc"), "MPC".to_string(), ORANGE),
+        (format!("{progress}/random"), "random (no plan)".into(), GREY),
+        (format!("{progress}/threshold"), threshold_name, RED),
+        ("plots/cost".into(), "realised cost".into(), ORANGE),
     ];
     for (path, name, color) in series {
         rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([color])).map_err(err)?;
+    }
+    let nu = data.mpc.steps.first().map_or(1, |s| s.action.len());
+    for (i, path) in action_paths(nu).into_iter().enumerate() {
+        let name = if nu == 1 { "action".to_string() } else { format!("action {i}") };
+        rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([BLUE])).map_err(err)?;
+    }
+    if data.scene.is_none() {
+        return Ok(());
     }
     rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
     rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
@@ -87,30 +121,36 @@ fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), St
     Ok(())
 }
 
-fn log_step(rec: &RecordingStream, scene: &Scene, r: &StepRecord, threshold: f64) -> Result<(), String> {
-    rec.log("plots/upright_cos/mpc", &Scalars::single(r.progress)).map_err(err)?;
-    rec.log("plots/upright_cos/threshold", &Scalars::single(threshold)).map_err(err)?;
+fn log_step(rec: &RecordingStream, data: &RunData<'_>, r: &StepRecord) -> Result<(), String> {
+    let progress = progress_path(data.task);
+    rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
+    rec.log(format!("{progress}/threshold"), &Scalars::single(data.threshold)).map_err(err)?;
     rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
-    rec.log("plots/action", &Scalars::single(r.action[0])).map_err(err)?;
-    log_scene(rec, scene, &r.qpos)
+    for (path, &a) in action_paths(r.action.len()).into_iter().zip(&r.action) {
+        rec.log(path, &Scalars::single(a)).map_err(err)?;
+    }
+    match &data.scene {
+        Some(scene) => log_scene(rec, scene, &r.qpos),
+        None => Ok(()),
+    }
 }
 
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
     rec.set_log_time_enabled(false);
-    log_static_styles(&rec)?;
+    log_static_styles(&rec, data)?;
     rec.log_static("summary", &TextLog::new(data.summary.clone())).map_err(err)?;
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
-        log_step(&rec, &data.scene, r, data.threshold)?;
-        if let Some(fan) = data.fans.get(step) {
-            log_fan(&rec, &data.scene, fan)?;
+        log_step(&rec, data, r)?;
+        if let (Some(fan), Some(scene)) = (data.fans.get(step), &data.scene) {
+            log_fan(&rec, scene, fan)?;
         }
     }
     for (step, r) in data.random.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
-        rec.log("plots/upright_cos/random", &Scalars::single(r.progress)).map_err(err)?;
+        rec.log(format!("{}/random", progress_path(data.task)), &Scalars::single(r.progress)).map_err(err)?;
     }
     // The footer is written when the last handle drops: flush, drop, then rename.
     rec.flush_blocking().map_err(err)?;

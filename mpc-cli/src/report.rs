@@ -3,7 +3,7 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use mpc_core::{Cartpole, Episode, Metrics};
+use mpc_core::{BuiltinTask, Episode, Metrics, Task, TaskName};
 use serde::Serialize;
 
 use crate::args::RunArgs;
@@ -25,6 +25,7 @@ impl From<Metrics> for MetricsJson {
 /// Every parameter of the run and its results.
 #[derive(Debug, Serialize)]
 pub struct Report {
+    pub task: &'static str,
     pub seed: u64,
     pub method: String,
     #[serde(rename = "break")]
@@ -52,6 +53,10 @@ pub struct Report {
     pub device: &'static str,
     pub mpc: MetricsJson,
     pub random: MetricsJson,
+    /// Whether the MPC episode did the task, as the task defines it (`Task::succeeded`).
+    pub success: bool,
+    /// The same for the no-plan baseline.
+    pub random_success: bool,
     /// `mj_step` calls of the MPC episode: the model's and the world's.
     pub mj_steps: u64,
     pub sim_mj_steps: u64,
@@ -64,9 +69,11 @@ pub struct Report {
 }
 
 impl Report {
-    pub fn new(run: &RunArgs, seed: u64, model: &Path, played: &Played, threshold: f64) -> Report {
+    pub fn new(run: &RunArgs, seed: u64, model: &Path, played: &Played, task: &BuiltinTask) -> Report {
         let (config, mpc, random) = (&played.config, &played.mpc, &played.random);
+        let threshold = task.success_threshold();
         Report {
+            task: task.name().name(),
             seed,
             method: config.method.to_string(),
             break_: run.break_.map(|b| b.name()),
@@ -90,6 +97,8 @@ impl Report {
             device: "cpu",
             mpc: mpc.metrics(threshold).into(),
             random: random.metrics(threshold).into(),
+            success: task.succeeded(&mpc.progress()),
+            random_success: task.succeeded(&random.progress()),
             mj_steps: mpc.sim_mj_steps + mpc.env_mj_steps,
             sim_mj_steps: mpc.sim_mj_steps,
             env_mj_steps: mpc.env_mj_steps,
@@ -102,6 +111,9 @@ impl Report {
     /// The opt-in settings that are on, for the table's header line; empty for the chapter's.
     fn options(&self) -> String {
         let mut s = String::new();
+        if self.task != TaskName::Cartpole.name() {
+            let _ = write!(s, " task={}", self.task);
+        }
         if let Some(preset) = self.preset {
             let _ = write!(s, " preset={preset}");
         }
@@ -147,7 +159,19 @@ impl Report {
             writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
         let _ = writeln!(s, "{:24}{:9.3}{:14.2}", "random (no plan)", self.random.mean_cost, self.random.upright_frac);
         let first = self.mpc.first_upright_step.map_or("never".to_string(), |t| t.to_string());
-        let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");
+        if self.task == TaskName::Cartpole.name() {
+            let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");
+        } else {
+            let summary = self.task.parse::<TaskName>().map(TaskName::summary).unwrap_or_default();
+            let yes = |b: bool| if b { "yes" } else { "no" };
+            let _ = writeln!(
+                s,
+                "\n(for the {}, \"upright frac\" is the settle window's share at its threshold)",
+                self.task
+            );
+            let _ = writeln!(s, "progress at threshold first at step: {first}");
+            let _ = writeln!(s, "success: MPC {}, random {}  ({summary})", yes(self.success), yes(self.random_success));
+        }
         let _ = writeln!(
             s,
             "MPC episode wall-clock: {:.3} s   mj_step calls: {} (model {} + world {})   {:.3} us per mj_step",
@@ -166,7 +190,8 @@ impl Report {
 
 /// The realised MPC episode, one row per control step. Floats use Rust's shortest
 /// round-trip form, so they parse back to the same bits.
-pub fn trajectory_csv(task: &Cartpole, episode: &Episode) -> String {
+pub fn trajectory_csv(task: &BuiltinTask, episode: &Episode) -> String {
+    let BuiltinTask::Cartpole(task) = task else { return generic_trajectory_csv(episode) };
     let mut s = String::from("step,action,x,theta,xdot,thetadot,cost,upright_cos\n");
     for (t, r) in episode.steps.iter().enumerate() {
         let theta = mpc_core::cartpole::wrap_angle(r.qpos[task.hinge]);
@@ -175,6 +200,22 @@ pub fn trajectory_csv(task: &Cartpole, episode: &Episode) -> String {
             "{t},{},{},{theta},{},{},{},{}",
             r.action[0], r.qpos[task.slider], r.qvel[task.slider_dof], r.qvel[task.hinge_dof], r.cost, r.progress
         );
+    }
+    s
+}
+
+/// Any task's realised episode: `step,action_0..,qpos_0..,qvel_0..,cost,progress`.
+fn generic_trajectory_csv(episode: &Episode) -> String {
+    let Some(first) = episode.steps.first() else { return String::new() };
+    let mut s = String::from("step");
+    for (name, n) in [("action", first.action.len()), ("qpos", first.qpos.len()), ("qvel", first.qvel.len())] {
+        (0..n).for_each(|i| s += &format!(",{name}_{i}"));
+    }
+    s += ",cost,progress\n";
+    for (t, r) in episode.steps.iter().enumerate() {
+        let _ = write!(s, "{t}");
+        r.action.iter().chain(&r.qpos).chain(&r.qvel).for_each(|v| s += &format!(",{v}"));
+        let _ = writeln!(s, ",{},{}", r.cost, r.progress);
     }
     s
 }

@@ -5,7 +5,6 @@ use std::io::IsTerminal;
 
 use clap::Args as ClapArgs;
 use indicatif::{ProgressBar, ProgressStyle};
-use mpc_core::Task;
 
 use crate::args::{MethodArg, RunArgs};
 use crate::play::{play, validated_config, Setup};
@@ -59,7 +58,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     for &m in &args.methods {
         validated_config(&args.run, m.into())?;
     }
-    let setup = Setup::load(args.run.model.as_deref())?.with_plan_model(&args.run)?;
+    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
     let runs: Vec<(MethodArg, u64)> =
         args.methods.iter().flat_map(|&m| args.seeds.iter().map(move |&s| (m, s))).collect();
     let bar = progress_bar(runs.len());
@@ -73,7 +72,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     for (method, seed) in runs {
         bar.set_message(format!("{:?} seed {seed}", method));
         let played = play(&setup, &args.run, method.into(), seed, &mut ())?;
-        let report = Report::new(&args.run, seed, &setup.model_path, &played, setup.task.success_threshold());
+        let report = Report::new(&args.run, seed, &setup.model_path, &played, &setup.task);
         if args.json {
             bar.suspend(|| println!("{}", report.json()));
         } else {

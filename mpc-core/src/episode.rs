@@ -12,7 +12,7 @@ use crate::mujoco::{Data, Model};
 use crate::noise::NoiseSource;
 use crate::observer::Observer;
 use crate::sim::Sim;
-use crate::task::{step_model, Task};
+use crate::task::{step_task, Task};
 
 /// Steps of room reserved up front: a longer episode grows its record as it goes, so a
 /// huge `steps` costs time, not an allocation failure at the start.
@@ -104,7 +104,7 @@ where
     M: Deref<Target = Model>,
     T: Task,
 {
-    step_model(env, action, task.frame_skip())?;
+    step_task(env, task, action)?;
     if env.diverged() {
         return Err(Error::WorldDiverged { step, message: "NaN, inf or a huge value in the world's state".into() });
     }

@@ -23,6 +23,15 @@ pub enum Error {
     /// The model has no body with this name.
     #[error("the model has no body named `{0}`")]
     MissingBody(String),
+    /// The model has no site with this name.
+    #[error("the model has no site named `{0}`")]
+    MissingSite(String),
+    /// The model has no sensor with this name.
+    #[error("the model has no sensor named `{0}`")]
+    MissingSensor(String),
+    /// The body exists but is not a mocap body (`mocap="true"`), so it cannot be moved.
+    #[error("the body `{0}` is not a mocap body")]
+    NotMocap(String),
     /// The model has no actuator with this name.
     #[error("the model has no actuator named `{0}`")]
     MissingActuator(String),

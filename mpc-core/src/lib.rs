@@ -15,7 +15,9 @@
 //!
 //! The pieces: [`mujoco`] (safe [`Model`] and [`Data`] handles, the only `unsafe` of the
 //! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
-//! (see every iteration), [`task`], and [`cartpole`], the chapter's task.
+//! (see every iteration), [`task`] (the trait a task implements), [`cost`] (a cost as a
+//! short table of terms) and [`tasks`]: the chapter's [`cartpole`] and the others, one
+//! file each. To write your own task, start from any file in `tasks/`.
 //!
 //! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Sim, Task};
@@ -31,10 +33,10 @@
 //! ```
 #![warn(missing_docs, missing_debug_implementations)]
 
-pub mod cartpole;
 pub mod colored;
 pub mod config;
 pub mod controller;
+pub mod cost;
 pub mod episode;
 pub mod error;
 pub mod mujoco;
@@ -45,19 +47,23 @@ pub mod preset;
 pub mod sim;
 pub mod spline;
 pub mod task;
+pub mod tasks;
 pub mod warm;
+
+pub use tasks::cartpole;
 
 pub use cartpole::{wrap_angle, Cartpole};
 pub use config::{Method, PlannerConfig};
 pub use controller::Controller;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
-pub use mujoco::{Data, Model, Parameter, State};
+pub use mujoco::{Data, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
 pub use preset::Preset;
 pub use sim::{rollout_cost, Sim};
 pub use spline::{Interp, Spline};
-pub use task::{step_model, Task};
+pub use task::{step_model, step_task, Task};
+pub use tasks::{Acrobot, BuiltinTask, Particle, TaskName};
 pub use warm::WarmStart;

@@ -37,7 +37,13 @@ impl Preset {
 
     /// The preset's settings for `method`.
     pub fn config(self, method: Method) -> PlannerConfig {
-        let chapter = PlannerConfig { method, ..PlannerConfig::default() };
+        self.apply(PlannerConfig { method, ..PlannerConfig::default() })
+    }
+
+    /// The preset's changes over `base` (a task's own defaults, say): the chapter's
+    /// preset leaves it as it is; the others change only what they name.
+    pub fn apply(self, base: PlannerConfig) -> PlannerConfig {
+        let chapter = base;
         match self {
             Preset::Chapter => chapter,
             Preset::Spline => PlannerConfig { samples: 4, iters: 1, knots: 5, interp: Interp::Linear, ..chapter },

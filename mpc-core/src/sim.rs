@@ -14,7 +14,7 @@ use ndarray::{ArrayView2, ArrayView3, Axis};
 
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, State};
-use crate::task::{step_model, Task};
+use crate::task::{step_task, Task};
 
 /// Total cost of one candidate action sequence `seq` `(H, nu)`, IMAGINED through the
 /// model from `start`: rewind the model to the shared start, then step the whole
@@ -46,7 +46,7 @@ where
     let mut total = 0.0;
     for (t, action) in seq.rows().into_iter().enumerate() {
         let action = action.as_slice().expect("rows of a standard-layout plan are contiguous");
-        step_model(sim, action, task.frame_skip())?;
+        step_task(sim, task, action)?;
         total += task.state_cost(sim, action);
         if !path.is_empty() {
             path[t * nq..(t + 1) * nq].copy_from_slice(sim.qpos());

@@ -25,6 +25,29 @@ pub trait Task {
 
     /// The `progress` value at and above which the task counts as achieved.
     fn success_threshold(&self) -> f64;
+
+    /// Moves what the task itself moves (a mocap goal, say) to where it is for the
+    /// control step that starts at `data.time()`. Called before every control step, in
+    /// the planner's rollouts and in the world alike, so both see the same goal. The
+    /// default moves nothing.
+    fn before_step<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
+        let _ = data;
+    }
+
+    /// Whether an episode whose realised progress readouts were `progress` did the task.
+    /// The default: progress at or above the threshold for the whole settle window, the
+    /// last quarter of the episode (the chapter's "upright frac 1.00").
+    fn succeeded(&self, progress: &[f64]) -> bool {
+        let threshold = self.success_threshold();
+        !progress.is_empty() && crate::episode::Metrics::of(&[], progress, threshold).upright_frac >= 1.0
+    }
+}
+
+/// One control step of `task` on `data`: [`Task::before_step`], then [`step_model`] for
+/// the task's frame skip. Rollouts and the world both advance through this.
+pub fn step_task<M: Deref<Target = Model>, T: Task>(data: &mut Data<M>, task: &T, action: &[f64]) -> Result<()> {
+    task.before_step(data);
+    step_model(data, action, task.frame_skip())
 }
 
 /// Holds `action`, clipped to each actuator's `ctrlrange`, for one control step of

@@ -16,6 +16,9 @@ use mujoco_sys as sys;
 
 use crate::error::{Error, Result};
 
+mod readouts;
+pub use readouts::{Mocap, Sensor};
+
 static INSTALL_HANDLERS: Once = Once::new();
 
 /// Installs the shim's error and warning handlers once per process.

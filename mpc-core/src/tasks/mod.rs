@@ -1,0 +1,179 @@
+//! The tasks: one file each, every one a [`Task`] over its own MJCF in `assets/`. To
+//! write your own, copy the file closest to it: a model with named joints, a start
+//! state, a cost (most use a [`crate::cost::CostTable`]) and a progress readout with a
+//! threshold that says when it is done.
+//!
+//! [`TaskName`] names the built-in ones and their defaults (steps, look-ahead, ...);
+//! [`BuiltinTask`] is any of them behind one type, for code that picks one at run time.
+
+pub mod acrobot;
+pub mod cartpole;
+pub mod particle;
+
+use std::fmt;
+use std::ops::Deref;
+use std::str::FromStr;
+
+pub use acrobot::Acrobot;
+pub use cartpole::Cartpole;
+pub use particle::Particle;
+
+use crate::config::PlannerConfig;
+use crate::error::{Error, Result};
+use crate::mujoco::{Data, Model};
+use crate::task::Task;
+
+/// A built-in task.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum TaskName {
+    /// The chapter's cartpole swing-up (the default everywhere).
+    #[default]
+    Cartpole,
+    /// Acrobot swing-up: two links, a motor at the elbow only.
+    Acrobot,
+    /// A point mass tracking a moving goal among walls and an obstacle, contacts on.
+    Particle,
+}
+
+/// What a task runs with unless told otherwise.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TaskDefaults {
+    /// Control steps per episode.
+    pub steps: usize,
+    /// The planner's settings (the method is the caller's).
+    pub config: PlannerConfig,
+}
+
+impl TaskName {
+    /// Every built-in task, in the order `mpc tasks` lists them.
+    pub const ALL: [TaskName; 3] = [TaskName::Cartpole, TaskName::Acrobot, TaskName::Particle];
+
+    /// The lower-case name used on the command line and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            TaskName::Cartpole => "cartpole",
+            TaskName::Acrobot => "acrobot",
+            TaskName::Particle => "particle",
+        }
+    }
+
+    /// Its model's file name in `assets/`.
+    pub fn asset(self) -> &'static str {
+        match self {
+            TaskName::Cartpole => "cartpole.xml",
+            TaskName::Acrobot => "acrobot.xml",
+            TaskName::Particle => "particle.xml",
+        }
+    }
+
+    /// One line on what it asks and when it counts as done.
+    pub fn summary(self) -> &'static str {
+        match self {
+            TaskName::Cartpole => {
+                "swing the pole up from hanging down and hold it (cos >= 0.9 over the last quarter); the chapter's"
+            }
+            TaskName::Acrobot => {
+                "swing two links up with an elbow motor only; the tip within 0.2 m of its highest point over the last quarter"
+            }
+            TaskName::Particle => {
+                "track a goal moving on (0.25 sin t, 0.25 cos(t/pi)) past an obstacle; mean error < 0.02 m after 1 s"
+            }
+        }
+    }
+
+    /// Its defaults: the chapter's for the cartpole; for the others, what they need.
+    pub fn defaults(self) -> TaskDefaults {
+        let chapter = PlannerConfig::default();
+        match self {
+            TaskName::Cartpole => TaskDefaults { steps: 120, config: chapter },
+            // 2 s ahead (50 steps of 40 ms) on 10 linear knots, as MJPC plans it.
+            TaskName::Acrobot => {
+                TaskDefaults { steps: 250, config: PlannerConfig { horizon: 50, knots: 10, ..chapter } }
+            }
+            // MJPC's 0.5 s horizon: the chapter's 25 steps of 20 ms.
+            TaskName::Particle => TaskDefaults { steps: 250, config: chapter },
+        }
+    }
+
+    /// The task over `model`, its joints and bodies found by name.
+    pub fn build(self, model: &Model) -> Result<BuiltinTask> {
+        Ok(match self {
+            TaskName::Cartpole => BuiltinTask::Cartpole(Cartpole::new(model)?),
+            TaskName::Acrobot => BuiltinTask::Acrobot(Acrobot::new(model)?),
+            TaskName::Particle => BuiltinTask::Particle(Particle::new(model)?),
+        })
+    }
+}
+
+impl fmt::Display for TaskName {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for TaskName {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        TaskName::ALL.into_iter().find(|t| t.name() == s).ok_or_else(|| {
+            let names: Vec<_> = TaskName::ALL.iter().map(|t| t.name()).collect();
+            Error::InvalidConfig(format!("unknown task `{s}` (expected one of {})", names.join(", ")))
+        })
+    }
+}
+
+/// Any built-in task behind one type; it is a [`Task`] that forwards to the one inside.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BuiltinTask {
+    /// The chapter's cartpole.
+    Cartpole(Cartpole),
+    /// The acrobot.
+    Acrobot(Acrobot),
+    /// The particle.
+    Particle(Particle),
+}
+
+impl BuiltinTask {
+    /// Which task this is.
+    pub fn name(&self) -> TaskName {
+        match self {
+            BuiltinTask::Cartpole(_) => TaskName::Cartpole,
+            BuiltinTask::Acrobot(_) => TaskName::Acrobot,
+            BuiltinTask::Particle(_) => TaskName::Particle,
+        }
+    }
+}
+
+/// Forwards a call to the task inside.
+macro_rules! forward {
+    ($self:ident, $task:ident => $call:expr) => {
+        match $self {
+            BuiltinTask::Cartpole($task) => $call,
+            BuiltinTask::Acrobot($task) => $call,
+            BuiltinTask::Particle($task) => $call,
+        }
+    };
+}
+
+impl Task for BuiltinTask {
+    fn frame_skip(&self) -> usize {
+        forward!(self, t => t.frame_skip())
+    }
+    fn reset<M: Deref<Target = Model>>(&self, data: &mut Data<M>) -> Result<()> {
+        forward!(self, t => t.reset(data))
+    }
+    fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
+        forward!(self, t => t.state_cost(data, action))
+    }
+    fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
+        forward!(self, t => t.progress(data))
+    }
+    fn success_threshold(&self) -> f64 {
+        forward!(self, t => t.success_threshold())
+    }
+    fn before_step<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
+        forward!(self, t => t.before_step(data))
+    }
+    fn succeeded(&self, progress: &[f64]) -> bool {
+        forward!(self, t => t.succeeded(progress))
+    }
+}
