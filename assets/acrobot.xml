@@ -2,11 +2,12 @@
      1 m, 1 kg capsule links on hinges about y; the shoulder is passive, the elbow has the
      only motor (gear 2, ctrl in [-1, 1], so at most 2 N m). Joint damping 0.05.
      qpos: [shoulder, elbow]; shoulder = 0 with elbow = 0 is both links straight up, the
-     task starts from shoulder = pi (hanging straight down). 10 ms Euler steps, no contacts. -->
+     task starts from shoulder = pi (hanging straight down). 10 ms Euler steps, no contacts;
+     MuJoCo computes the energy, which the task's cost reads. -->
 <mujoco model="acrobot">
   <compiler angle="radian"/>
   <option timestep="0.01" integrator="Euler">
-    <flag contact="disable"/>
+    <flag contact="disable" energy="enable"/>
   </option>
   <default>
     <joint type="hinge" axis="0 1 0" damping="0.05" limited="false"/>

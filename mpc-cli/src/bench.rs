@@ -18,7 +18,10 @@ use crate::play::Setup;
 /// Measure the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
 #[derive(Debug, ClapArgs)]
 pub struct BenchArgs {
-    /// MJCF model [default: assets/cartpole.xml, found from the current directory upward].
+    /// The task to time at its own defaults; the Python reference and the icem episode are the cartpole's only.
+    #[arg(long, default_value = "cartpole")]
+    pub task: String,
+    /// MJCF model [default: the task's, e.g. assets/cartpole.xml, found from the current directory upward].
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Episodes timed per (method, threads); the median is reported.
@@ -39,9 +42,9 @@ pub struct BenchArgs {
     /// Machine tier named in the CSV's rows.
     #[arg(long, default_value = "cpu-2core")]
     pub tier: String,
-    /// Where to write the wall-clock table.
-    #[arg(long, default_value = "wallclock.csv")]
-    pub csv: PathBuf,
+    /// Where to write the wall-clock table [default: wallclock.csv; wallclock-TASK.csv for another task].
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
 }
 
 fn median(xs: &mut [f64]) -> f64 {
@@ -93,11 +96,17 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    let csv = PendingFile::reserve(&args.csv)?;
-    let Setup { model_path, model, task, .. } = Setup::load_task(args.model.as_deref(), TaskName::Cartpole)?;
+    let task_name: TaskName = args.task.parse().map_err(|e: mpc_core::Error| e.to_string())?;
+    let chapter = task_name == TaskName::Cartpole;
+    let csv_path = args.csv.clone().unwrap_or_else(|| {
+        PathBuf::from(if chapter { "wallclock.csv".into() } else { format!("wallclock-{task_name}.csv") })
+    });
+    let csv = PendingFile::reserve(&csv_path)?;
+    let Setup { model_path, model, task, .. } = Setup::load_task(args.model.as_deref(), task_name)?;
     let model_path = model_path.as_path();
     let err = |e: mpc_core::Error| e.to_string();
-    let config = PlannerConfig::default();
+    let defaults = task_name.defaults();
+    let (config, steps) = (defaults.config, defaults.steps);
     let (h, nu) = (config.horizon, model.nu());
 
     let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
@@ -133,17 +142,18 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         }
         lat.sort_by(f64::total_cmp);
         println!(
-            "plan() call, {threads} thread(s), {} rollouts: p50 {:.2} ms  p99 {:.2} ms  (control period 20 ms)",
+            "plan() call, {threads} thread(s), {} rollouts: p50 {:.2} ms  p99 {:.2} ms  (control period {:.0} ms)",
             config.samples * config.iters,
             percentile(&lat, 0.5),
-            percentile(&lat, 0.99)
+            percentile(&lat, 0.99),
+            1e3 * model.timestep() * task.frame_skip() as f64
         );
     }
 
     let mut rows = String::from("tier,implementation,method,threads,episode_s,mj_steps,us_per_mj_step\n");
     let mut python_s = Vec::new();
     for method in [Method::Cem, Method::Mppi] {
-        let config = PlannerConfig { method, ..PlannerConfig::default() };
+        let config = PlannerConfig { method, ..config.clone() };
         let mut one_thread_s = None;
         let mut last_s = f64::NAN;
         for &threads in &args.threads {
@@ -153,7 +163,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 let mut env = Data::new(&model).map_err(err)?;
                 let mut sim = Sim::new(&model, threads).map_err(err)?;
                 let t0 = Instant::now();
-                let ep = run_mpc(&mut env, &mut sim, &task, &config, 120, 0, &mut ()).map_err(err)?;
+                let ep = run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?;
                 times.push(t0.elapsed().as_secs_f64());
                 mj_steps = ep.sim_mj_steps + ep.env_mj_steps;
             }
@@ -166,9 +176,10 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor){speedup}",
                 s / (mj_steps as f64 * floor * 1e-6)
             );
-            rows += &format!("{},rust,{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
+            let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
+            rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }
-        if let Some(python) = &args.python {
+        if let Some(python) = args.python.as_ref().filter(|_| chapter) {
             let mut times = (0..args.repeats.min(3))
                 .map(|_| python_episode_s(args, python, model_path, method))
                 .collect::<Result<Vec<_>, _>>()?;
@@ -186,6 +197,11 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         }
     }
 
+    if !chapter {
+        csv.commit_bytes(rows.as_bytes())?;
+        println!("wrote {}", csv_path.display());
+        return Ok(());
+    }
     // Fewer rollouts: the icem preset's episode on one thread, beside the reference's
     // default episodes timed above in this same run.
     let icem = Preset::Icem.config(Method::Cem);
@@ -214,6 +230,6 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     }
     rows += &format!("{},rust,icem,1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
     csv.commit_bytes(rows.as_bytes())?;
-    println!("wrote {}", args.csv.display());
+    println!("wrote {}", csv_path.display());
     Ok(())
 }

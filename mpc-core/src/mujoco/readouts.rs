@@ -160,6 +160,12 @@ impl<M: Deref<Target = Model>> Data<M> {
         all[4 * mocap.0..4 * mocap.0 + 4].copy_from_slice(&quat);
     }
 
+    /// Potential and kinetic energy, J, as of the last step or forward; MuJoCo computes
+    /// them only for a model with `<flag energy="enable"/>` (zeros otherwise).
+    pub fn energy(&self) -> [f64; 2] {
+        self.raw().energy
+    }
+
     /// Number of active contacts, as of the last step or forward.
     pub fn ncon(&self) -> usize {
         self.raw().ncon.max(0) as usize

@@ -20,17 +20,24 @@ pub const LINK: f64 = 1.0;
 /// Success, as dm_control measures it: the tip within this distance of its highest point, m.
 pub const TIP_TOLERANCE: f64 = 0.2;
 
-/// The cost: the tip's distance to its highest point (smooth, so far away it pulls
-/// linearly), the joints' speeds, and the control.
-pub const COST: CostTable<3> = CostTable([
+/// The cost: the tip's distance to its highest point; the energy short of standing
+/// still at the top, in metres of lift (energy / (m g)), which is what makes a planner
+/// pump through the elbow instead of folding the lower link up over a hanging upper one
+/// (the tip distance alone has that local minimum); the joints' speeds; the control.
+pub const COST: CostTable<4> = CostTable([
     Term { name: "tip - top", weight: 1.0, norm: Norm::Quadratic },
-    Term { name: "joint velocity", weight: 0.01, norm: Norm::Quadratic },
+    Term { name: "energy - energy at the top", weight: 1.0, norm: Norm::Quadratic },
+    Term { name: "joint velocity", weight: 0.001, norm: Norm::Quadratic },
     Term { name: "control", weight: 0.01, norm: Norm::Quadratic },
 ]);
 
 /// The acrobot on a model with hinges `shoulder` and `elbow` and one actuator.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Acrobot {
+    /// Total energy standing still at the top, J.
+    top_energy: f64,
+    /// Total mass times gravity, N: energy / weight is metres of lift.
+    weight: f64,
     shoulder: usize,
     elbow: usize,
     shoulder_dof: usize,
@@ -43,7 +50,22 @@ impl Acrobot {
         if model.nu() == 0 {
             return Err(Error::NoActuator);
         }
+        let (shoulder, elbow) = (model.joint_qpos_index("shoulder")?, model.joint_qpos_index("elbow")?);
+        let mut data = Data::new(model)?;
+        data.qpos_mut()[shoulder] = 0.0;
+        data.qpos_mut()[elbow] = 0.0;
+        data.forward()?;
+        let [potential, kinetic] = data.energy();
+        // Hanging down, the potential is minus the top's: half the difference is m g h with h = 2 m.
+        data.qpos_mut()[shoulder] = PI;
+        data.forward()?;
+        let lift = (potential - data.energy()[0]) / (4.0 * LINK);
+        if !(lift > 0.0) {
+            return Err(Error::Task("the acrobot's model computes no energy: add <flag energy=\"enable\"/>".into()));
+        }
         Ok(Acrobot {
+            top_energy: potential + kinetic,
+            weight: lift,
             shoulder: model.joint_qpos_index("shoulder")?,
             elbow: model.joint_qpos_index("elbow")?,
             shoulder_dof: model.joint_dof_index("shoulder")?,
@@ -82,8 +104,10 @@ impl Task for Acrobot {
 
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         let [x, z] = self.tip(data);
+        let [potential, kinetic] = data.energy();
+        let short = (potential + kinetic - self.top_energy) / self.weight;
         let velocity = [data.qvel()[self.shoulder_dof], data.qvel()[self.elbow_dof]];
-        COST.cost([&[x, 2.0 * LINK - z], &velocity, action])
+        COST.cost([&[x, 2.0 * LINK - z], &[short], &velocity, action])
     }
 
     /// Minus the tip's distance to its highest point, m.
