@@ -36,7 +36,8 @@ pub const COST: CostTable<4> = CostTable([
 pub struct Acrobot {
     /// Total energy standing still at the top, J.
     top_energy: f64,
-    /// Total mass times gravity, N: energy / weight is metres of lift.
+    /// One link's weight m g, N (the potential from hanging to the top is 4 m g L):
+    /// energy / weight is metres of lift.
     weight: f64,
     shoulder: usize,
     elbow: usize,
@@ -56,11 +57,11 @@ impl Acrobot {
         data.qpos_mut()[elbow] = 0.0;
         data.forward()?;
         let [potential, kinetic] = data.energy();
-        // Hanging down, the potential is minus the top's: half the difference is m g h with h = 2 m.
+        // From hanging to the top the links' centres rise by 1 and 3 link lengths: 4 m g L.
         data.qpos_mut()[shoulder] = PI;
         data.forward()?;
         let lift = (potential - data.energy()[0]) / (4.0 * LINK);
-        if !(lift > 0.0) {
+        if lift.is_nan() || lift <= 0.0 {
             return Err(Error::Task("the acrobot's model computes no energy: add <flag energy=\"enable\"/>".into()));
         }
         Ok(Acrobot {
