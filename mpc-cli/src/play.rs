@@ -95,6 +95,7 @@ pub struct Played {
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
 pub fn validated_config(run: &RunArgs, method: Method) -> Result<PlannerConfig, String> {
+    run.task_name()?; // an unknown task is named before anything else
     let config = run.planner_config(method);
     config.validate().map_err(|e| e.to_string())?;
     if run.steps == 0 {
