@@ -120,6 +120,12 @@ pub struct RunArgs {
     pub given: Vec<String>,
 }
 
+/// The task named `name` (`--task`); an unknown name is an error that lists the known
+/// ones. Checked when the command runs, so it exits 1 with the other bad-input errors.
+pub fn parse_task(name: &str) -> Result<TaskName, String> {
+    name.parse().map_err(|e: mpc_core::Error| e.to_string())
+}
+
 /// Parses the command line, noting which episode flags were given explicitly so that a
 /// `--preset` yields to them.
 pub fn parse() -> Args {
@@ -293,7 +299,7 @@ impl RunArgs {
 
     /// The task `--task` names; an unknown name is an error that lists the known ones.
     pub fn task_name(&self) -> Result<TaskName, String> {
-        self.task.parse().map_err(|e: mpc_core::Error| e.to_string())
+        parse_task(&self.task)
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
@@ -302,8 +308,8 @@ impl RunArgs {
     }
 
     /// [`RunArgs::planner_config`] starting from `preset` instead of `--preset`: the
-    /// task's defaults, changed by the preset, then every flag given explicitly. For the
-    /// cartpole without a preset that is exactly the flags (its defaults are the chapter's).
+    /// task's defaults, changed by the preset, then every flag given explicitly. The
+    /// cartpole's defaults are the chapter's, which are also the flags' own defaults.
     pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
         let flags = PlannerConfig {
             method,
@@ -320,24 +326,17 @@ impl RunArgs {
             knots: self.knots,
             interp: self.interp.into(),
         };
-        let task = self.task_name().unwrap_or_default();
-        let mut config = match (preset, task) {
-            (None, TaskName::Cartpole) => flags,
-            (preset, task) => {
-                let base = PlannerConfig { method, ..task.defaults().config };
-                let mut config = preset.map_or(base.clone(), |p| p.apply(base));
-                macro_rules! given_wins {
-                    ($($field:ident),*) => {$(
-                        if self.given.iter().any(|g| g == stringify!($field)) {
-                            config.$field = flags.$field;
-                        }
-                    )*};
+        let base = PlannerConfig { method, ..self.task_name().unwrap_or_default().defaults().config };
+        let mut config = preset.map_or(base.clone(), |p| p.apply(base));
+        macro_rules! given_wins {
+            ($($field:ident),*) => {$(
+                if self.given.iter().any(|g| g == stringify!($field)) {
+                    config.$field = flags.$field;
                 }
-                given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
-                given_wins!(noise, beta, keep_elites, nominal, knots, interp);
-                config
-            }
-        };
+            )*};
+        }
+        given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
+        given_wins!(noise, beta, keep_elites, nominal, knots, interp);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

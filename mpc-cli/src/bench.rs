@@ -96,8 +96,9 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    let task_name: TaskName = args.task.parse().map_err(|e: mpc_core::Error| e.to_string())?;
+    let task_name = crate::args::parse_task(&args.task)?;
     let chapter = task_name == TaskName::Cartpole;
+    let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
     let csv_path = args.csv.clone().unwrap_or_else(|| {
         PathBuf::from(if chapter { "wallclock.csv".into() } else { format!("wallclock-{task_name}.csv") })
     });
@@ -176,7 +177,6 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor){speedup}",
                 s / (mj_steps as f64 * floor * 1e-6)
             );
-            let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }
         if let Some(python) = args.python.as_ref().filter(|_| chapter) {

@@ -62,14 +62,18 @@ impl Model {
     }
 }
 
-impl<M: Deref<Target = Model>> Data<M> {
-    fn vec3(all: &[f64], i: usize, what: &str) -> [f64; 3] {
-        match all.get(3 * i..3 * i + 3) {
-            Some(p) => [p[0], p[1], p[2]],
-            None => panic!("{what} {i} out of range ({} of them)", all.len() / 3),
-        }
+/// Row `i` of an array of `N`-value rows, e.g. one body's position out of `xpos`.
+///
+/// # Panics
+/// If there is no row `i`, naming `what` it is.
+fn row<const N: usize>(all: &[f64], i: usize, what: &str) -> [f64; N] {
+    match all.get(N * i..N * i + N) {
+        Some(r) => std::array::from_fn(|k| r[k]),
+        None => panic!("{what} {i} out of range ({} of them)", all.len() / N),
     }
+}
 
+impl<M: Deref<Target = Model>> Data<M> {
     /// World position of body `i` (an index from [`Model::body_index`]).
     ///
     /// # Panics
@@ -77,7 +81,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn body_xpos(&self, i: usize) -> [f64; 3] {
         let n = self.model().nbody();
         // SAFETY: xpos holds 3 x nbody numbers, allocated with the data.
-        Self::vec3(unsafe { slice_or_empty(self.raw().xpos, 3 * n) }, i, "body")
+        row(unsafe { slice_or_empty(self.raw().xpos, 3 * n) }, i, "body")
     }
 
     /// World orientation of body `i` as a unit quaternion (w, x, y, z).
@@ -87,9 +91,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn body_xquat(&self, i: usize) -> [f64; 4] {
         let n = self.model().nbody();
         // SAFETY: xquat holds 4 x nbody numbers, allocated with the data.
-        let all = unsafe { slice_or_empty(self.raw().xquat, 4 * n) };
-        let q = all.get(4 * i..4 * i + 4).unwrap_or_else(|| panic!("body {i} out of range ({n} of them)"));
-        [q[0], q[1], q[2], q[3]]
+        row(unsafe { slice_or_empty(self.raw().xquat, 4 * n) }, i, "body")
     }
 
     /// World orientation of site `i` as a row-major 3 x 3 rotation matrix.
@@ -99,9 +101,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn site_xmat(&self, i: usize) -> [f64; 9] {
         let n = self.model().nsite();
         // SAFETY: site_xmat holds 9 x nsite numbers, allocated with the data.
-        let all = unsafe { slice_or_empty(self.raw().site_xmat, 9 * n) };
-        let m = all.get(9 * i..9 * i + 9).unwrap_or_else(|| panic!("site {i} out of range ({n} of them)"));
-        std::array::from_fn(|k| m[k])
+        row(unsafe { slice_or_empty(self.raw().site_xmat, 9 * n) }, i, "site")
     }
 
     /// The values `sensor` wrote (length `sensor.dim`).
@@ -123,7 +123,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn mocap_pos(&self, mocap: Mocap) -> [f64; 3] {
         let n = self.model().nmocap();
         // SAFETY: mocap_pos holds 3 x nmocap numbers, allocated with the data.
-        Self::vec3(unsafe { slice_or_empty(self.raw().mocap_pos, 3 * n) }, mocap.0, "mocap body")
+        row(unsafe { slice_or_empty(self.raw().mocap_pos, 3 * n) }, mocap.0, "mocap body")
     }
 
     /// Moves a mocap body (it takes effect at the next step or forward).
@@ -144,9 +144,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn mocap_quat(&self, mocap: Mocap) -> [f64; 4] {
         let n = self.model().nmocap();
         // SAFETY: mocap_quat holds 4 x nmocap numbers, allocated with the data.
-        let all = unsafe { slice_or_empty(self.raw().mocap_quat, 4 * n) };
-        let q = &all[4 * mocap.0..4 * mocap.0 + 4];
-        [q[0], q[1], q[2], q[3]]
+        row(unsafe { slice_or_empty(self.raw().mocap_quat, 4 * n) }, mocap.0, "mocap body")
     }
 
     /// Turns a mocap body (it takes effect at the next step or forward).

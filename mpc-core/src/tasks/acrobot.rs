@@ -67,8 +67,8 @@ impl Acrobot {
         Ok(Acrobot {
             top_energy: potential + kinetic,
             weight: lift,
-            shoulder: model.joint_qpos_index("shoulder")?,
-            elbow: model.joint_qpos_index("elbow")?,
+            shoulder,
+            elbow,
             shoulder_dof: model.joint_dof_index("shoulder")?,
             elbow_dof: model.joint_dof_index("elbow")?,
         })
