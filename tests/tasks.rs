@@ -70,8 +70,24 @@ fn the_acrobot_planner_pumps_energy_in_and_random_does_not() {
 }
 
 #[test]
+fn the_double_cartpole_planner_brings_both_poles_up_and_random_does_not() {
+    let config = PlannerConfig { samples: 32, ..TaskName::DoubleCartpole.defaults().config };
+    let steps = 100;
+    let (_, task) = load(TaskName::DoubleCartpole);
+    let best = |e: &Episode| e.progress().into_iter().fold(f64::NEG_INFINITY, f64::max);
+    for seed in [0, 1] {
+        let mpc = episode(TaskName::DoubleCartpole, &config, steps, seed, 2);
+        let rand = random(TaskName::DoubleCartpole, steps, seed);
+        // progress is the lower pole's upright cos of the two: -1 with both hanging down
+        assert!(best(&mpc) >= task.success_threshold(), "seed {seed}: both poles never up: {}", best(&mpc));
+        assert!(best(&rand) < 0.0, "seed {seed}: random brought both poles above horizontal: {}", best(&rand));
+        assert!(mpc.metrics(0.9).mean_cost < rand.metrics(0.9).mean_cost);
+    }
+}
+
+#[test]
 fn every_task_gives_the_same_bits_on_one_two_and_three_threads() {
-    for task in [TaskName::Particle, TaskName::Acrobot] {
+    for task in [TaskName::Particle, TaskName::Acrobot, TaskName::DoubleCartpole] {
         let config = PlannerConfig { samples: 12, horizon: 10, knots: 0, ..task.defaults().config };
         let one = episode(task, &config, 30, 3, 1);
         for threads in [2, 3] {
@@ -129,10 +145,13 @@ fn a_bad_task_or_a_model_without_what_it_needs_is_one_clear_error() {
             .replace("joint=\"elbow\"", "joint=\"knee\""),
     )
     .unwrap();
+    let double = fs::read_to_string(asset("double_cartpole.xml")).unwrap();
+    fs::write(dir.path().join("onepole.xml"), double.replace("name=\"hinge_2\"", "name=\"hinge_b\"")).unwrap();
     for (args, needle) in [
         (&["--task", "walker"][..], "unknown task `walker`"),
         (&["--task", "particle", "--model", "nogoal.xml"], "not a mocap body"),
         (&["--task", "acrobot", "--model", "noelbow.xml"], "no joint named `elbow`"),
+        (&["--task", "double-cartpole", "--model", "onepole.xml"], "no joint named `hinge_2`"),
         (&["--task", "particle", "--plot", "p.svg"], "poster"),
     ] {
         let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());

@@ -89,10 +89,11 @@ fn run(args: &Args) -> Result<(), String> {
 
 /// `mpc tasks`: each task's name, its defaults and what success means.
 fn list_tasks() {
+    let width = mpc_core::TaskName::ALL.iter().map(|t| t.name().len()).max().unwrap_or(0);
     for task in mpc_core::TaskName::ALL {
         let d = task.defaults();
         let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
-        println!("{:10} steps {:3}  H {:3}{knots:9}  {}", task.name(), d.steps, d.config.horizon, task.summary());
+        println!("{:width$}  steps {:3}  H {:3}{knots:9}  {}", task.name(), d.steps, d.config.horizon, task.summary());
     }
 }
 

@@ -65,5 +65,5 @@ pub use preset::Preset;
 pub use sim::{rollout_cost, Sim};
 pub use spline::{Interp, Spline};
 pub use task::{step_model, step_task, Task};
-pub use tasks::{Acrobot, BuiltinTask, Particle, TaskName};
+pub use tasks::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName};
 pub use warm::WarmStart;

@@ -8,6 +8,7 @@
 
 pub mod acrobot;
 pub mod cartpole;
+pub mod double_cartpole;
 pub mod particle;
 
 use std::fmt;
@@ -16,6 +17,7 @@ use std::str::FromStr;
 
 pub use acrobot::Acrobot;
 pub use cartpole::Cartpole;
+pub use double_cartpole::DoubleCartpole;
 pub use particle::Particle;
 
 use crate::config::PlannerConfig;
@@ -31,6 +33,8 @@ pub enum TaskName {
     Cartpole,
     /// Acrobot swing-up: two links, a motor at the elbow only.
     Acrobot,
+    /// Double cartpole swing-up: two poles in series on the chapter's cart.
+    DoubleCartpole,
     /// A point mass tracking a moving goal among walls and an obstacle, contacts on.
     Particle,
 }
@@ -46,13 +50,15 @@ pub struct TaskDefaults {
 
 impl TaskName {
     /// Every built-in task, in the order `mpc tasks` lists them.
-    pub const ALL: [TaskName; 3] = [TaskName::Cartpole, TaskName::Acrobot, TaskName::Particle];
+    pub const ALL: [TaskName; 4] =
+        [TaskName::Cartpole, TaskName::Acrobot, TaskName::DoubleCartpole, TaskName::Particle];
 
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
         match self {
             TaskName::Cartpole => "cartpole",
             TaskName::Acrobot => "acrobot",
+            TaskName::DoubleCartpole => "double-cartpole",
             TaskName::Particle => "particle",
         }
     }
@@ -62,6 +68,7 @@ impl TaskName {
         match self {
             TaskName::Cartpole => "cartpole.xml",
             TaskName::Acrobot => "acrobot.xml",
+            TaskName::DoubleCartpole => "double_cartpole.xml",
             TaskName::Particle => "particle.xml",
         }
     }
@@ -74,6 +81,9 @@ impl TaskName {
             }
             TaskName::Acrobot => {
                 "swing two links up with an elbow motor only; the tip within 0.2 m of its highest point over the last quarter"
+            }
+            TaskName::DoubleCartpole => {
+                "swing two poles in series up from hanging down and hold both (each cos >= 0.9 over the last quarter)"
             }
             TaskName::Particle => {
                 "track a goal moving on (0.25 sin t, 0.25 cos(t/pi)) past an obstacle; mean error < 0.02 m after 1 s"
@@ -90,6 +100,13 @@ impl TaskName {
             TaskName::Acrobot => {
                 TaskDefaults { steps: 250, config: PlannerConfig { horizon: 50, knots: 10, ..chapter } }
             }
+            // hydrax's 1 s ahead (50 steps of 20 ms) on 4 knots; 128 samples, and a
+            // narrower start (0.3 of gear 20) than the chapter's 1.0, which loses the
+            // balance on about half the seeds (README, "Beyond the cartpole").
+            TaskName::DoubleCartpole => TaskDefaults {
+                steps: 250,
+                config: PlannerConfig { horizon: 50, knots: 4, samples: 128, init_std: 0.3, ..chapter },
+            },
             // MJPC's 0.5 s horizon: the chapter's 25 steps of 20 ms.
             TaskName::Particle => TaskDefaults { steps: 250, config: chapter },
         }
@@ -100,6 +117,7 @@ impl TaskName {
         Ok(match self {
             TaskName::Cartpole => BuiltinTask::Cartpole(Cartpole::new(model)?),
             TaskName::Acrobot => BuiltinTask::Acrobot(Acrobot::new(model)?),
+            TaskName::DoubleCartpole => BuiltinTask::DoubleCartpole(DoubleCartpole::new(model)?),
             TaskName::Particle => BuiltinTask::Particle(Particle::new(model)?),
         })
     }
@@ -128,6 +146,8 @@ pub enum BuiltinTask {
     Cartpole(Cartpole),
     /// The acrobot.
     Acrobot(Acrobot),
+    /// The double cartpole.
+    DoubleCartpole(DoubleCartpole),
     /// The particle.
     Particle(Particle),
 }
@@ -138,6 +158,7 @@ impl BuiltinTask {
         match self {
             BuiltinTask::Cartpole(_) => TaskName::Cartpole,
             BuiltinTask::Acrobot(_) => TaskName::Acrobot,
+            BuiltinTask::DoubleCartpole(_) => TaskName::DoubleCartpole,
             BuiltinTask::Particle(_) => TaskName::Particle,
         }
     }
@@ -149,6 +170,7 @@ macro_rules! forward {
         match $self {
             BuiltinTask::Cartpole($task) => $call,
             BuiltinTask::Acrobot($task) => $call,
+            BuiltinTask::DoubleCartpole($task) => $call,
             BuiltinTask::Particle($task) => $call,
         }
     };
