@@ -78,7 +78,7 @@ pub struct RunArgs {
     /// Cripple the planner: `horizon` sets H = 3, `samples` sets N = 3.
     #[arg(long = "break", value_enum)]
     pub break_: Option<Break>,
-    /// MJCF model [default: the task's, e.g. assets/cartpole.xml, found from the current directory upward].
+    /// MJCF model file [default: the task's own, built into the binary (`mpc tasks` lists them)].
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// The model the planner rolls through, when it differs from the world's `--model`.

@@ -13,7 +13,7 @@ use mpc_core::{
 use ndarray::Array2;
 
 use crate::output::PendingFile;
-use crate::play::Setup;
+use crate::play::{ModelSource, Setup};
 
 /// Measure the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
 #[derive(Debug, ClapArgs)]
@@ -21,7 +21,7 @@ pub struct BenchArgs {
     /// The task to time at its own defaults; the Python reference and the icem episode are the cartpole's only.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
-    /// MJCF model [default: the task's, e.g. assets/cartpole.xml, found from the current directory upward].
+    /// MJCF model file [default: the task's own, built into the binary (`mpc tasks` lists them)].
     #[arg(long)]
     pub model: Option<PathBuf>,
     /// Episodes timed per (method, threads); the median is reported.
@@ -79,6 +79,37 @@ fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::Stat
     Ok(data.snapshot())
 }
 
+/// A file the Python reference can read the world's model from: the user's, or the
+/// built-in text written out to a temporary file (removed when it drops).
+fn model_file(source: &ModelSource) -> Result<ModelFile, String> {
+    match source {
+        ModelSource::File(path) => Ok(ModelFile::Given(path.clone())),
+        ModelSource::BuiltIn(task) => {
+            let write = || -> std::io::Result<tempfile::TempPath> {
+                let mut file = tempfile::Builder::new().suffix(".xml").tempfile()?;
+                std::io::Write::write_all(&mut file, task.mjcf().as_bytes())?;
+                Ok(file.into_temp_path())
+            };
+            write().map(ModelFile::Written).map_err(|e| format!("cannot write the model for the Python reference: {e}"))
+        }
+    }
+}
+
+/// The model file handed to the Python reference.
+enum ModelFile {
+    Given(PathBuf),
+    Written(tempfile::TempPath),
+}
+
+impl AsRef<Path> for ModelFile {
+    fn as_ref(&self) -> &Path {
+        match self {
+            ModelFile::Given(path) => path,
+            ModelFile::Written(path) => path,
+        }
+    }
+}
+
 fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Method) -> Result<f64, String> {
     let out = Command::new(python)
         .arg(&args.python_peer)
@@ -103,8 +134,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         PathBuf::from(if chapter { "wallclock.csv".into() } else { format!("wallclock-{task_name}.csv") })
     });
     let csv = PendingFile::reserve(&csv_path)?;
-    let Setup { model_path, model, task, .. } = Setup::load_task(args.model.as_deref(), task_name)?;
-    let model_path = model_path.as_path();
+    let Setup { source, model, task, .. } = Setup::load_task(args.model.as_deref(), task_name)?;
     let err = |e: mpc_core::Error| e.to_string();
     let defaults = task_name.defaults();
     let (config, steps) = (defaults.config, defaults.steps);
@@ -180,8 +210,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }
         if let Some(python) = args.python.as_ref().filter(|_| chapter) {
+            let model_file = model_file(&source)?;
             let mut times = (0..args.repeats.min(3))
-                .map(|_| python_episode_s(args, python, model_path, method))
+                .map(|_| python_episode_s(args, python, model_file.as_ref(), method))
                 .collect::<Result<Vec<_>, _>>()?;
             let s = median(&mut times);
             let mj_steps = 120 * 2 * 64 * 25 * 2 + 240;

@@ -38,6 +38,10 @@ pub struct BudgetArgs {
     /// Print one JSON object per row, one per line, instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Accepted as `mpc` takes it: this command writes no recording either way (run one
+    /// episode with `mpc` for a recording).
+    #[arg(long)]
+    pub no_rrd: bool,
 }
 
 /// One search's answer: the smallest passing N, or none on the grid.

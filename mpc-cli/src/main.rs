@@ -61,7 +61,7 @@ fn run(args: &Args) -> Result<(), String> {
     let played = play(&setup, run, args.method.into(), args.seed, observer)?;
     let (mpc, random) = (&played.mpc, &played.random);
 
-    let report = Report::new(run, args.seed, &setup.model_path, &played, &task);
+    let report = Report::new(run, args.seed, &setup.source, &played, &task);
     if let Some(file) = trajectory {
         file.commit_bytes(trajectory_csv(&task, mpc).as_bytes())?;
     }
@@ -76,6 +76,8 @@ fn run(args: &Args) -> Result<(), String> {
         let data =
             recording::RunData { task, scene, mpc, random, fans: &capture.steps, threshold, summary: report.table() };
         recording::write(file, "mpc-swingup", &data)?;
+        // On stderr, so `--json` output stays one clean object.
+        eprintln!("wrote the recording {0}; open it with: rerun {0}", args.rrd.display());
     }
     #[cfg(not(feature = "rerun"))]
     let _ = recording;

@@ -1,6 +1,7 @@
 //! One episode as every command plays it: load the model once, then the MPC episode
 //! and the no-plan baseline from the same start.
 
+use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -10,23 +11,47 @@ use mpc_core::{
 
 use crate::args::{ModelError, RunArgs};
 
-/// The task's model shipped in `assets/` (the cartpole's is `assets/cartpole.xml`),
-/// looked for from the current directory upward, then in the checkout this binary was
-/// built from.
-pub fn default_model(task: TaskName) -> PathBuf {
-    let asset = Path::new("assets").join(task.asset());
-    if let Ok(cwd) = std::env::current_dir() {
-        if let Some(found) = cwd.ancestors().map(|dir| dir.join(&asset)).find(|p| p.is_file()) {
-            return found;
+/// Where the world's model comes from: the task's own, built into the binary, unless
+/// `--model` names a file (the only way to take another one).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelSource {
+    /// The task's MJCF carried inside `mpc-core` ([`TaskName::mjcf`]).
+    BuiltIn(TaskName),
+    /// A file the user named.
+    File(PathBuf),
+}
+
+impl ModelSource {
+    /// `--model`, or `task`'s built-in model.
+    pub fn of(model: Option<&Path>, task: TaskName) -> ModelSource {
+        model.map_or(ModelSource::BuiltIn(task), |path| ModelSource::File(path.to_path_buf()))
+    }
+
+    /// Compiles it.
+    pub fn load(&self) -> Result<Model, String> {
+        match self {
+            ModelSource::BuiltIn(task) => task.model(),
+            ModelSource::File(path) => Model::from_xml(path),
+        }
+        .map_err(|e| e.to_string())
+    }
+}
+
+impl fmt::Display for ModelSource {
+    /// `built-in cartpole.xml`, or the file's path: what the summary and the JSON name.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelSource::BuiltIn(task) => write!(f, "built-in {}", task.asset()),
+            ModelSource::File(path) => write!(f, "{}", path.display()),
         }
     }
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join(asset)
 }
 
 /// The loaded model and task, shared by every episode of a command.
 #[derive(Debug)]
 pub struct Setup {
-    pub model_path: PathBuf,
+    /// Where the world's model came from.
+    pub source: ModelSource,
     /// The world's model.
     pub model: Model,
     pub task: BuiltinTask,
@@ -40,12 +65,12 @@ impl Setup {
         Setup::load_task(run.model.as_deref(), run.task_name()?)
     }
 
-    /// Loads `model` (or `task`'s own) and builds `task` over it.
+    /// Loads `model` (or `task`'s built-in one) and builds `task` over it.
     pub fn load_task(model: Option<&Path>, task: TaskName) -> Result<Setup, String> {
-        let model_path = model.map_or_else(|| default_model(task), Path::to_path_buf);
-        let model = Model::from_xml(&model_path).map_err(|e| e.to_string())?;
+        let source = ModelSource::of(model, task);
+        let model = source.load()?;
         let task = task.build(&model).map_err(|e| e.to_string())?;
-        Ok(Setup { model_path, model, task, plan_model: None })
+        Ok(Setup { source, model, task, plan_model: None })
     }
 
     /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
@@ -54,12 +79,12 @@ impl Setup {
         if run.plan_model.is_none() && run.model_error.is_empty() {
             return Ok(self);
         }
-        let path = run.plan_model.as_deref().unwrap_or(&self.model_path);
-        let mut plan_model = Model::from_xml(path).map_err(|e| e.to_string())?;
+        let source = run.plan_model.as_ref().map_or(self.source.clone(), |path| ModelSource::File(path.clone()));
+        let mut plan_model = source.load()?;
         let same_shape =
             (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
         if !same_shape || self.task.name().build(&plan_model).ok() != Some(self.task) {
-            return Err(format!("the plan model {} does not have the world's joints and actuators", path.display()));
+            return Err(format!("the plan model {} does not have the world's joints and actuators", source));
         }
         for &(error, factor) in &run.model_error {
             let parameter = match error {

@@ -1,13 +1,12 @@
 //! What a run prints: the chapter's table, or one JSON object; and the trajectory CSV.
 
 use std::fmt::Write;
-use std::path::Path;
 
 use mpc_core::{BuiltinTask, Episode, Metrics, Task, TaskName};
 use serde::Serialize;
 
 use crate::args::RunArgs;
-use crate::play::Played;
+use crate::play::{ModelSource, Played};
 
 #[derive(Debug, Serialize)]
 pub struct MetricsJson {
@@ -69,7 +68,7 @@ pub struct Report {
 }
 
 impl Report {
-    pub fn new(run: &RunArgs, seed: u64, model: &Path, played: &Played, task: &BuiltinTask) -> Report {
+    pub fn new(run: &RunArgs, seed: u64, model: &ModelSource, played: &Played, task: &BuiltinTask) -> Report {
         let (config, mpc, random) = (&played.config, &played.mpc, &played.random);
         let threshold = task.success_threshold();
         Report {
@@ -91,7 +90,7 @@ impl Report {
             knots: config.knots,
             interp: config.interp.name(),
             steps: run.steps,
-            model: model.display().to_string(),
+            model: model.to_string(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
             model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
             device: "cpu",
@@ -181,6 +180,8 @@ impl Report {
             self.env_mj_steps,
             1e6 * self.wall_s / self.mj_steps.max(1) as f64
         );
+        let plan_model = self.plan_model.as_ref().map(|p| format!("   plan model: {p}")).unwrap_or_default();
+        let _ = writeln!(s, "model: {}{plan_model}", self.model);
         if self.diverged_rollouts > 0 {
             let _ = writeln!(s, "diverged rollouts (scored as infinitely bad): {}", self.diverged_rollouts);
         }

@@ -52,6 +52,10 @@ pub struct SweepArgs {
     /// Print one JSON object per run, one per line, instead of the table.
     #[arg(long)]
     pub json: bool,
+    /// Accepted as `mpc` takes it: this command writes no recording either way (run one
+    /// episode with `mpc` for a recording).
+    #[arg(long)]
+    pub no_rrd: bool,
 }
 
 pub fn run(args: &SweepArgs) -> Result<(), String> {
@@ -72,7 +76,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     for (method, seed) in runs {
         bar.set_message(format!("{:?} seed {seed}", method));
         let played = play(&setup, &args.run, method.into(), seed, &mut ())?;
-        let report = Report::new(&args.run, seed, &setup.model_path, &played, &setup.task);
+        let report = Report::new(&args.run, seed, &setup.source, &played, &setup.task);
         if args.json {
             bar.suspend(|| println!("{}", report.json()));
         } else {

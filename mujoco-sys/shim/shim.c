@@ -60,6 +60,41 @@ int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out) 
   GUARDED(*out = mj_loadXML(path, NULL, error, error_sz), (void)0);
 }
 
+// Places the text in `vfs` as `name` and compiles it; 2 if it could not be placed.
+static int place_and_load(mjVFS* vfs, const char* name, const char* xml, int len, char* error, int error_sz,
+                          mjModel** out) {
+  int rc = mj_makeEmptyFileVFS(vfs, name, len);
+  int index = rc == 0 ? mj_findFileVFS(vfs, name) : -1;
+  if (index < 0) {
+    snprintf(error, error_sz, "could not place `%s` in MuJoCo's virtual file system (code %d)", name, rc);
+    return 2;
+  }
+  memcpy(vfs->filedata[index], xml, (size_t)len);
+  *out = mj_loadXML(name, vfs, error, error_sz);
+  return 0;
+}
+
+static int place_and_load_guarded(mjVFS* vfs, const char* name, const char* xml, int len, char* error,
+                                  int error_sz, mjModel** out, int* placed) {
+  GUARDED(*placed = place_and_load(vfs, name, xml, len, error, error_sz, out), (void)0);
+}
+
+int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out) {
+  *out = NULL;
+  // mjVFS is about 2 MB in 2.2 (2000 names of 1000 bytes): on the heap, not the stack.
+  mjVFS* vfs = malloc(sizeof(mjVFS));
+  if (!vfs) {
+    snprintf(error, error_sz, "out of memory for the virtual file system");
+    return 2;
+  }
+  mj_defaultVFS(vfs);
+  int placed = 0;
+  int rc = place_and_load_guarded(vfs, name, xml, len, error, error_sz, out, &placed);
+  mj_deleteVFS(vfs);
+  free(vfs);
+  return rc != 0 ? rc : placed;
+}
+
 int mjshim_make_data(const mjModel* m, mjData** out) {
   *out = NULL;
   GUARDED(*out = mj_makeData(m), (void)0);

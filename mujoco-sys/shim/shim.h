@@ -23,6 +23,10 @@ unsigned long mjshim_warning_count(void);
 // Guarded calls: 0 on success, 1 if MuJoCo raised an error (message in mjshim_last_error;
 // the data, where there is one, has been reset with mj_resetData).
 int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out);
+// Compiles MJCF text held in memory, named `name` (its file name for MuJoCo's messages);
+// the text should not include other files. 2 when the text could not be
+// placed in MuJoCo's virtual file system (message in `error`).
+int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out);
 int mjshim_make_data(const mjModel* m, mjData** out);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);

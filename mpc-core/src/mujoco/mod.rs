@@ -86,12 +86,53 @@ impl Model {
             return Err(load_error("no such file".into()));
         }
         let c_path = path_to_cstring(path).ok_or_else(|| load_error("the path contains a NUL byte".into()))?;
+        Model::compile(path, |buf, raw| {
+            // SAFETY: c_path is NUL-terminated, buf is writable for its stated length, raw
+            // is a valid out pointer; the guard catches MuJoCo errors raised while compiling.
+            unsafe { sys::mjshim_load_xml(c_path.as_ptr(), buf.as_mut_ptr(), buf.len() as i32, raw) }
+        })
+    }
+
+    /// Compiles MJCF text held in memory (the built-in models of
+    /// [`crate::TaskName::model`] are loaded this way, touching no file). `name` stands for
+    /// its file name in errors; the text should not include other files.
+    pub fn from_xml_str(name: &str, xml: &str) -> Result<Model> {
+        ensure_handlers();
+        let load_error = |message: &str| Error::Load { path: name.into(), message: message.into() };
+        let c_name = CString::new(name).map_err(|_| load_error("the name contains a NUL byte"))?;
+        if xml.trim().is_empty() {
+            return Err(load_error("the MJCF text is empty"));
+        }
+        let len = i32::try_from(xml.len()).map_err(|_| load_error("the text is over 2 GiB"))?;
+        Model::compile(Path::new(name), |buf, raw| {
+            // SAFETY: c_name is NUL-terminated; xml is valid for len bytes (the shim copies
+            // exactly len of them); buf is writable for its stated length; raw is a valid
+            // out pointer; the guard catches MuJoCo errors raised while compiling.
+            unsafe {
+                sys::mjshim_load_xml_string(
+                    c_name.as_ptr(),
+                    xml.as_ptr().cast(),
+                    len,
+                    buf.as_mut_ptr(),
+                    buf.len() as i32,
+                    raw,
+                )
+            }
+        })
+    }
+
+    /// Runs a shim loader (`load(buf, raw)`: 0 done, 1 a MuJoCo error, 2 a message left
+    /// in `buf`) and checks what it made.
+    fn compile(
+        path: &Path,
+        load: impl FnOnce(&mut [std::os::raw::c_char], &mut *mut sys::mjModel) -> i32,
+    ) -> Result<Model> {
+        let load_error = |message: String| Error::Load { path: path.to_path_buf(), message };
         let mut buf = vec![0 as std::os::raw::c_char; 1024];
         let mut raw: *mut sys::mjModel = std::ptr::null_mut();
-        // SAFETY: c_path is NUL-terminated, buf is writable for its stated length, raw
-        // is a valid out pointer; the guard catches MuJoCo errors raised while compiling.
-        let rc = unsafe { sys::mjshim_load_xml(c_path.as_ptr(), buf.as_mut_ptr(), buf.len() as i32, &mut raw) };
-        // SAFETY: MuJoCo NUL-terminates what it writes into buf (zeroed to begin with).
+        let rc = load(&mut buf, &mut raw);
+        // SAFETY: MuJoCo (or the shim) NUL-terminates what it writes into buf (zeroed to
+        // begin with, and never written to its last byte).
         let text = one_line(&unsafe { CStr::from_ptr(buf.as_ptr()) }.to_string_lossy());
         match NonNull::new(raw) {
             Some(ptr) if rc == 0 => {
@@ -104,7 +145,7 @@ impl Model {
                 }
                 Ok(model)
             }
-            _ if rc != 0 => Err(load_error(one_line(&last_error()))),
+            _ if rc == 1 => Err(load_error(one_line(&last_error()))),
             _ if text.is_empty() => Err(load_error("MuJoCo returned no model and no message".into())),
             _ => Err(load_error(text)),
         }

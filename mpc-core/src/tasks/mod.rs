@@ -1,4 +1,4 @@
-//! The tasks: one file each, every one a [`Task`] over its own MJCF in `assets/`. To
+//! The tasks: one file each, every one a [`Task`] over its own MJCF in `models/`. To
 //! write your own, copy the file closest to it: a model with named joints, a start
 //! state, a cost (most use a [`crate::cost::CostTable`]) and a progress readout with a
 //! threshold that says when it is done.
@@ -63,7 +63,8 @@ impl TaskName {
         }
     }
 
-    /// Its model's file name in `assets/`.
+    /// Its model's file name: in `mpc-core/models/` of this crate, and in the
+    /// workspace's `assets/` (which links there).
     pub fn asset(self) -> &'static str {
         match self {
             TaskName::Cartpole => "cartpole.xml",
@@ -71,6 +72,22 @@ impl TaskName {
             TaskName::DoubleCartpole => "double_cartpole.xml",
             TaskName::Particle => "particle.xml",
         }
+    }
+
+    /// Its model's MJCF text, carried inside the crate (built in, so no file is needed).
+    pub fn mjcf(self) -> &'static str {
+        match self {
+            TaskName::Cartpole => include_str!("../../models/cartpole.xml"),
+            TaskName::Acrobot => include_str!("../../models/acrobot.xml"),
+            TaskName::DoubleCartpole => include_str!("../../models/double_cartpole.xml"),
+            TaskName::Particle => include_str!("../../models/particle.xml"),
+        }
+    }
+
+    /// Its built-in model, compiled from [`TaskName::mjcf`] without touching the file
+    /// system: `TaskName::Cartpole.model()` is the chapter's world wherever it runs.
+    pub fn model(self) -> Result<Model> {
+        Model::from_xml_str(self.asset(), self.mjcf())
     }
 
     /// One line on what it asks and when it counts as done.
