@@ -18,9 +18,8 @@ use crate::warm::WarmStart;
 /// Model-predictive control over `sim` for `task`.
 ///
 /// ```
-/// use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
-/// # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/cartpole.xml");
-/// let model = Model::from_xml(path)?;
+/// use mpc_core::{Cartpole, Controller, Data, PlannerConfig, SeededNoise, Sim, Task, TaskName};
+/// let model = TaskName::Cartpole.model()?;
 /// let task = Cartpole::new(&model)?;
 /// let mut sim = Sim::new(&model, 2)?;
 /// let mut controller = Controller::new(&mut sim, &task, PlannerConfig::default(), SeededNoise::new(0))?;

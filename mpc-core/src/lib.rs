@@ -20,9 +20,8 @@
 //! file each. To write your own task, start from any file in `tasks/`.
 //!
 //! ```
-//! use mpc_core::{run_mpc, Cartpole, Data, Model, PlannerConfig, Sim, Task};
-//! # let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../assets/cartpole.xml");
-//! let model = Model::from_xml(path)?; // assets/cartpole.xml
+//! use mpc_core::{run_mpc, Cartpole, Data, PlannerConfig, Sim, Task, TaskName};
+//! let model = TaskName::Cartpole.model()?; // the chapter's MJCF, built in (or Model::from_xml(path))
 //! let task = Cartpole::new(&model)?;
 //! let mut env = Data::new(&model)?; // the real world: read its state, apply one action per tick
 //! let mut sim = Sim::new(&model, 2)?; // the model the planner rolls through, on 2 threads
