@@ -2,6 +2,8 @@
 
 mod args;
 mod bench;
+#[cfg(feature = "rerun")]
+mod blueprint;
 mod budget;
 mod capture;
 mod output;

@@ -1,11 +1,12 @@
 //! The Rerun recording of a run: plots, the fan-out of sampled plans, the scene and the
 //! summary, on the timeline `step` (no wall-clock timeline, so two runs of one seed
-//! record the same data). Written to a temporary file and renamed into place complete.
+//! record the same data), with the layout of [`crate::blueprint`]. Written to a
+//! temporary file and renamed into place complete.
 
 use mpc_core::{Episode, StepRecord, TaskName};
 use rerun::{
     Boxes2D, Boxes3D, Color, LineStrips2D, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
-    TextLog, ViewCoordinates,
+    TextDocument, ViewCoordinates,
 };
 
 use crate::capture::StepFan;
@@ -30,6 +31,10 @@ const GREY: Color = Color(rerun::datatypes::Rgba32(0x969696a0));
 const ORANGE: Color = Color(rerun::datatypes::Rgba32(0xeb781eff));
 const BLUE: Color = Color(rerun::datatypes::Rgba32(0x3264c8ff));
 const RED: Color = Color(rerun::datatypes::Rgba32(0xc83c3cff));
+const FAINT: Color = Color(rerun::datatypes::Rgba32(0x96969630));
+
+/// Half the width of the 2-D scene's frame, m.
+const FRAME_HALF_WIDTH: f32 = 4.5;
 
 fn err(e: impl std::fmt::Display) -> String {
     format!("cannot write the recording: {e}")
@@ -86,6 +91,16 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
     rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
         .map_err(err)?;
+    // The 2-D view frames what it is given: a faint outline of where the cart and the
+    // plans go (the cart roams about +-2.5 m, a plan's tip up to a pole beyond it) keeps
+    // all of it in view at every step.
+    rec.log_static(
+        "scene/frame",
+        &Boxes2D::from_centers_and_half_sizes([(0.0, -0.1)], [(FRAME_HALF_WIDTH, 1.4)]).with_colors([FAINT]),
+    )
+    .map_err(err)?;
+    rec.log_static("scene3d/rail", &LineStrips3D::new([[[-4.0f32, 0.0, 0.0], [4.0, 0.0, 0.0]]]).with_colors([GREY]))
+        .map_err(err)?;
     Ok(())
 }
 
@@ -139,8 +154,11 @@ fn log_step(rec: &RecordingStream, data: &RunData<'_>, r: &StepRecord) -> Result
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
     rec.set_log_time_enabled(false);
+    crate::blueprint::send(&rec, &crate::blueprint::layout(progress_path(data.task), data.scene.is_some()))?;
     log_static_styles(&rec, data)?;
-    rec.log_static("summary", &TextLog::new(data.summary.clone())).map_err(err)?;
+    // A fenced block, so the table's columns line up in the viewer's monospace font.
+    let summary = format!("```text\n{}```\n", data.summary);
+    rec.log_static("summary", &TextDocument::from_markdown(summary)).map_err(err)?;
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
         log_step(&rec, data, r)?;

@@ -19,7 +19,10 @@ fn mpc(dir: &Path, args: &[&str]) -> std::process::Output {
 fn rows_per_entity(path: &Path) -> BTreeMap<String, BTreeMap<String, usize>> {
     let mut rows: BTreeMap<String, BTreeMap<String, usize>> = BTreeMap::new();
     for msg in DecoderApp::decode_lazy(BufReader::new(File::open(path).unwrap())) {
-        let LogMsg::ArrowMsg(_, arrow) = msg.expect("the file decodes") else { continue };
+        let LogMsg::ArrowMsg(store, arrow) = msg.expect("the file decodes") else { continue };
+        if store.is_blueprint() {
+            continue; // the layout, read by `blueprint_text`
+        }
         let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
         let entity = chunk.entity_path().to_string();
         let timelines: Vec<String> = chunk.timelines().keys().map(|t| t.to_string()).collect();
@@ -27,6 +30,50 @@ fn rows_per_entity(path: &Path) -> BTreeMap<String, BTreeMap<String, usize>> {
         *rows.entry(entity).or_default().entry(key).or_default() += chunk.num_rows();
     }
     rows
+}
+
+/// Every chunk of the recording's blueprint store, printed (entity paths, components
+/// and their values), and how many blueprint stores the file holds.
+fn blueprint_text(path: &Path) -> (String, usize) {
+    let (mut text, mut stores) = (String::new(), std::collections::BTreeSet::new());
+    for msg in DecoderApp::decode_lazy(BufReader::new(File::open(path).unwrap())) {
+        let LogMsg::ArrowMsg(store, arrow) = msg.expect("the file decodes") else { continue };
+        if store.is_blueprint() {
+            text += &format!("{}\n", Chunk::from_arrow_msg(&arrow).expect("a chunk"));
+            stores.insert(format!("{store:?}"));
+        }
+    }
+    (text, stores.len())
+}
+
+#[test]
+fn the_recording_opens_to_the_chapters_layout() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = mpc(dir.path(), &["--steps", "5", "--samples", "4"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (text, stores) = blueprint_text(&dir.path().join("outputs/ch3.9-mpc/mpc.rrd"));
+    assert_eq!(stores, 1, "one layout");
+    for view in [
+        "progress: MPC vs random vs threshold",
+        "action",
+        "realised cost",
+        "scene (x-z): cart, pole, sampled and best plans",
+        "scene 3-D",
+        "summary",
+    ] {
+        assert!(text.contains(view), "no view named `{view}` in the blueprint:\n{text}");
+    }
+    for class in ["TimeSeries", "TextDocument"] {
+        assert!(text.contains(class), "no {class} view in the blueprint");
+    }
+    // the chart holds MPC, random and the threshold together: its origin is their parent
+    assert!(text.contains("/plots/upright_cos"), "the chart's origin");
+
+    let out = mpc(dir.path(), &["--task", "particle", "--steps", "5", "--samples", "4", "--rrd", "p.rrd"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (text, _) = blueprint_text(&dir.path().join("p.rrd"));
+    assert!(text.contains("/plots/progress") && text.contains("summary"), "{text}");
+    assert!(!text.contains("scene 3-D"), "the particle has no scene yet, so no empty scene view");
 }
 
 #[test]

@@ -14,7 +14,7 @@ use crate::task::Task;
 /// Physics steps per control step: 4 x 10 ms = 25 Hz control.
 pub const FRAME_SKIP: usize = 4;
 
-/// Each link's length, m (assets/acrobot.xml).
+/// Each link's length, m (models/acrobot.xml).
 pub const LINK: f64 = 1.0;
 
 /// Success, as dm_control measures it: the tip within this distance of its highest point, m.

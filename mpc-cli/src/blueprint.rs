@@ -1,0 +1,53 @@
+//! The layout the recording opens to, sent with it as a Rerun blueprint: the chapter's
+//! one picture first (the progress readout of MPC against random and the threshold, in
+//! one chart), the action and the realised cost beside it, then the scene (where the
+//! task has one) and the summary as a document.
+
+use rerun::blueprint::components::PanelState;
+use rerun::blueprint::{
+    Blueprint, BlueprintActivation, BlueprintPanel, ContainerLike, Horizontal, SelectionPanel, Spatial2DView,
+    Spatial3DView, TextDocumentView, TimePanel, TimeSeriesView, Vertical,
+};
+use rerun::RecordingStream;
+
+/// The views' names, as the viewer's tabs show them (the recording test reads them back).
+pub const PROGRESS_VIEW: &str = "progress: MPC vs random vs threshold";
+pub const ACTION_VIEW: &str = "action";
+pub const COST_VIEW: &str = "realised cost";
+pub const SCENE_2D_VIEW: &str = "scene (x-z): cart, pole, sampled and best plans";
+pub const SCENE_3D_VIEW: &str = "scene 3-D";
+pub const SUMMARY_VIEW: &str = "summary";
+
+/// The layout for a recording whose progress readout is under `progress` (for example
+/// `plots/upright_cos`), with the cartpole's scenes when `scene` is true.
+pub fn layout(progress: &str, scene: bool) -> Blueprint {
+    let chart = TimeSeriesView::new(PROGRESS_VIEW).with_origin(progress);
+    let action = TimeSeriesView::new(ACTION_VIEW).with_origin("plots/action");
+    let cost = TimeSeriesView::new(COST_VIEW).with_origin("plots/cost");
+    let plots =
+        Vertical::new([chart.into(), Horizontal::new([action.into(), cost.into()]).into()]).with_row_shares([2.0, 1.0]);
+    let summary = TextDocumentView::new(SUMMARY_VIEW).with_origin("summary");
+    let right: Vec<ContainerLike> = if scene {
+        vec![
+            Spatial2DView::new(SCENE_2D_VIEW).with_origin("scene").into(),
+            Spatial3DView::new(SCENE_3D_VIEW).with_origin("scene3d").into(),
+            summary.into(),
+        ]
+    } else {
+        vec![summary.into()]
+    };
+    let shares = if scene { vec![2.0, 1.4, 1.4] } else { vec![1.0] };
+    // The side panels start collapsed (one click opens them), so the views get the room.
+    Blueprint::new(Horizontal::new([plots.into(), Vertical::new(right).with_row_shares(shares).into()]))
+        .with_auto_views(false)
+        .with_auto_layout(false)
+        .with_blueprint_panel(BlueprintPanel::from_state(PanelState::Collapsed))
+        .with_selection_panel(SelectionPanel::from_state(PanelState::Collapsed))
+        .with_time_panel(TimePanel::new().with_state(PanelState::Collapsed).with_timeline("step"))
+}
+
+/// Sends `blueprint` with the recording, as the layout it opens to and returns to on reset.
+pub fn send(rec: &RecordingStream, blueprint: &Blueprint) -> Result<(), String> {
+    let activation = BlueprintActivation { make_active: true, make_default: true };
+    blueprint.send(rec, activation).map_err(|e| format!("cannot write the recording's layout: {e}"))
+}
