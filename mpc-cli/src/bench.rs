@@ -8,7 +8,8 @@ use std::time::Instant;
 
 use clap::Args as ClapArgs;
 use mpc_core::{
-    plan, rollout_cost, run_mpc, step_task, Data, Method, Model, PlannerConfig, Preset, Sim, Task, TaskName, WarmStart,
+    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlannerConfig, Preset, Sim, Task, TaskName,
+    WarmStart,
 };
 use ndarray::Array2;
 
@@ -67,6 +68,30 @@ fn floor_us(model: &Model, task: &impl Task, n: usize) -> mpc_core::Result<f64> 
     let t0 = Instant::now();
     data.step(n)?;
     Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
+}
+
+/// The floor along the episode's own path: `episode`'s realised actions replayed open
+/// loop from the start (the same world, so the same states, contacts included), at
+/// least `n` `mj_step`s, us per step. For a task with contacts this is the fair floor:
+/// the constant-control loop of [`floor_us`] may touch a wall on every step, or never.
+fn episode_floor_us(model: &Model, task: &impl Task, episode: &Episode, n: usize) -> mpc_core::Result<f64> {
+    let mut data = Data::new(model)?;
+    task.reset(&mut data)?;
+    let start = data.snapshot();
+    let per_replay = (episode.steps.len() * task.frame_skip()).max(1);
+    // Each replay restores the start as a rollout does (a reset would clear all of
+    // mjData's memory, which no rollout pays for).
+    let replay = |data: &mut Data<&Model>| -> mpc_core::Result<()> {
+        data.restore(&start)?;
+        episode.steps.iter().try_for_each(|r| step_task(data, task, &r.action))
+    };
+    replay(&mut data)?; // warm up
+    let replays = n.div_ceil(per_replay);
+    let t0 = Instant::now();
+    for _ in 0..replays {
+        replay(&mut data)?;
+    }
+    Ok(1e6 * t0.elapsed().as_secs_f64() / (replays * per_replay) as f64)
 }
 
 /// A start in the middle of a swing, where plans are not trivial.
@@ -143,6 +168,13 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
     let floor = median(&mut floor.clone());
     println!("floor: mj_step in a C loop                {floor:8.3} us per step");
+    let path = {
+        let (mut env, mut sim) = (Data::new(&model).map_err(err)?, Sim::new(&model, 1).map_err(err)?);
+        run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?
+    };
+    let path_floors = (0..3).map(|_| episode_floor_us(&model, &task, &path, 200_000));
+    let path_floor = median(&mut path_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
+    println!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
 
     let start = mid_swing(&model, &task).map_err(err)?;
     let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
@@ -204,8 +236,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             one_thread_s.get_or_insert(s);
             last_s = s;
             println!(
-                "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor){speedup}",
-                s / (mj_steps as f64 * floor * 1e-6)
+                "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path{speedup}",
+                s / (mj_steps as f64 * floor * 1e-6),
+                s / (mj_steps as f64 * path_floor * 1e-6)
             );
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }
