@@ -19,24 +19,24 @@ pub const SCENE_3D_VIEW: &str = "scene 3-D";
 pub const SUMMARY_VIEW: &str = "summary";
 
 /// The layout for a recording whose progress readout is under `progress` (for example
-/// `plots/upright_cos`), with the cartpole's scenes when `scene` is true.
-pub fn layout(progress: &str, scene: bool) -> Blueprint {
+/// `plots/upright_cos`), with the cartpole's 2-D and 3-D scenes when `cartpole_scene`,
+/// and the 3-D scene drawn from the model's geoms when `model_scene`.
+pub fn layout(progress: &str, cartpole_scene: bool, model_scene: bool) -> Blueprint {
     let chart = TimeSeriesView::new(PROGRESS_VIEW).with_origin(progress);
     let action = TimeSeriesView::new(ACTION_VIEW).with_origin("plots/action");
     let cost = TimeSeriesView::new(COST_VIEW).with_origin("plots/cost");
     let plots =
         Vertical::new([chart.into(), Horizontal::new([action.into(), cost.into()]).into()]).with_row_shares([2.0, 1.0]);
     let summary = TextDocumentView::new(SUMMARY_VIEW).with_origin("summary");
-    let right: Vec<ContainerLike> = if scene {
-        vec![
-            Spatial2DView::new(SCENE_2D_VIEW).with_origin("scene").into(),
-            Spatial3DView::new(SCENE_3D_VIEW).with_origin("scene3d").into(),
-            summary.into(),
-        ]
+    let scene_3d = || Spatial3DView::new(SCENE_3D_VIEW).with_origin("scene3d").into();
+    let (right, shares): (Vec<ContainerLike>, Vec<f32>) = if cartpole_scene {
+        let scene_2d = Spatial2DView::new(SCENE_2D_VIEW).with_origin("scene").into();
+        (vec![scene_2d, scene_3d(), summary.into()], vec![2.0, 1.4, 1.4])
+    } else if model_scene {
+        (vec![scene_3d(), summary.into()], vec![2.5, 1.0])
     } else {
-        vec![summary.into()]
+        (vec![summary.into()], vec![1.0])
     };
-    let shares = if scene { vec![2.0, 1.4, 1.4] } else { vec![1.0] };
     // The side panels start collapsed (one click opens them), so the views get the room.
     Blueprint::new(Horizontal::new([plots.into(), Vertical::new(right).with_row_shares(shares).into()]))
         .with_auto_views(false)

@@ -6,6 +6,10 @@ mod bench;
 mod blueprint;
 mod budget;
 mod capture;
+#[cfg(feature = "rerun")]
+mod geom_drawing;
+#[cfg(feature = "rerun")]
+mod model_scene;
 mod output;
 mod play;
 mod plot;
@@ -75,8 +79,17 @@ fn run(args: &Args) -> Result<(), String> {
     if let Some(file) = recording {
         let threshold = task.success_threshold();
         let task = task.name();
-        let data =
-            recording::RunData { task, scene, mpc, random, fans: &capture.steps, threshold, summary: report.table() };
+        let model_scene = match scene {
+            Some(_) => None,
+            None => {
+                let geoms = model_scene::ModelScene::new(&setup.model, &setup.task).map_err(|e| e.to_string())?;
+                let poses = geoms.poses(&setup.model, &setup.task, mpc).map_err(|e| e.to_string())?;
+                Some((geoms, poses))
+            }
+        };
+        let fans = &capture.steps;
+        let summary = report.table();
+        let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary };
         recording::write(file, "mpc-swingup", &data)?;
         // On stderr, so `--json` output stays one clean object.
         eprintln!("wrote the recording {0}; open it with: rerun {0}", args.rrd.display());

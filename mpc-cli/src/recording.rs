@@ -10,6 +10,8 @@ use rerun::{
 };
 
 use crate::capture::StepFan;
+use crate::geom_drawing::log_geoms;
+use crate::model_scene::{ModelScene, Pose};
 use crate::output::PendingFile;
 use crate::scene::Scene;
 
@@ -17,8 +19,11 @@ use crate::scene::Scene;
 #[derive(Debug)]
 pub struct RunData<'a> {
     pub task: TaskName,
-    /// The cartpole's scene; `None` for tasks that have none yet (plots only).
+    /// The cartpole's scene; `None` for the other tasks.
     pub scene: Option<Scene>,
+    /// Every other task's 3-D scene, drawn from its model's geoms, with the moving
+    /// geoms' poses at every step.
+    pub model_scene: Option<(ModelScene, Vec<Vec<Pose>>)>,
     pub mpc: &'a Episode,
     pub random: &'a Episode,
     pub fans: &'a [StepFan],
@@ -85,6 +90,10 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
         let name = if nu == 1 { "action".to_string() } else { format!("action {i}") };
         rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([BLUE])).map_err(err)?;
     }
+    if let Some((scene, _)) = &data.model_scene {
+        rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
+        log_geoms(rec, "scene3d/world", scene.fixed.iter().map(|(g, pose)| (g, *pose)), true)?;
+    }
     if data.scene.is_none() {
         return Ok(());
     }
@@ -150,11 +159,16 @@ fn log_step(rec: &RecordingStream, data: &RunData<'_>, r: &StepRecord) -> Result
     }
 }
 
+fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) -> Result<(), String> {
+    log_geoms(rec, "scene3d/bodies", scene.moving.iter().map(|(g, _)| g).zip(poses.iter().copied()), false)
+}
+
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
     rec.set_log_time_enabled(false);
-    crate::blueprint::send(&rec, &crate::blueprint::layout(progress_path(data.task), data.scene.is_some()))?;
+    let layout = crate::blueprint::layout(progress_path(data.task), data.scene.is_some(), data.model_scene.is_some());
+    crate::blueprint::send(&rec, &layout)?;
     log_static_styles(&rec, data)?;
     // A fenced block, so the table's columns line up in the viewer's monospace font.
     let summary = format!("```text\n{}```\n", data.summary);
@@ -162,6 +176,9 @@ pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Res
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
         log_step(&rec, data, r)?;
+        if let Some((scene, poses)) = &data.model_scene {
+            log_model_scene(&rec, scene, &poses[step])?;
+        }
         if let (Some(fan), Some(scene)) = (data.fans.get(step), &data.scene) {
             log_fan(&rec, scene, fan)?;
         }

@@ -72,8 +72,26 @@ fn the_recording_opens_to_the_chapters_layout() {
     let out = mpc(dir.path(), &["--task", "particle", "--steps", "5", "--samples", "4", "--rrd", "p.rrd"]);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let (text, _) = blueprint_text(&dir.path().join("p.rrd"));
-    assert!(text.contains("/plots/progress") && text.contains("summary"), "{text}");
-    assert!(!text.contains("scene 3-D"), "the particle has no scene yet, so no empty scene view");
+    assert!(text.contains("/plots/progress") && text.contains("summary") && text.contains("scene 3-D"), "{text}");
+    assert!(!text.contains("scene (x-z)"), "the 2-D scene is the cartpole's");
+}
+
+#[test]
+fn another_tasks_scene_is_drawn_from_its_models_geoms() {
+    let dir = tempfile::tempdir().unwrap();
+    for (task, moving, fixed) in [
+        ("particle", "/scene3d/bodies/ellipsoids", "/scene3d/world/boxes"), // point mass and goal; floor, walls, obstacle
+        ("acrobot", "/scene3d/bodies/capsules", "/scene3d/world/cylinders"), // links; post
+        ("double-cartpole", "/scene3d/bodies/capsules", "/scene3d/world/capsules"), // poles; rail
+    ] {
+        let rrd = format!("{task}.rrd");
+        let out = mpc(dir.path(), &["--task", task, "--steps", "6", "--samples", "4", "--rrd", &rrd]);
+        assert!(out.status.success(), "{task}: {}", String::from_utf8_lossy(&out.stderr));
+        let rows = rows_per_entity(&dir.path().join(&rrd));
+        assert_eq!(rows.get(moving).and_then(|r| r.get("step")), Some(&6), "{task}: {rows:?}");
+        assert!(rows.get(fixed).is_some_and(|r| r.contains_key("static")), "{task}: {rows:?}");
+        assert!(!rows.contains_key("/scene/cart"), "{task}: no cartpole scene");
+    }
 }
 
 #[test]

@@ -56,7 +56,7 @@ pub use config::{Method, PlannerConfig};
 pub use controller::Controller;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
-pub use mujoco::{Data, Mocap, Model, Parameter, Sensor, State};
+pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};

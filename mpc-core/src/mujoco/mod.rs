@@ -16,7 +16,9 @@ use mujoco_sys as sys;
 
 use crate::error::{Error, Result};
 
+mod geoms;
 mod readouts;
+pub use geoms::{Geom, GeomShape};
 pub use readouts::{Mocap, Sensor};
 
 static INSTALL_HANDLERS: Once = Once::new();
@@ -182,6 +184,15 @@ impl Model {
         // SAFETY: the model is valid and c_name NUL-terminated; mj_name2id only reads.
         let id = unsafe { sys::mj_name2id(self.ptr.as_ptr(), kind as i32, c_name.as_ptr()) };
         usize::try_from(id).ok()
+    }
+
+    fn id_to_name(&self, kind: sys::mjtObj, id: usize) -> Option<String> {
+        let id = i32::try_from(id).ok()?;
+        // SAFETY: the model is valid; mj_id2name returns null for a bad id or an unnamed
+        // object, else a NUL-terminated name inside the model, copied here at once.
+        let name = unsafe { sys::mj_id2name(self.ptr.as_ptr(), kind as i32, id) };
+        // SAFETY: non-null names point at NUL-terminated text that lives with the model.
+        (!name.is_null()).then(|| unsafe { CStr::from_ptr(name) }.to_string_lossy().into_owned())
     }
 
     /// Index of the named joint's first coordinate in `qpos`.
