@@ -115,9 +115,27 @@ pub struct RunArgs {
     /// How the actions between knots are filled in: held (zero) or straight lines (linear).
     #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
     pub interp: InterpArg,
+    /// Each plan takes this many control steps: it is used from step k + L on, the world
+    /// running meanwhile on the newest finished plan (0: the chapter's lock-step loop).
+    #[arg(long, value_name = "L", conflicts_with = "latency_from_work")]
+    pub latency_steps: Option<usize>,
+    /// Each plan takes its own model work at this many microseconds per mj_step, in whole control steps.
+    #[arg(long, value_name = "US_PER_STEP", allow_negative_numbers = true)]
+    pub latency_from_work: Option<f64>,
     /// The flags given on the command line (filled in by [`parse`]); a preset yields to them.
     #[arg(skip)]
     pub given: Vec<String>,
+}
+
+impl RunArgs {
+    /// The latency model `--latency-steps` or `--latency-from-work` asks for, if any.
+    pub fn latency(&self) -> Option<mpc_core::Latency> {
+        match (self.latency_steps, self.latency_from_work) {
+            (Some(l), _) => Some(mpc_core::Latency::Steps(l)),
+            (None, Some(us)) => Some(mpc_core::Latency::FromWork { us_per_mj_step: us }),
+            (None, None) => None,
+        }
+    }
 }
 
 /// The task named `name` (`--task`); an unknown name is an error that lists the known

@@ -6,7 +6,8 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use mpc_core::{
-    run_mpc, run_random, BuiltinTask, Data, Episode, Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
+    run_mpc, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, LatencyStats, Method, Model, Observer,
+    Parameter, PlannerConfig, Sim, TaskName,
 };
 
 use crate::args::{ModelError, RunArgs};
@@ -116,6 +117,8 @@ pub struct Played {
     pub random: Episode,
     /// Wall-clock seconds of the MPC episode alone.
     pub wall_s: f64,
+    /// What the latency model did, when one was asked for.
+    pub latency: Option<LatencyStats>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -125,6 +128,9 @@ pub fn validated_config(run: &RunArgs, method: Method) -> Result<PlannerConfig, 
     config.validate().map_err(|e| e.to_string())?;
     if run.steps == 0 {
         return Err("invalid configuration: steps must be at least 1".into());
+    }
+    if let Some(latency) = run.latency() {
+        latency.validate(&config).map_err(|e| e.to_string())?;
     }
     Ok(config)
 }
@@ -143,8 +149,17 @@ pub fn play(
     let mut env = Data::new(&setup.model).map_err(err)?;
     let mut sim = Sim::new(setup.planner_model(), run.threads()).map_err(err)?;
     let t0 = Instant::now();
-    let mpc = run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?;
+    let (mpc, latency) = match run.latency() {
+        None => (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None),
+        Some(latency) => {
+            let noise = config.noise.seeded(seed, config.beta);
+            let (mpc, stats) =
+                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps, noise, latency, observer)
+                    .map_err(err)?;
+            (mpc, Some(stats))
+        }
+    };
     let wall_s = t0.elapsed().as_secs_f64();
     let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
-    Ok(Played { config, mpc, random, wall_s })
+    Ok(Played { config, mpc, random, wall_s, latency })
 }

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use mpc_core::{BuiltinTask, Episode, Metrics, Task, TaskName};
+use mpc_core::{BuiltinTask, Episode, LatencyStats, Metrics, Task, TaskName};
 use serde::Serialize;
 
 use crate::args::RunArgs;
@@ -65,6 +65,42 @@ pub struct Report {
     pub threads: usize,
     /// Wall-clock seconds of the MPC episode (the only field that differs between runs).
     pub wall_s: f64,
+    /// The latency model and what it did (`--latency-steps`, `--latency-from-work`); null without one.
+    pub latency: Option<LatencyJson>,
+}
+
+/// What the latency model did over the MPC episode.
+#[derive(Debug, Serialize)]
+pub struct LatencyJson {
+    /// `--latency-steps`, when given.
+    pub fixed_steps: Option<usize>,
+    /// `--latency-from-work`, when given: microseconds per model mj_step.
+    pub us_per_mj_step: Option<f64>,
+    /// The largest latency of any plan, control steps.
+    pub max_steps: usize,
+    /// Plans started.
+    pub plans: usize,
+    /// Steps at the start with no finished plan yet (zero action).
+    pub steps_without_plan: usize,
+    /// Age of the plan each action came from, control steps: median and largest.
+    pub plan_age_p50: Option<usize>,
+    pub plan_age_max: Option<usize>,
+}
+
+impl LatencyJson {
+    fn new(run: &RunArgs, stats: &LatencyStats) -> LatencyJson {
+        let mut ages = stats.plan_age.clone();
+        ages.sort_unstable();
+        LatencyJson {
+            fixed_steps: run.latency_steps,
+            us_per_mj_step: run.latency_from_work,
+            max_steps: stats.latency_steps.iter().copied().max().unwrap_or(0),
+            plans: stats.plans,
+            steps_without_plan: stats.steps_without_plan,
+            plan_age_p50: ages.get(ages.len() / 2).copied(),
+            plan_age_max: ages.last().copied(),
+        }
+    }
 }
 
 impl Report {
@@ -104,6 +140,7 @@ impl Report {
             diverged_rollouts: mpc.diverged_rollouts,
             threads: run.threads(),
             wall_s: played.wall_s,
+            latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
         }
     }
 
@@ -112,6 +149,13 @@ impl Report {
         let mut s = String::new();
         if self.task != TaskName::Cartpole.name() {
             let _ = write!(s, " task={}", self.task);
+        }
+        if let Some(l) = &self.latency {
+            match (l.fixed_steps, l.us_per_mj_step) {
+                (Some(steps), _) => _ = write!(s, " latency={steps}"),
+                (None, Some(us)) => _ = write!(s, " latency=work({us}us/mj_step)->{}", l.max_steps),
+                (None, None) => {}
+            }
         }
         if let Some(preset) = self.preset {
             let _ = write!(s, " preset={preset}");

@@ -16,7 +16,7 @@ use crate::task::{step_task, Task};
 
 /// Steps of room reserved up front: a longer episode grows its record as it goes, so a
 /// huge `steps` costs time, not an allocation failure at the start.
-const PREALLOCATED_STEPS: usize = 1 << 12;
+pub(crate) const PREALLOCATED_STEPS: usize = 1 << 12;
 
 /// One realised control step, recorded after the world advanced.
 #[derive(Debug, Clone, PartialEq)]

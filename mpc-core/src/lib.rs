@@ -16,8 +16,9 @@
 //! The pieces: [`mujoco`] (safe [`Model`] and [`Data`] handles, the only `unsafe` of the
 //! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
 //! (see every iteration), [`task`] (the trait a task implements), [`cost`] (a cost as a
-//! short table of terms) and [`tasks`]: the chapter's [`cartpole`] and the others, one
-//! file each. To write your own task, start from any file in `tasks/`.
+//! short table of terms), [`latency`] (planning that takes time: a plan used L steps
+//! after its state, reproducibly) and [`tasks`]: the chapter's [`cartpole`] and the
+//! others, one file each. To write your own task, start from any file in `tasks/`.
 //!
 //! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, PlannerConfig, Sim, Task, TaskName};
@@ -38,6 +39,7 @@ pub mod controller;
 pub mod cost;
 pub mod episode;
 pub mod error;
+pub mod latency;
 pub mod mujoco;
 pub mod noise;
 pub mod observer;
@@ -56,6 +58,7 @@ pub use config::{Method, PlannerConfig};
 pub use controller::Controller;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
+pub use latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use observer::{Iteration, Observer};

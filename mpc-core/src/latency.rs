@@ -1,0 +1,176 @@
+//! Planning that takes time, made reproducible. A robot does not wait while the planner
+//! thinks: a plan started from the state measured at control step `k` is finished, and
+//! usable, only at step `k + L`. Until then the world runs on the newest finished plan,
+//! read at the time it is now (a plan made at `k0` and read at `k` gives its action
+//! `k - k0`), and the planner starts its next plan as soon as the last is done, from
+//! the newest state. `L` is a number of control steps, fixed or derived from the plan's
+//! own model work at a stated cost per `mj_step`, never from a clock: the same seed
+//! gives the same bits on any machine and thread count. With `L = 0` this is exactly
+//! [`crate::run_mpc`].
+
+use std::ops::Deref;
+
+use ndarray::{Array2, Array3};
+
+use crate::config::PlannerConfig;
+use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::error::{Error, Result};
+use crate::mujoco::Model;
+use crate::noise::NoiseSource;
+use crate::observer::Observer;
+use crate::planner::plan;
+use crate::sim::Sim;
+use crate::task::Task;
+use crate::warm::WarmStart;
+use crate::Data;
+
+/// How long a plan takes, in control steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Latency {
+    /// Every plan takes this many control steps (0: the lock-step chapter loop).
+    Steps(usize),
+    /// A plan takes its own model work (`mj_step`s) at this many microseconds each,
+    /// rounded up to whole control steps (at least one).
+    FromWork {
+        /// Microseconds per model `mj_step`.
+        us_per_mj_step: f64,
+    },
+}
+
+impl Latency {
+    /// `Err` unless the latency is usable with `config`: a finite positive cost per step,
+    /// and for a fixed `L` a horizon that covers the plan's whole use (`2 L <= H`: a plan
+    /// is read from action `L` to action `2 L - 1`).
+    pub fn validate(&self, config: &PlannerConfig) -> Result<()> {
+        match *self {
+            Latency::Steps(l) => covered(l, config.horizon),
+            Latency::FromWork { us_per_mj_step } if us_per_mj_step.is_finite() && us_per_mj_step > 0.0 => Ok(()),
+            Latency::FromWork { us_per_mj_step } => Err(Error::InvalidConfig(format!(
+                "the cost per mj_step must be finite and > 0 us, got {us_per_mj_step}"
+            ))),
+        }
+    }
+
+    /// The control steps a plan of `work` model `mj_step`s takes, at `period_s` seconds a step.
+    pub fn steps(&self, work: u64, period_s: f64) -> usize {
+        match *self {
+            Latency::Steps(l) => l,
+            Latency::FromWork { us_per_mj_step } => {
+                ((work as f64 * us_per_mj_step * 1e-6 / period_s).ceil() as usize).max(1)
+            }
+        }
+    }
+}
+
+fn covered(latency: usize, horizon: usize) -> Result<()> {
+    if 2 * latency > horizon {
+        return Err(Error::InvalidConfig(format!(
+            "a latency of {latency} control steps needs a horizon of at least {} (a plan is used from its action {latency} to {}), got {horizon}",
+            2 * latency,
+            2 * latency - 1
+        )));
+    }
+    Ok(())
+}
+
+/// What the latency did over an episode.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LatencyStats {
+    /// Plans started.
+    pub plans: usize,
+    /// Each plan's latency, control steps, in order.
+    pub latency_steps: Vec<usize>,
+    /// Control steps at the start that ran with no finished plan (zero action).
+    pub steps_without_plan: usize,
+    /// The age of the plan each step's action came from, control steps (none for the
+    /// steps without a plan).
+    pub plan_age: Vec<usize>,
+}
+
+/// A finished plan: the step its state was measured at, and what it planned.
+struct Finished {
+    started: usize,
+    mean: Array2<f64>,
+    elites: Array3<f64>,
+}
+
+/// [`crate::run_mpc_with`] with each plan taking `latency`: the planner plans back to
+/// back from the newest measured state, the world takes each step's action from the
+/// newest finished plan at that plan's age.
+#[allow(clippy::too_many_arguments)]
+pub fn run_mpc_with_latency<M, T, N>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    mut noise: N,
+    latency: Latency,
+    observer: &mut dyn Observer,
+) -> Result<(Episode, LatencyStats)>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let nu = sim.model().nu();
+    config.validate_for(nu, sim.model().nq())?;
+    latency.validate(config)?;
+    task.reset(env)?;
+    let period_s = sim.model().timestep() * task.frame_skip() as f64;
+    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let ranges = sim.model().ctrl_ranges().to_vec();
+    let mut stats = LatencyStats::default();
+    let (mut newest, mut in_flight): (Option<Finished>, Option<(usize, Finished)>) = (None, None);
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
+    let mut diverged_rollouts = 0;
+    for step in 0..steps {
+        if in_flight.as_ref().is_some_and(|(ready, _)| *ready <= step) {
+            newest = in_flight.take().map(|(_, plan)| plan);
+        }
+        if in_flight.is_none() {
+            let start = env.snapshot();
+            let warm = warm_start(newest.as_ref(), step, config.horizon, nu);
+            let work_before = sim.mj_steps();
+            let planned = plan(sim, task, &start, &warm, config, &mut noise, observer)?;
+            observer.on_plan(step, &start, &planned);
+            diverged_rollouts += planned.diverged;
+            let l = latency.steps(sim.mj_steps() - work_before, period_s);
+            covered(l, config.horizon)?;
+            stats.plans += 1;
+            stats.latency_steps.push(l);
+            let finished = Finished { started: step, mean: planned.mean, elites: planned.elites };
+            if l == 0 {
+                newest = Some(finished);
+            } else {
+                in_flight = Some((step + l, finished));
+            }
+        }
+        let action: Vec<f64> = match &newest {
+            Some(p) => {
+                let age = step - p.started;
+                stats.plan_age.push(age);
+                p.mean.row(age).iter().zip(&ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect()
+            }
+            None => {
+                stats.steps_without_plan += 1;
+                vec![0.0; nu]
+            }
+        };
+        let record = advance_world(env, task, &action, step)?;
+        observer.on_step(step, &record);
+        records.push(record);
+    }
+    let sim_mj_steps = sim.mj_steps() - sim_start;
+    let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
+    Ok((episode, stats))
+}
+
+/// The warm start of a plan started at `step`: the newest finished plan (and its kept
+/// elites) moved to `step`'s time, a tick per step since its state was measured.
+fn warm_start(newest: Option<&Finished>, step: usize, horizon: usize, nu: usize) -> WarmStart {
+    let Some(p) = newest else { return WarmStart::zeros(horizon, nu) };
+    let mut warm = WarmStart { mean: p.mean.clone(), elites: p.elites.clone() };
+    (p.started..step).for_each(|_| warm.shift());
+    warm
+}

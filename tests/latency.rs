@@ -1,0 +1,90 @@
+//! The latency model: a plan started at step k is used from step k + L, the world
+//! running meanwhile on the newest finished plan at its age. L = 0 is the chapter's
+//! loop bit for bit; any L repeats bit for bit on any thread count; bad latencies are
+//! one clear error before any work.
+
+use mpc_core::{
+    run_mpc, run_mpc_with_latency, Cartpole, Data, Episode, Latency, LatencyStats, Model, PlannerConfig, Sim,
+};
+use mpc_swingup::{asset, run_mpc_in};
+
+fn cartpole() -> (Model, Cartpole) {
+    let model = Model::from_xml(asset("cartpole.xml")).unwrap();
+    let task = Cartpole::new(&model).unwrap();
+    (model, task)
+}
+
+fn delayed(config: &PlannerConfig, steps: usize, latency: Latency, threads: usize) -> (Episode, LatencyStats) {
+    let (model, task) = cartpole();
+    let mut env = Data::new(&model).unwrap();
+    let mut sim = Sim::new(&model, threads).unwrap();
+    let noise = config.noise.seeded(0, config.beta);
+    run_mpc_with_latency(&mut env, &mut sim, &task, config, steps, noise, latency, &mut ()).unwrap()
+}
+
+#[test]
+fn no_latency_is_the_chapters_loop_bit_for_bit() {
+    let config = PlannerConfig { samples: 16, ..PlannerConfig::default() };
+    let (model, task) = cartpole();
+    let (mut env, mut sim) = (Data::new(&model).unwrap(), Sim::new(&model, 2).unwrap());
+    let lock_step = run_mpc(&mut env, &mut sim, &task, &config, 40, 0, &mut ()).unwrap();
+    let (episode, stats) = delayed(&config, 40, Latency::Steps(0), 2);
+    assert_eq!(episode, lock_step);
+    assert_eq!((stats.plans, stats.steps_without_plan), (40, 0));
+    assert!(stats.plan_age.iter().all(|&age| age == 0));
+}
+
+#[test]
+fn a_plan_is_used_from_l_steps_after_its_state_and_the_bits_repeat_on_any_thread_count() {
+    let config = PlannerConfig { samples: 16, ..PlannerConfig::default() };
+    let (one, stats) = delayed(&config, 30, Latency::Steps(3), 1);
+    // nothing is finished for the first 3 steps: the world gets zeros
+    assert!(one.steps[..3].iter().all(|s| s.action == [0.0]), "{:?}", &one.steps[..3]);
+    assert!(one.steps[3..].iter().any(|s| s.action != [0.0]));
+    // plans back to back, one every 3 steps, each read at ages 3, 4, 5
+    assert_eq!((stats.plans, stats.steps_without_plan), (10, 3));
+    assert_eq!(stats.latency_steps, vec![3; 10]);
+    assert_eq!(stats.plan_age[..6], [3, 4, 5, 3, 4, 5]);
+    assert_eq!(one.sim_mj_steps, 10 * 16 * 2 * 25 * 2, "a tenth of the lock-step planning");
+    for threads in [2, 3] {
+        assert_eq!(delayed(&config, 30, Latency::Steps(3), threads), (one.clone(), stats.clone()), "{threads} threads");
+    }
+    let (lock_step, _) = delayed(&config, 30, Latency::Steps(0), 1);
+    assert_ne!(lock_step, one, "latency changes what the world gets");
+}
+
+#[test]
+fn latency_from_work_counts_the_plans_own_mj_steps() {
+    let config = PlannerConfig { samples: 16, ..PlannerConfig::default() };
+    // one plan: 16 x 2 iters x 25 x 2 = 1600 mj_steps; the control period is 20 ms
+    for (us, expected) in [(1.0, 1), (12.4, 1), (12.6, 2), (40.0, 4)] {
+        let (_, stats) = delayed(&config, 12, Latency::FromWork { us_per_mj_step: us }, 2);
+        assert_eq!(stats.latency_steps[0], expected, "{us} us per mj_step");
+        assert_eq!(Latency::FromWork { us_per_mj_step: us }.steps(1600, 0.02), expected);
+    }
+}
+
+#[test]
+fn a_bad_latency_is_one_clear_error_before_any_work() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, code, needle) in [
+        (&["--latency-steps", "13"][..], 1, "needs a horizon of at least 26"),
+        (&["--latency-steps", "3", "--horizon", "5"], 1, "needs a horizon of at least 6"),
+        (&["--latency-from-work", "-1"], 1, "must be finite and > 0"),
+        (&["--latency-from-work", "NaN"], 1, "must be finite and > 0"),
+        (&["--latency-steps", "1", "--latency-from-work", "1"], 2, "cannot be used with"),
+        (&["--latency-steps", "-1"], 2, "unexpected argument"),
+    ] {
+        let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
+    }
+    let out = run_mpc_in(dir.path(), &["--latency-steps", "2", "--steps", "6", "--samples", "4", "--no-rrd", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["latency"]["fixed_steps"], 2);
+    assert_eq!((v["latency"]["plans"].as_u64(), v["latency"]["steps_without_plan"].as_u64()), (Some(3), Some(2)));
+    let out = run_mpc_in(dir.path(), &["--steps", "2", "--samples", "4", "--no-rrd", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v["latency"].is_null(), "no latency model unless asked for");
+}
