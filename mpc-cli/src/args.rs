@@ -115,6 +115,16 @@ pub struct RunArgs {
     /// How the actions between knots are filled in: held (zero) or straight lines (linear).
     #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
     pub interp: InterpArg,
+    /// Plan over an ensemble: a parameter of the planner's model and the range of factors
+    /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
+    #[arg(long, value_name = "NAME=LO..HI", value_parser = parse_ensemble)]
+    pub ensemble: Vec<(ModelError, f64, f64)>,
+    /// Ensemble members K, spread evenly over each `--ensemble` range.
+    #[arg(long, default_value_t = 5, requires = "ensemble")]
+    pub members: usize,
+    /// How the members' costs of a candidate combine: mean, worst, or cvar:ALPHA (the mean of the worst ALPHA share).
+    #[arg(long, default_value = "mean", value_parser = parse_risk, requires = "ensemble")]
+    pub risk: mpc_core::Risk,
     /// Each plan takes this many control steps: it is used from step k + L on, the world
     /// running meanwhile on the newest finished plan (0: the chapter's lock-step loop).
     #[arg(long, value_name = "L", conflicts_with = "latency_from_work")]
@@ -220,6 +230,24 @@ fn parse_model_error(s: &str) -> Result<(ModelError, f64), String> {
         return Err(format!("the factor must be finite and > 0, got {factor}"));
     }
     Ok((name, factor))
+}
+
+fn parse_ensemble(s: &str) -> Result<(ModelError, f64, f64), String> {
+    let (name, range) = s.split_once('=').ok_or("expected NAME=LO..HI, e.g. pole-length=0.5..2")?;
+    let name = ModelError::from_str(name, false)
+        .map_err(|_| format!("unknown parameter `{name}` (pole-mass, pole-length, cart-mass, gear, damping)"))?;
+    let (lo, hi) = range.split_once("..").ok_or_else(|| format!("`{range}` is not a range LO..HI"))?;
+    let num = |t: &str| t.parse::<f64>().map_err(|e| format!("`{t}` is not a factor: {e}"));
+    let (lo, hi) = (num(lo)?, num(hi)?);
+    mpc_core::ensemble::member_factors(lo, hi, 1).map_err(|e| e.to_string())?;
+    if lo > hi {
+        return Err(format!("the range {lo}..{hi} is inverted"));
+    }
+    Ok((name, lo, hi))
+}
+
+fn parse_risk(s: &str) -> Result<mpc_core::Risk, String> {
+    s.parse().map_err(|e: mpc_core::Error| e.to_string())
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

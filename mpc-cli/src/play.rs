@@ -5,6 +5,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use mpc_core::ensemble::member_factors;
 use mpc_core::{
     run_mpc, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, LatencyStats, Method, Model, Observer,
     Parameter, PlannerConfig, Sim, TaskName,
@@ -58,6 +59,20 @@ pub struct Setup {
     pub task: BuiltinTask,
     /// The planner's model, when it differs from the world's (`--plan-model`, `--model-error`).
     pub plan_model: Option<Model>,
+    /// The ensemble's member models (`--ensemble`); empty without one.
+    pub members: Vec<Model>,
+}
+
+/// The model parameter `--model-error` and `--ensemble` name, in `model`.
+fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
+    let body = |name: &str| model.body_index(name).map_err(|e| e.to_string());
+    Ok(match error {
+        ModelError::PoleMass => Parameter::BodyMass(body("pole")?),
+        ModelError::PoleLength => Parameter::BodyLength(body("pole")?),
+        ModelError::CartMass => Parameter::BodyMass(body("cart")?),
+        ModelError::Gear => Parameter::Gear,
+        ModelError::Damping => Parameter::Damping,
+    })
 }
 
 impl Setup {
@@ -71,15 +86,36 @@ impl Setup {
         let source = ModelSource::of(model, task);
         let model = source.load()?;
         let task = task.build(&model).map_err(|e| e.to_string())?;
-        Ok(Setup { source, model, task, plan_model: None })
+        Ok(Setup { source, model, task, plan_model: None, members: Vec::new() })
     }
 
     /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
     /// the chapter's honest ceiling, a plan dreamed through a model the world does not follow.
+    /// With `--ensemble`, the planner's model is that model scaled, member by member.
     pub fn with_plan_model(mut self, run: &RunArgs) -> Result<Setup, String> {
-        if run.plan_model.is_none() && run.model_error.is_empty() {
+        if run.plan_model.is_none() && run.model_error.is_empty() && run.ensemble.is_empty() {
             return Ok(self);
         }
+        if !run.ensemble.is_empty() {
+            let factors = run
+                .ensemble
+                .iter()
+                .map(|&(error, lo, hi)| Ok((error, member_factors(lo, hi, run.members).map_err(|e| e.to_string())?)))
+                .collect::<Result<Vec<_>, String>>()?;
+            for j in 0..run.members {
+                let mut member = self.believed_model(run)?;
+                for (error, values) in &factors {
+                    member.scale(parameter(&member, *error)?, values[j]).map_err(|e| e.to_string())?;
+                }
+                self.members.push(member);
+            }
+        }
+        self.plan_model = Some(self.believed_model(run)?);
+        Ok(self)
+    }
+
+    /// The model the planner believes: `--plan-model` (or the world's) with `--model-error` applied.
+    fn believed_model(&self, run: &RunArgs) -> Result<Model, String> {
         let source = run.plan_model.as_ref().map_or(self.source.clone(), |path| ModelSource::File(path.clone()));
         let mut plan_model = source.load()?;
         let same_shape =
@@ -88,19 +124,20 @@ impl Setup {
             return Err(format!("the plan model {} does not have the world's joints and actuators", source));
         }
         for &(error, factor) in &run.model_error {
-            let parameter = match error {
-                ModelError::PoleMass => Parameter::BodyMass(plan_model.body_index("pole").map_err(|e| e.to_string())?),
-                ModelError::PoleLength => {
-                    Parameter::BodyLength(plan_model.body_index("pole").map_err(|e| e.to_string())?)
-                }
-                ModelError::CartMass => Parameter::BodyMass(plan_model.body_index("cart").map_err(|e| e.to_string())?),
-                ModelError::Gear => Parameter::Gear,
-                ModelError::Damping => Parameter::Damping,
-            };
-            plan_model.scale(parameter, factor).map_err(|e| e.to_string())?;
+            plan_model.scale(parameter(&plan_model, error)?, factor).map_err(|e| e.to_string())?;
         }
-        self.plan_model = Some(plan_model);
-        Ok(self)
+        Ok(plan_model)
+    }
+
+    /// The planner's rollouts: through the ensemble's members when there are any, else
+    /// through the planner's one model.
+    pub fn sim(&self, run: &RunArgs) -> Result<Sim<&Model>, String> {
+        let err = |e: mpc_core::Error| e.to_string();
+        if self.members.is_empty() {
+            Sim::new(self.planner_model(), run.threads()).map_err(err)
+        } else {
+            Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk).map_err(err)
+        }
     }
 
     /// The model the planner rolls through.
@@ -147,7 +184,7 @@ pub fn play(
     let err = |e: mpc_core::Error| e.to_string();
     // Two separate handles: `env` is the real world, `sim` the model the planner rolls through.
     let mut env = Data::new(&setup.model).map_err(err)?;
-    let mut sim = Sim::new(setup.planner_model(), run.threads()).map_err(err)?;
+    let mut sim = setup.sim(run)?;
     let t0 = Instant::now();
     let (mpc, latency) = match run.latency() {
         None => (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None),

@@ -49,6 +49,10 @@ pub struct Report {
     pub plan_model: Option<String>,
     /// Parameters scaled in the planner's model only, as NAME=FACTOR.
     pub model_error: Vec<String>,
+    /// The ensemble's ranges as NAME=LO..HI (empty without one), its members and risk measure.
+    pub ensemble: Vec<String>,
+    pub members: Option<usize>,
+    pub risk: Option<String>,
     pub device: &'static str,
     pub mpc: MetricsJson,
     pub random: MetricsJson,
@@ -129,6 +133,9 @@ impl Report {
             model: model.to_string(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
             model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
+            ensemble: run.ensemble.iter().map(|(e, lo, hi)| format!("{}={lo}..{hi}", e.name())).collect(),
+            members: (!run.ensemble.is_empty()).then_some(run.members),
+            risk: (!run.ensemble.is_empty()).then(|| run.risk.to_string()),
             device: "cpu",
             mpc: mpc.metrics(threshold).into(),
             random: random.metrics(threshold).into(),
@@ -156,6 +163,10 @@ impl Report {
                 (None, Some(us)) => _ = write!(s, " latency=work({us}us/mj_step)->{}", l.max_steps),
                 (None, None) => {}
             }
+        }
+        if !self.ensemble.is_empty() {
+            let (k, risk) = (self.members.unwrap_or(0), self.risk.as_deref().unwrap_or("mean"));
+            let _ = write!(s, " ensemble={}(K={k},risk={risk})", self.ensemble.join(","));
         }
         if let Some(preset) = self.preset {
             let _ = write!(s, " preset={preset}");

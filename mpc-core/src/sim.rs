@@ -1,4 +1,5 @@
-//! The model the planner rolls through: one MuJoCo data per worker thread, built once.
+//! The model the planner rolls through: one MuJoCo data per worker thread, built once
+//! (and, for an ensemble, one per member model on each thread).
 //!
 //! The rollouts of one iteration fan out over the workers, each claiming the next
 //! sample index as it frees up, and are gathered by index. A rollout depends only on its start state
@@ -12,6 +13,7 @@ use std::sync::Mutex;
 
 use ndarray::{ArrayView2, ArrayView3, Axis};
 
+use crate::ensemble::Risk;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, State};
 use crate::task::{step_task, Task};
@@ -58,15 +60,23 @@ where
 /// Where one rollout's results go: its cost and (maybe empty) recorded path.
 type RolloutSlot<'a> = (&'a mut f64, &'a mut [f64]);
 
-/// The planner's model: `threads` data of one model, and the pool that drives them.
+/// The planner's model: `threads` data of one model (or of each of K member models,
+/// whose costs [`Risk`] combines), and the pool that drives them.
 pub struct Sim<M: Deref<Target = Model>> {
-    workers: Vec<Data<M>>,
+    /// Per thread, one data per member.
+    workers: Vec<Vec<Data<M>>>,
     pool: Option<rayon::ThreadPool>,
+    risk: Risk,
 }
 
 impl<M: Deref<Target = Model>> std::fmt::Debug for Sim<M> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_struct("Sim").field("threads", &self.workers.len()).field("mj_steps", &self.mj_steps()).finish()
+        f.debug_struct("Sim")
+            .field("threads", &self.workers.len())
+            .field("members", &self.members())
+            .field("risk", &self.risk)
+            .field("mj_steps", &self.mj_steps())
+            .finish()
     }
 }
 
@@ -74,10 +84,25 @@ impl<M: Deref<Target = Model> + Clone> Sim<M> {
     /// Makes one data per thread for `model` (`threads >= 1`). With one thread the
     /// rollouts run on the calling thread and no pool is made.
     pub fn new(model: M, threads: usize) -> Result<Self> {
+        Sim::ensemble(vec![model], threads, Risk::Mean)
+    }
+
+    /// An ensemble: every candidate is rolled out through each of `members` (models of
+    /// the same joints and actuators, differing in parameters) and its cost is `risk`
+    /// over the member costs. One member is exactly [`Sim::new`].
+    pub fn ensemble(members: Vec<M>, threads: usize, risk: Risk) -> Result<Self> {
         if threads == 0 {
             return Err(Error::InvalidConfig("threads must be at least 1".into()));
         }
-        let workers = (0..threads).map(|_| Data::new(model.clone())).collect::<Result<Vec<_>>>()?;
+        risk.validate()?;
+        let first = members.first().ok_or_else(|| Error::InvalidConfig("an ensemble needs a member".into()))?;
+        let shape = |m: &Model| (m.nq(), m.nv(), m.nu(), m.na());
+        if let Some(j) = members.iter().position(|m| shape(m) != shape(first)) {
+            return Err(Error::Shape(format!("ensemble member {j} has other joints or actuators than member 0")));
+        }
+        let workers = (0..threads)
+            .map(|_| members.iter().map(|m| Data::new(m.clone())).collect::<Result<Vec<_>>>())
+            .collect::<Result<Vec<_>>>()?;
         let pool = if threads > 1 {
             let pool = rayon::ThreadPoolBuilder::new()
                 .num_threads(threads - 1)
@@ -88,14 +113,19 @@ impl<M: Deref<Target = Model> + Clone> Sim<M> {
         } else {
             None
         };
-        Ok(Sim { workers, pool })
+        Ok(Sim { workers, pool, risk })
     }
 }
 
 impl<M: Deref<Target = Model>> Sim<M> {
     /// The model every worker's data belongs to.
     pub fn model(&self) -> &Model {
-        self.workers[0].model()
+        self.workers[0][0].model()
+    }
+
+    /// Number of member models (1 unless an [`Sim::ensemble`]).
+    pub fn members(&self) -> usize {
+        self.workers[0].len()
     }
 
     /// Number of worker threads (and data).
@@ -105,17 +135,17 @@ impl<M: Deref<Target = Model>> Sim<M> {
 
     /// `mj_step` calls made by all workers.
     pub fn mj_steps(&self) -> u64 {
-        self.workers.iter().map(Data::mj_steps).sum()
+        self.workers.iter().flatten().map(Data::mj_steps).sum()
     }
 
-    /// The first worker's data: the sim of a single-threaded planner.
+    /// The first worker's data (of the first member): the sim of a single-threaded planner.
     pub fn data_mut(&mut self) -> &mut Data<M> {
-        &mut self.workers[0]
+        &mut self.workers[0][0]
     }
 
     /// Scores every sequence of `samples` `(N, H, nu)` from `start` into `costs` (length
     /// N). If `paths` is not empty it receives each rollout's `qpos` after every control
-    /// step, `(N, H, nq)` row-major.
+    /// step, `(N, H, nq)` row-major (the first member's, for an ensemble).
     pub fn rollout_costs<T>(
         &mut self,
         task: &T,
@@ -129,25 +159,33 @@ impl<M: Deref<Target = Model>> Sim<M> {
         T: Task + Sync,
     {
         let (n, h, _) = samples.dim();
+        let k = self.members();
         let stride = if paths.is_empty() { 0 } else { h * self.model().nq() };
         debug_assert_eq!(costs.len(), n);
         debug_assert!(paths.is_empty() || paths.len() == n * stride);
-        // One slot per sample. Whichever worker is free claims the next index, so the
-        // caller starts at once and a worker that wakes late simply takes fewer. Which
-        // data runs which rollout does not matter: a rollout's bits depend only on
-        // (start, actions), and each result lands in its sample's own slot.
+        // One slot per (sample, member). Whichever worker is free claims the next index,
+        // so the caller starts at once and a worker that wakes late simply takes fewer.
+        // Which data runs which rollout does not matter: a rollout's bits depend only on
+        // (start, actions, member), and each result lands in its own slot.
+        let mut member_costs = vec![0.0; n * k];
         let mut path_chunks = paths.chunks_mut(stride.max(1));
-        let slots: Vec<Mutex<Option<RolloutSlot>>> = costs
+        let slots: Vec<Mutex<Option<RolloutSlot>>> = member_costs
             .iter_mut()
-            .map(|cost| Mutex::new(Some((cost, if stride == 0 { &mut [][..] } else { path_chunks.next().unwrap() }))))
+            .enumerate()
+            .map(|(i, cost)| {
+                let recorded = stride > 0 && i % k == 0;
+                Mutex::new(Some((cost, if recorded { path_chunks.next().unwrap() } else { &mut [][..] })))
+            })
             .collect();
         let next = AtomicUsize::new(0);
-        let work = |data: &mut Data<M>| -> Result<()> {
+        let work = |data: &mut [Data<M>]| -> Result<()> {
             loop {
                 let i = next.fetch_add(1, Ordering::Relaxed);
                 let Some(slot) = slots.get(i) else { return Ok(()) };
                 let (cost, path) = slot.lock().expect("no rollout panics holding a slot").take().expect("claimed once");
-                *cost = rollout_cost_recording(data, task, start, samples.index_axis(Axis(0), i), path)?;
+                let (sample, member) = (i / k, i % k);
+                *cost =
+                    rollout_cost_recording(&mut data[member], task, start, samples.index_axis(Axis(0), sample), path)?;
             }
         };
         let (own, others) = self.workers.split_first_mut().expect("at least one worker");
@@ -162,9 +200,14 @@ impl<M: Deref<Target = Model>> Sim<M> {
                     work(own)
                 });
                 results.into_iter().try_fold((), |(), r| r.into_inner().expect("results are only written here"))?;
-                mine
+                mine?;
             }
-            None => work(own),
+            None => work(own)?,
         }
+        drop(slots);
+        for (cost, members) in costs.iter_mut().zip(member_costs.chunks_mut(k)) {
+            *cost = self.risk.combine(members);
+        }
+        Ok(())
     }
 }
