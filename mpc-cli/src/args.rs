@@ -125,6 +125,18 @@ pub struct RunArgs {
     /// How the members' costs of a candidate combine: mean, worst, or cvar:ALPHA (the mean of the worst ALPHA share).
     #[arg(long, default_value = "mean", value_parser = parse_risk, requires = "ensemble")]
     pub risk: mpc_core::Risk,
+    /// Identify this parameter of the planner's model from the world's transitions while acting, and plan through the estimate.
+    #[arg(long, value_enum, value_name = "NAME", conflicts_with_all = ["ensemble", "latency_steps", "latency_from_work"])]
+    pub identify: Option<ModelError>,
+    /// The factors searched, relative to the planner's model.
+    #[arg(long, value_name = "LO..HI", default_value = "0.1..10", value_parser = parse_range, requires = "identify")]
+    pub identify_range: (f64, f64),
+    /// Re-estimate every this many control steps.
+    #[arg(long, default_value_t = 10, requires = "identify")]
+    pub identify_every: usize,
+    /// From at most this many of the newest transitions.
+    #[arg(long, default_value_t = 25, requires = "identify")]
+    pub identify_window: usize,
     /// Each plan takes this many control steps: it is used from step k + L on, the world
     /// running meanwhile on the newest finished plan (0: the chapter's lock-step loop).
     #[arg(long, value_name = "L", conflicts_with = "latency_from_work")]
@@ -236,14 +248,21 @@ fn parse_ensemble(s: &str) -> Result<(ModelError, f64, f64), String> {
     let (name, range) = s.split_once('=').ok_or("expected NAME=LO..HI, e.g. pole-length=0.5..2")?;
     let name = ModelError::from_str(name, false)
         .map_err(|_| format!("unknown parameter `{name}` (pole-mass, pole-length, cart-mass, gear, damping)"))?;
+    let (lo, hi) = parse_range(range)?;
+    Ok((name, lo, hi))
+}
+
+fn parse_range(range: &str) -> Result<(f64, f64), String> {
     let (lo, hi) = range.split_once("..").ok_or_else(|| format!("`{range}` is not a range LO..HI"))?;
     let num = |t: &str| t.parse::<f64>().map_err(|e| format!("`{t}` is not a factor: {e}"));
     let (lo, hi) = (num(lo)?, num(hi)?);
-    mpc_core::ensemble::member_factors(lo, hi, 1).map_err(|e| e.to_string())?;
+    if !(lo.is_finite() && hi.is_finite() && lo > 0.0) {
+        return Err(format!("the range {lo}..{hi} must be finite, > 0 and not inverted"));
+    }
     if lo > hi {
         return Err(format!("the range {lo}..{hi} is inverted"));
     }
-    Ok((name, lo, hi))
+    Ok((lo, hi))
 }
 
 fn parse_risk(s: &str) -> Result<mpc_core::Risk, String> {

@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use mpc_core::ensemble::member_factors;
 use mpc_core::{
-    run_mpc, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, LatencyStats, Method, Model, Observer,
-    Parameter, PlannerConfig, Sim, TaskName,
+    run_mpc, run_mpc_identifying, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, Identify, LatencyStats,
+    Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
 };
 
 use crate::args::{ModelError, RunArgs};
@@ -156,6 +156,8 @@ pub struct Played {
     pub wall_s: f64,
     /// What the latency model did, when one was asked for.
     pub latency: Option<LatencyStats>,
+    /// The identification's estimates `(step, factor)` and its own mj_steps (`--identify`).
+    pub identified: Option<(Vec<(usize, f64)>, u64)>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -186,17 +188,43 @@ pub fn play(
     let mut env = Data::new(&setup.model).map_err(err)?;
     let mut sim = setup.sim(run)?;
     let t0 = Instant::now();
-    let (mpc, latency) = match run.latency() {
-        None => (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None),
-        Some(latency) => {
-            let noise = config.noise.seeded(seed, config.beta);
+    let noise = || config.noise.seeded(seed, config.beta);
+    let (mpc, latency, identified) = match (run.latency(), run.identify) {
+        (None, Some(name)) => {
+            let base = setup.planner_model();
+            let (lo, hi) = run.identify_range;
+            let identify = Identify {
+                parameter: parameter(base, name)?,
+                range: (lo, hi),
+                every: run.identify_every,
+                window: run.identify_window,
+            };
+            let threads = run.threads();
+            let (mpc, estimates, work) = run_mpc_identifying(
+                &mut env,
+                base,
+                threads,
+                &setup.task,
+                &config,
+                run.steps,
+                noise(),
+                identify,
+                observer,
+            )
+            .map_err(err)?;
+            (mpc, None, Some((estimates, work)))
+        }
+        (None, None) => {
+            (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None, None)
+        }
+        (Some(latency), _) => {
             let (mpc, stats) =
-                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps, noise, latency, observer)
+                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), latency, observer)
                     .map_err(err)?;
-            (mpc, Some(stats))
+            (mpc, Some(stats), None)
         }
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
-    Ok(Played { config, mpc, random, wall_s, latency })
+    Ok(Played { config, mpc, random, wall_s, latency, identified })
 }

@@ -71,6 +71,21 @@ pub struct Report {
     pub wall_s: f64,
     /// The latency model and what it did (`--latency-steps`, `--latency-from-work`); null without one.
     pub latency: Option<LatencyJson>,
+    /// What `--identify` estimated; null without it.
+    pub identify: Option<IdentifyJson>,
+}
+
+/// The identification over the episode.
+#[derive(Debug, Serialize)]
+pub struct IdentifyJson {
+    pub parameter: &'static str,
+    /// `(step, factor)`: the factor on the planner's belief from that step on (1 at step 0).
+    pub estimates: Vec<(usize, f64)>,
+    /// Each estimate as a factor on the world's own model, where `--model-error` scaled
+    /// the same parameter of the belief (1 is the truth); null otherwise.
+    pub estimates_of_truth: Option<Vec<(usize, f64)>>,
+    /// Model `mj_step`s the identification took (prediction errors), on top of `sim_mj_steps`.
+    pub mj_steps: u64,
 }
 
 /// What the latency model did over the MPC episode.
@@ -148,6 +163,20 @@ impl Report {
             threads: run.threads(),
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
+            identify: played.identified.as_ref().zip(run.identify).map(|((estimates, work), name)| {
+                let belief: f64 = run.model_error.iter().filter(|(e, _)| *e == name).map(|(_, f)| f).product();
+                let of_truth = run
+                    .model_error
+                    .iter()
+                    .any(|(e, _)| *e == name)
+                    .then(|| estimates.iter().map(|&(step, f)| (step, f * belief)).collect());
+                IdentifyJson {
+                    parameter: name.name(),
+                    estimates: estimates.clone(),
+                    estimates_of_truth: of_truth,
+                    mj_steps: *work,
+                }
+            }),
         }
     }
 
@@ -163,6 +192,10 @@ impl Report {
                 (None, Some(us)) => _ = write!(s, " latency=work({us}us/mj_step)->{}", l.max_steps),
                 (None, None) => {}
             }
+        }
+        if let Some(id) = &self.identify {
+            let last = id.estimates.last().map_or(1.0, |e| e.1);
+            let _ = write!(s, " identify={}(last {last:.4})", id.parameter);
         }
         if !self.ensemble.is_empty() {
             let (k, risk) = (self.members.unwrap_or(0), self.risk.as_deref().unwrap_or("mean"));

@@ -17,7 +17,8 @@
 //! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
 //! (see every iteration), [`task`] (the trait a task implements), [`cost`] (a cost as a
 //! short table of terms), [`latency`] (planning that takes time: a plan used L steps
-//! after its state, reproducibly) and [`tasks`]: the chapter's [`cartpole`] and the
+//! after its state, reproducibly), [`ensemble`] (planning over what the model does
+//! not know), [`identify`] (learning it while acting) and [`tasks`]: the chapter's [`cartpole`] and the
 //! others, one file each. To write your own task, start from any file in `tasks/`.
 //!
 //! ```
@@ -40,6 +41,7 @@ pub mod cost;
 pub mod ensemble;
 pub mod episode;
 pub mod error;
+pub mod identify;
 pub mod latency;
 pub mod mujoco;
 pub mod noise;
@@ -60,6 +62,7 @@ pub use controller::Controller;
 pub use ensemble::Risk;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
+pub use identify::{run_mpc_identifying, Identify};
 pub use latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};

@@ -95,6 +95,11 @@ int mjshim_load_xml_string(const char* name, const char* xml, int len, char* err
   return rc != 0 ? rc : placed;
 }
 
+int mjshim_copy_model(const mjModel* m, mjModel** out) {
+  *out = NULL;
+  GUARDED(*out = mj_copyModel(NULL, m), (void)0);
+}
+
 int mjshim_make_data(const mjModel* m, mjData** out) {
   *out = NULL;
   GUARDED(*out = mj_makeData(m), (void)0);

@@ -28,6 +28,8 @@ int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out);
 // placed in MuJoCo's virtual file system (message in `error`).
 int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out);
 int mjshim_make_data(const mjModel* m, mjData** out);
+// A deep copy of the model (its own memory), or 1 if MuJoCo could not allocate it.
+int mjshim_copy_model(const mjModel* m, mjModel** out);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);

@@ -153,6 +153,19 @@ impl Model {
         }
     }
 
+    /// A deep copy with its own memory (a parameter scaled in one does not touch the other).
+    pub fn try_clone(&self) -> Result<Model> {
+        ensure_handlers();
+        let mut raw: *mut sys::mjModel = std::ptr::null_mut();
+        // SAFETY: the model is valid and only read; raw is a valid out pointer; the guard
+        // catches an allocation error.
+        let rc = unsafe { sys::mjshim_copy_model(self.ptr.as_ptr(), &mut raw) };
+        match NonNull::new(raw) {
+            Some(ptr) if rc == 0 => Ok(Model { ptr, ctrl_ranges: self.ctrl_ranges.clone() }),
+            _ => Err(Error::Mujoco(one_line(&last_error()))),
+        }
+    }
+
     fn raw(&self) -> &sys::mjModel {
         // SAFETY: the pointer is valid for the model's lifetime and only read here.
         unsafe { self.ptr.as_ref() }

@@ -1,0 +1,93 @@
+//! Online identification: the world's transitions pin down a scaled parameter through
+//! the engine, the planner then plans through the estimate, the runs repeat bit for bit
+//! on any thread count, and bad flags are one clear error.
+
+use mpc_core::identify::{estimate_factor, prediction_error, scaled, Transition};
+use mpc_core::{run_mpc_identifying, Cartpole, Data, Identify, Model, Parameter, PlannerConfig, Task};
+use mpc_swingup::{asset, run_json, run_mpc_in};
+
+fn cartpole() -> Model {
+    Model::from_xml(asset("cartpole.xml")).unwrap()
+}
+
+/// 20 transitions of the true world under a pushing, swinging action sequence.
+fn recorded(world: &Model, task: &Cartpole) -> Vec<Transition> {
+    let mut data = Data::new(world).unwrap();
+    task.reset(&mut data).unwrap();
+    (0..20)
+        .map(|t| {
+            let before = data.snapshot();
+            let action = vec![if t % 8 < 4 { 0.8 } else { -0.6 }];
+            mpc_core::step_task(&mut data, task, &action).unwrap();
+            Transition { before, action: data.ctrl().to_vec(), after: (data.qpos().to_vec(), data.qvel().to_vec()) }
+        })
+        .collect()
+}
+
+#[test]
+fn the_identifier_recovers_a_known_scaling_from_a_short_recording() {
+    let world = cartpole();
+    let task = Cartpole::new(&world).unwrap();
+    let transitions = recorded(&world, &task);
+    let pole = world.body_index("pole").unwrap();
+    for (parameter, belief) in [(Parameter::BodyLength(pole), 2.0), (Parameter::Gear, 0.25), (Parameter::Gear, 3.0)] {
+        let believed = scaled(&world, parameter, belief).unwrap();
+        assert!(prediction_error(&believed, &task, &transitions).unwrap() > 1e-4, "{parameter:?}: the belief is wrong");
+        let factor = estimate_factor(&believed, &task, parameter, (0.1, 10.0), &transitions).unwrap();
+        assert!((factor * belief - 1.0).abs() < 1e-4, "{parameter:?} x {belief}: estimated {factor}");
+    }
+    assert_eq!(prediction_error(&world, &task, &transitions).unwrap(), 0.0, "the true model predicts exactly");
+}
+
+#[test]
+fn identification_runs_repeat_bit_for_bit_on_one_two_and_three_threads() {
+    let world = cartpole();
+    let task = Cartpole::new(&world).unwrap();
+    let pole = Parameter::BodyLength(world.body_index("pole").unwrap());
+    let belief = scaled(&world, pole, 2.0).unwrap();
+    let config = PlannerConfig { samples: 12, ..PlannerConfig::default() };
+    let identify = Identify { parameter: pole, range: (0.1, 10.0), every: 5, window: 10 };
+    let run = |threads| {
+        let mut env = Data::new(&world).unwrap();
+        let noise = config.noise.seeded(0, config.beta);
+        run_mpc_identifying(&mut env, &belief, threads, &task, &config, 25, noise, identify, &mut ()).unwrap()
+    };
+    let one = run(1);
+    assert_eq!(one.1.iter().map(|e| e.0).collect::<Vec<_>>(), [0, 5, 10, 15, 20]);
+    assert!((one.1[1].1 - 0.5).abs() < 1e-3, "estimated {:?}", one.1);
+    for threads in [2, 3] {
+        assert_eq!(run(threads), one, "{threads} threads");
+    }
+}
+
+#[test]
+fn the_identifying_planner_holds_the_pole_where_the_wrong_model_drops_it() {
+    let wrong = ["--method", "mppi", "--model-error", "pole-length=2", "--no-rrd"];
+    assert!(run_json(&wrong)["mpc"]["upright_frac"].as_f64().unwrap() < 0.5);
+    let v = run_json(&[&wrong[..], &["--identify", "pole-length"]].concat());
+    assert_eq!(v["mpc"]["upright_frac"], 1.0, "{v}");
+    let of_truth = v["identify"]["estimates_of_truth"].as_array().unwrap();
+    assert_eq!(of_truth[0][1], 2.0, "it starts from its belief");
+    let at_10 = of_truth[1][1].as_f64().unwrap();
+    assert_eq!(of_truth[1][0], 10);
+    assert!((at_10 - 1.0).abs() < 0.02, "within 2% of the truth after 10 steps: {at_10}");
+    assert!(v["identify"]["mj_steps"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn bad_identification_flags_are_one_clear_error() {
+    let dir = tempfile::tempdir().unwrap();
+    for (args, code, needle) in [
+        (&["--identify", "pole-width"][..], 2, "invalid value"),
+        (&["--identify", "gear", "--identify-range", "2..1"], 2, "inverted"),
+        (&["--identify", "gear", "--identify-range", "0..1"], 2, "must be finite, > 0"),
+        (&["--identify", "gear", "--identify-every", "0"], 1, "every >= 1"),
+        (&["--identify", "gear", "--ensemble", "gear=1..2"], 2, "cannot be used with"),
+        (&["--identify-every", "3"], 2, "--identify"),
+    ] {
+        let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
+    }
+}
