@@ -46,15 +46,15 @@ fn identification_runs_repeat_bit_for_bit_on_one_two_and_three_threads() {
     let pole = Parameter::BodyLength(world.body_index("pole").unwrap());
     let belief = scaled(&world, pole, 2.0).unwrap();
     let config = PlannerConfig { samples: 12, ..PlannerConfig::default() };
-    let identify = Identify { parameter: pole, range: (0.1, 10.0), every: 5, window: 10 };
+    let identify = Identify { parameters: vec![pole], range: (0.1, 10.0), every: 5, window: 10 };
     let run = |threads| {
         let mut env = Data::new(&world).unwrap();
         let noise = config.noise.seeded(0, config.beta);
-        run_mpc_identifying(&mut env, &belief, threads, &task, &config, 25, noise, identify, &mut ()).unwrap()
+        run_mpc_identifying(&mut env, &belief, threads, &task, &config, 25, noise, identify.clone(), &mut ()).unwrap()
     };
     let one = run(1);
     assert_eq!(one.1.iter().map(|e| e.0).collect::<Vec<_>>(), [0, 5, 10, 15, 20]);
-    assert!((one.1[1].1 - 0.5).abs() < 1e-3, "estimated {:?}", one.1);
+    assert!((one.1[1].1[0] - 0.5).abs() < 1e-3, "estimated {:?}", one.1);
     for threads in [2, 3] {
         assert_eq!(run(threads), one, "{threads} threads");
     }
@@ -67,11 +67,26 @@ fn the_identifying_planner_holds_the_pole_where_the_wrong_model_drops_it() {
     let v = run_json(&[&wrong[..], &["--identify", "pole-length"]].concat());
     assert_eq!(v["mpc"]["upright_frac"], 1.0, "{v}");
     let of_truth = v["identify"]["estimates_of_truth"].as_array().unwrap();
-    assert_eq!(of_truth[0][1], 2.0, "it starts from its belief");
-    let at_10 = of_truth[1][1].as_f64().unwrap();
+    assert_eq!(of_truth[0][1][0], 2.0, "it starts from its belief");
+    let at_10 = of_truth[1][1][0].as_f64().unwrap();
     assert_eq!(of_truth[1][0], 10);
     assert!((at_10 - 1.0).abs() < 0.02, "within 2% of the truth after 10 steps: {at_10}");
     assert!(v["identify"]["mj_steps"].as_u64().unwrap() > 0);
+}
+
+#[test]
+fn two_parameters_are_found_together() {
+    let world = cartpole();
+    let task = Cartpole::new(&world).unwrap();
+    let transitions = recorded(&world, &task);
+    let pole = Parameter::BodyLength(world.body_index("pole").unwrap());
+    let parameters = [pole, Parameter::Gear];
+    let believed = mpc_core::identify::scaled_all(&world, &parameters, &[2.0, 0.5]).unwrap();
+    let (found, evaluations) =
+        mpc_core::identify::estimate_factors(&believed, &task, &parameters, (0.1, 10.0), &[1.0, 1.0], &transitions)
+            .unwrap();
+    assert!(evaluations > 3, "{evaluations} evaluations");
+    assert!((found[0] * 2.0 - 1.0).abs() < 1e-3 && (found[1] * 0.5 - 1.0).abs() < 1e-3, "found {found:?}");
 }
 
 #[test]

@@ -125,9 +125,9 @@ pub struct RunArgs {
     /// How the members' costs of a candidate combine: mean, worst, or cvar:ALPHA (the mean of the worst ALPHA share).
     #[arg(long, default_value = "mean", value_parser = parse_risk, requires = "ensemble")]
     pub risk: mpc_core::Risk,
-    /// Identify this parameter of the planner's model from the world's transitions while acting, and plan through the estimate.
-    #[arg(long, value_enum, value_name = "NAME", conflicts_with_all = ["ensemble", "latency_steps", "latency_from_work"])]
-    pub identify: Option<ModelError>,
+    /// Identify these parameters of the planner's model (comma-separated) from the world's transitions while acting, and plan through the estimate.
+    #[arg(long, value_enum, value_name = "NAME,...", value_delimiter = ',', conflicts_with_all = ["ensemble", "latency_steps", "latency_from_work"])]
+    pub identify: Vec<ModelError>,
     /// The factors searched, relative to the planner's model.
     #[arg(long, value_name = "LO..HI", default_value = "0.1..10", value_parser = parse_range, requires = "identify")]
     pub identify_range: (f64, f64),

@@ -156,8 +156,8 @@ pub struct Played {
     pub wall_s: f64,
     /// What the latency model did, when one was asked for.
     pub latency: Option<LatencyStats>,
-    /// The identification's estimates `(step, factor)` and its own mj_steps (`--identify`).
-    pub identified: Option<(Vec<(usize, f64)>, u64)>,
+    /// The identification's estimates `(step, factors)` and its own mj_steps (`--identify`).
+    pub identified: Option<(Vec<(usize, Vec<f64>)>, u64)>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -189,13 +189,12 @@ pub fn play(
     let mut sim = setup.sim(run)?;
     let t0 = Instant::now();
     let noise = || config.noise.seeded(seed, config.beta);
-    let (mpc, latency, identified) = match (run.latency(), run.identify) {
-        (None, Some(name)) => {
+    let (mpc, latency, identified) = match (run.latency(), run.identify.is_empty()) {
+        (None, false) => {
             let base = setup.planner_model();
-            let (lo, hi) = run.identify_range;
             let identify = Identify {
-                parameter: parameter(base, name)?,
-                range: (lo, hi),
+                parameters: run.identify.iter().map(|&name| parameter(base, name)).collect::<Result<_, _>>()?,
+                range: run.identify_range,
                 every: run.identify_every,
                 window: run.identify_window,
             };
@@ -214,7 +213,7 @@ pub fn play(
             .map_err(err)?;
             (mpc, None, Some((estimates, work)))
         }
-        (None, None) => {
+        (None, true) => {
             (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None, None)
         }
         (Some(latency), _) => {

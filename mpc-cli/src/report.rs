@@ -78,12 +78,13 @@ pub struct Report {
 /// The identification over the episode.
 #[derive(Debug, Serialize)]
 pub struct IdentifyJson {
-    pub parameter: &'static str,
-    /// `(step, factor)`: the factor on the planner's belief from that step on (1 at step 0).
-    pub estimates: Vec<(usize, f64)>,
-    /// Each estimate as a factor on the world's own model, where `--model-error` scaled
-    /// the same parameter of the belief (1 is the truth); null otherwise.
-    pub estimates_of_truth: Option<Vec<(usize, f64)>>,
+    pub parameters: Vec<&'static str>,
+    /// `(step, factors)`: the factors on the planner's belief from that step on (1 at step 0).
+    pub estimates: Vec<(usize, Vec<f64>)>,
+    /// The same as factors on the world's own model, for beliefs `--model-error` made:
+    /// the estimate times the belief's factor (1 is the truth; 1 x the estimate for a
+    /// parameter the belief did not scale).
+    pub estimates_of_truth: Vec<(usize, Vec<f64>)>,
     /// Model `mj_step`s the identification took (prediction errors), on top of `sim_mj_steps`.
     pub mj_steps: u64,
 }
@@ -163,15 +164,15 @@ impl Report {
             threads: run.threads(),
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
-            identify: played.identified.as_ref().zip(run.identify).map(|((estimates, work), name)| {
-                let belief: f64 = run.model_error.iter().filter(|(e, _)| *e == name).map(|(_, f)| f).product();
-                let of_truth = run
-                    .model_error
-                    .iter()
-                    .any(|(e, _)| *e == name)
-                    .then(|| estimates.iter().map(|&(step, f)| (step, f * belief)).collect());
+            identify: played.identified.as_ref().map(|(estimates, work)| {
+                let belief: Vec<f64> = (run.identify.iter())
+                    .map(|&name| run.model_error.iter().filter(|(e, _)| *e == name).map(|(_, f)| f).product())
+                    .collect();
+                let of_truth = (estimates.iter())
+                    .map(|(step, f)| (*step, f.iter().zip(&belief).map(|(f, b)| f * b).collect()))
+                    .collect();
                 IdentifyJson {
-                    parameter: name.name(),
+                    parameters: run.identify.iter().map(|e| e.name()).collect(),
                     estimates: estimates.clone(),
                     estimates_of_truth: of_truth,
                     mj_steps: *work,
@@ -194,8 +195,9 @@ impl Report {
             }
         }
         if let Some(id) = &self.identify {
-            let last = id.estimates.last().map_or(1.0, |e| e.1);
-            let _ = write!(s, " identify={}(last {last:.4})", id.parameter);
+            let last = id.estimates.last().map(|e| e.1.clone()).unwrap_or_default();
+            let last: Vec<String> = last.iter().map(|f| format!("{f:.4}")).collect();
+            let _ = write!(s, " identify={}(last {})", id.parameters.join(","), last.join(","));
         }
         if !self.ensemble.is_empty() {
             let (k, risk) = (self.members.unwrap_or(0), self.risk.as_deref().unwrap_or("mean"));

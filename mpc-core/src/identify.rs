@@ -1,9 +1,9 @@
 //! Learning the model while acting, with zero neural networks: the world's realised
-//! transitions (state, action, next state) say which model parameter fits it. Every
-//! `every` control steps the planner re-estimates one scale factor of its model by
+//! transitions (state, action, next state) say which model parameters fit it. Every
+//! `every` control steps the planner re-estimates scale factors of its model by
 //! minimising the prediction error of the last `window` transitions through the engine
-//! (a golden-section search over the factor's logarithm), then plans through the
-//! estimate. The same seed gives the same bits on any thread count.
+//! (golden-section searches over each factor's logarithm in turn, a few rounds), then
+//! plans through the estimate. The same seed gives the same bits on any thread count.
 
 use std::ops::Deref;
 use std::sync::Arc;
@@ -20,11 +20,11 @@ use crate::task::{step_task, Task};
 use crate::warm::WarmStart;
 
 /// What to identify and how often.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Identify {
-    /// The parameter whose scale factor is estimated (relative to the planner's model).
-    pub parameter: Parameter,
-    /// The range searched, `lo..=hi`, factors > 0.
+    /// The parameters whose scale factors are estimated (relative to the planner's model).
+    pub parameters: Vec<Parameter>,
+    /// The range searched for each, `lo..=hi`, factors > 0.
     pub range: (f64, f64),
     /// Re-estimate every this many control steps.
     pub every: usize,
@@ -38,6 +38,9 @@ impl Identify {
         let (lo, hi) = self.range;
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo <= hi) {
             return Err(Error::InvalidConfig(format!("the range {lo}..{hi} must be finite, > 0 and not inverted")));
+        }
+        if self.parameters.is_empty() {
+            return Err(Error::InvalidConfig("identification needs a parameter".into()));
         }
         if self.every == 0 || self.window == 0 {
             return Err(Error::InvalidConfig("identification needs every >= 1 and window >= 1".into()));
@@ -73,9 +76,82 @@ pub fn prediction_error<T: Task>(model: &Model, task: &T, transitions: &[Transit
 
 /// `base` with `parameter` scaled by `factor`, as its own copy.
 pub fn scaled(base: &Model, parameter: Parameter, factor: f64) -> Result<Model> {
+    scaled_all(base, &[parameter], &[factor])
+}
+
+/// `base` with each of `parameters` scaled by its factor, as its own copy.
+pub fn scaled_all(base: &Model, parameters: &[Parameter], factors: &[f64]) -> Result<Model> {
     let mut model = base.try_clone()?;
-    model.scale(parameter, factor)?;
+    for (&parameter, &factor) in parameters.iter().zip(factors) {
+        model.scale(parameter, factor)?;
+    }
     Ok(model)
+}
+
+/// Nelder-Mead iterations of one estimate of several parameters at once.
+pub const SIMPLEX_ITERS: u64 = 300;
+
+/// The prediction error of `base` scaled by `exp(x)`, `x` clamped into the log range
+/// (with a quadratic penalty for leaving it): what Nelder-Mead minimises.
+struct LogFactorFit<'a, T> {
+    base: &'a Model,
+    task: &'a T,
+    parameters: &'a [Parameter],
+    log_range: (f64, f64),
+    transitions: &'a [Transition],
+    evaluations: &'a std::sync::atomic::AtomicUsize,
+}
+
+impl<T: Task> argmin::core::CostFunction for LogFactorFit<'_, T> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, x: &Vec<f64>) -> std::result::Result<f64, argmin::core::Error> {
+        self.evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+        let (lo, hi) = self.log_range;
+        let inside: Vec<f64> = x.iter().map(|v| v.clamp(lo, hi)).collect();
+        let penalty: f64 = x.iter().zip(&inside).map(|(v, c)| 1e6 * (v - c) * (v - c)).sum();
+        let factors: Vec<f64> = inside.iter().map(|v| v.exp()).collect();
+        let model = scaled_all(self.base, self.parameters, &factors)?;
+        Ok(prediction_error(&model, self.task, self.transitions)? + penalty)
+    }
+}
+
+/// Each factor in `range` (one per parameter) that together best predict
+/// `transitions`, searched from `start`: [`estimate_factor`] for one parameter; for
+/// several, Nelder-Mead over their logarithms (argmin), at most [`SIMPLEX_ITERS`]
+/// iterations. Also returns how many prediction errors it evaluated.
+pub fn estimate_factors<T: Task>(
+    base: &Model,
+    task: &T,
+    parameters: &[Parameter],
+    range: (f64, f64),
+    start: &[f64],
+    transitions: &[Transition],
+) -> Result<(Vec<f64>, usize)> {
+    if let [parameter] = parameters {
+        return Ok((vec![estimate_factor(base, task, *parameter, range, transitions)?], EVALUATIONS));
+    }
+    let log_range = (range.0.ln(), range.1.ln());
+    let x0: Vec<f64> = start.iter().map(|f| f.ln().clamp(log_range.0, log_range.1)).collect();
+    // the first vertex at the start, one more per parameter, that factor x 1.5
+    let simplex: Vec<Vec<f64>> = std::iter::once(x0.clone())
+        .chain((0..x0.len()).map(|i| {
+            let mut v = x0.clone();
+            v[i] += 1.5f64.ln();
+            v
+        }))
+        .collect();
+    let evaluations = std::sync::atomic::AtomicUsize::new(0);
+    let fit = LogFactorFit { base, task, parameters, log_range, transitions, evaluations: &evaluations };
+    let failed = |e: argmin::core::Error| Error::Task(format!("identification failed: {e}"));
+    let solver = argmin::solver::neldermead::NelderMead::new(simplex).with_sd_tolerance(1e-14).map_err(failed)?;
+    let result = argmin::core::Executor::new(fit, solver)
+        .configure(|state| state.max_iters(SIMPLEX_ITERS))
+        .run()
+        .map_err(failed)?;
+    let best = argmin::core::State::get_best_param(&result.state).cloned().unwrap_or(x0);
+    let factors = best.iter().map(|v| v.clamp(log_range.0, log_range.1).exp()).collect();
+    Ok((factors, evaluations.into_inner()))
 }
 
 /// Prediction-error evaluations of one estimate: two to open the bracket, one per narrowing.
@@ -110,11 +186,11 @@ pub fn estimate_factor<T: Task>(
     Ok(((a + b) / 2.0).exp())
 }
 
-/// An MPC episode whose planner identifies `identify.parameter` as it goes: it starts
+/// An MPC episode whose planner identifies `identify.parameters` as it goes: it starts
 /// from `base` (its belief), re-estimates every `identify.every` steps from the world's
 /// newest transitions, and plans through `base` scaled by the estimate. Returns the
-/// episode, the estimates `(step, factor)` (the first, at step 0, is 1: the belief), and
-/// the `mj_step`s the identification itself took.
+/// episode, the estimates `(step, factors)` (the first, at step 0, all 1: the belief),
+/// and the `mj_step`s the identification itself took.
 #[allow(clippy::too_many_arguments)]
 pub fn run_mpc_identifying<W, T, N>(
     env: &mut Data<W>,
@@ -126,7 +202,7 @@ pub fn run_mpc_identifying<W, T, N>(
     mut noise: N,
     identify: Identify,
     observer: &mut dyn Observer,
-) -> Result<(Episode, Vec<(usize, f64)>, u64)>
+) -> Result<(Episode, Vec<(usize, Vec<f64>)>, u64)>
 where
     W: Deref<Target = Model>,
     T: Task + Sync,
@@ -140,18 +216,21 @@ where
     let mut sim = Sim::new(Arc::new(base.try_clone()?), threads)?;
     let (mut sim_mj_steps, mut diverged_rollouts) = (0, 0);
     let mut warm = WarmStart::zeros(config.horizon, nu);
-    let mut estimates = vec![(0, 1.0)];
+    let k = identify.parameters.len();
+    let mut estimates = vec![(0, vec![1.0; k])];
     let mut transitions: Vec<Transition> = Vec::new();
     let mut identify_mj_steps = 0;
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     for step in 0..steps {
         if step > 0 && step % identify.every == 0 {
             let newest = &transitions[transitions.len().saturating_sub(identify.window)..];
-            let factor = estimate_factor(base, task, identify.parameter, identify.range, newest)?;
-            estimates.push((step, factor));
-            identify_mj_steps += (EVALUATIONS * newest.len() * task.frame_skip()) as u64;
+            let last = &estimates.last().expect("the belief is the first").1;
+            let (factors, evaluations) =
+                estimate_factors(base, task, &identify.parameters, identify.range, last, newest)?;
+            identify_mj_steps += (evaluations * newest.len() * task.frame_skip()) as u64;
             sim_mj_steps += sim.mj_steps();
-            sim = Sim::new(Arc::new(scaled(base, identify.parameter, factor)?), threads)?;
+            sim = Sim::new(Arc::new(scaled_all(base, &identify.parameters, &factors)?), threads)?;
+            estimates.push((step, factors));
         }
         let start = env.snapshot();
         let planned = plan(&mut sim, task, &start, &warm, config, &mut noise, observer)?;
