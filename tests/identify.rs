@@ -75,6 +75,21 @@ fn the_identifying_planner_holds_the_pole_where_the_wrong_model_drops_it() {
 }
 
 #[test]
+fn the_trajectory_file_carries_the_estimate_in_force_at_every_step() {
+    let dir = tempfile::tempdir().unwrap();
+    let args = ["--model-error", "gear=0.5", "--identify", "gear", "--identify-every", "5", "--steps", "12"];
+    let out = run_mpc_in(dir.path(), &[&args[..], &["--samples", "8", "--no-rrd", "--trajectory", "t.csv"]].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let csv = std::fs::read_to_string(dir.path().join("t.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert!(lines.next().unwrap().ends_with(",upright_cos,estimate_gear"));
+    let estimates: Vec<f64> = lines.map(|l| l.rsplit(',').next().unwrap().parse().unwrap()).collect();
+    assert_eq!(estimates.len(), 12);
+    assert!(estimates[..5].iter().all(|&e| e == 1.0), "the belief until the first estimate: {estimates:?}");
+    assert!(estimates[5..].iter().all(|&e| (e * 0.5 - 1.0).abs() < 1e-3), "then the truth: {estimates:?}");
+}
+
+#[test]
 fn two_parameters_are_found_together() {
     let world = cartpole();
     let task = Cartpole::new(&world).unwrap();

@@ -17,16 +17,21 @@ pub const COST_VIEW: &str = "realised cost";
 pub const SCENE_2D_VIEW: &str = "scene (x-z): cart, pole, sampled and best plans";
 pub const SCENE_3D_VIEW: &str = "scene 3-D";
 pub const SUMMARY_VIEW: &str = "summary";
+pub const ESTIMATE_VIEW: &str = "identified factors (on the planner's belief)";
 
 /// The layout for a recording whose progress readout is under `progress` (for example
 /// `plots/upright_cos`), with the cartpole's 2-D and 3-D scenes when `cartpole_scene`,
 /// and the 3-D scene drawn from the model's geoms when `model_scene`.
-pub fn layout(progress: &str, cartpole_scene: bool, model_scene: bool) -> Blueprint {
+/// With `estimates`, a chart of the identified factors joins the action and the cost.
+pub fn layout(progress: &str, cartpole_scene: bool, model_scene: bool, estimates: bool) -> Blueprint {
     let chart = TimeSeriesView::new(PROGRESS_VIEW).with_origin(progress);
     let action = TimeSeriesView::new(ACTION_VIEW).with_origin("plots/action");
     let cost = TimeSeriesView::new(COST_VIEW).with_origin("plots/cost");
-    let plots =
-        Vertical::new([chart.into(), Horizontal::new([action.into(), cost.into()]).into()]).with_row_shares([2.0, 1.0]);
+    let mut under: Vec<ContainerLike> = vec![action.into(), cost.into()];
+    if estimates {
+        under.push(TimeSeriesView::new(ESTIMATE_VIEW).with_origin("plots/estimate").into());
+    }
+    let plots = Vertical::new([chart.into(), Horizontal::new(under).into()]).with_row_shares([2.0, 1.0]);
     let summary = TextDocumentView::new(SUMMARY_VIEW).with_origin("summary");
     let scene_3d = || Spatial3DView::new(SCENE_3D_VIEW).with_origin("scene3d").into();
     let (right, shares): (Vec<ContainerLike>, Vec<f32>) = if cartpole_scene {

@@ -69,7 +69,12 @@ fn run(args: &Args) -> Result<(), String> {
 
     let report = Report::new(run, args.seed, &setup.source, &played, &task);
     if let Some(file) = trajectory {
-        file.commit_bytes(trajectory_csv(&task, mpc).as_bytes())?;
+        let mut csv = trajectory_csv(&task, mpc);
+        if let Some((estimates, _)) = &played.identified {
+            let names: Vec<&str> = run.identify.iter().map(|e| e.name()).collect();
+            csv = report::with_estimates(csv, &names, estimates);
+        }
+        file.commit_bytes(csv.as_bytes())?;
     }
     let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
     if let (Some(file), Some(scene)) = (poster, &scene) {
@@ -89,7 +94,11 @@ fn run(args: &Args) -> Result<(), String> {
         };
         let fans = &capture.steps;
         let summary = report.table();
-        let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary };
+        let estimates = played.identified.as_ref().map(|(estimates, _)| {
+            let names = run.identify.iter().map(|e| e.name()).collect();
+            (names, report::estimates_per_step(estimates, mpc.steps.len()))
+        });
+        let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary, estimates };
         recording::write(file, "mpc-swingup", &data)?;
         // On stderr, so `--json` output stays one clean object.
         eprintln!("wrote the recording {0}; open it with: rerun {0}", args.rrd.display());

@@ -29,6 +29,8 @@ pub struct RunData<'a> {
     pub fans: &'a [StepFan],
     pub threshold: f64,
     pub summary: String,
+    /// The identified parameters' names and the factors in force at every step (`--identify`).
+    pub estimates: Option<(Vec<&'static str>, Vec<Vec<f64>>)>,
 }
 
 // Colours as 0xRRGGBBAA, as rerun's `Color` stores them.
@@ -167,7 +169,12 @@ fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) ->
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
     rec.set_log_time_enabled(false);
-    let layout = crate::blueprint::layout(progress_path(data.task), data.scene.is_some(), data.model_scene.is_some());
+    let layout = crate::blueprint::layout(
+        progress_path(data.task),
+        data.scene.is_some(),
+        data.model_scene.is_some(),
+        data.estimates.is_some(),
+    );
     crate::blueprint::send(&rec, &layout)?;
     log_static_styles(&rec, data)?;
     // A fenced block, so the table's columns line up in the viewer's monospace font.
@@ -178,6 +185,11 @@ pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Res
         log_step(&rec, data, r)?;
         if let Some((scene, poses)) = &data.model_scene {
             log_model_scene(&rec, scene, &poses[step])?;
+        }
+        if let Some((names, per_step)) = &data.estimates {
+            for (name, factor) in names.iter().zip(&per_step[step]) {
+                rec.log(format!("plots/estimate/{name}"), &Scalars::single(*factor)).map_err(err)?;
+            }
         }
         if let (Some(fan), Some(scene)) = (data.fans.get(step), &data.scene) {
             log_fan(&rec, scene, fan)?;

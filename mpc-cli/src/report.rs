@@ -295,6 +295,37 @@ pub fn trajectory_csv(task: &BuiltinTask, episode: &Episode) -> String {
     s
 }
 
+/// The factors in force at each of `steps` control steps, from estimates made at
+/// `(step, factors)` (the first at step 0).
+pub fn estimates_per_step(estimates: &[(usize, Vec<f64>)], steps: usize) -> Vec<Vec<f64>> {
+    let mut per_step = Vec::with_capacity(steps);
+    let mut current = 0;
+    for step in 0..steps {
+        while current + 1 < estimates.len() && estimates[current + 1].0 <= step {
+            current += 1;
+        }
+        per_step.push(estimates.get(current).map(|e| e.1.clone()).unwrap_or_default());
+    }
+    per_step
+}
+
+/// `csv` (a header, then one row per step) with a column `estimate_NAME` per identified
+/// parameter: the factor on the planner's belief in force at that step.
+pub fn with_estimates(csv: String, names: &[&str], estimates: &[(usize, Vec<f64>)]) -> String {
+    let mut lines = csv.lines();
+    let Some(header) = lines.next() else { return csv };
+    let mut s = header.to_string();
+    names.iter().for_each(|n| s += &format!(",estimate_{n}"));
+    s.push('\n');
+    let rows: Vec<&str> = lines.collect();
+    for (row, factors) in rows.iter().zip(estimates_per_step(estimates, rows.len())) {
+        s += row;
+        factors.iter().for_each(|f| s += &format!(",{f}"));
+        s.push('\n');
+    }
+    s
+}
+
 /// Any task's realised episode: `step,action_0..,qpos_0..,qvel_0..,cost,progress`.
 fn generic_trajectory_csv(episode: &Episode) -> String {
     let Some(first) = episode.steps.first() else { return String::new() };

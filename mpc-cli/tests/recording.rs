@@ -77,6 +77,18 @@ fn the_recording_opens_to_the_chapters_layout() {
 }
 
 #[test]
+fn an_identifying_run_records_its_estimates_and_shows_them() {
+    let dir = tempfile::tempdir().unwrap();
+    let args =
+        ["--model-error", "gear=0.5", "--identify", "gear", "--identify-every", "4", "--steps", "8", "--samples", "4"];
+    let out = mpc(dir.path(), &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = dir.path().join("outputs/ch3.9-mpc/mpc.rrd");
+    assert_eq!(rows_per_entity(&file).get("/plots/estimate/gear").and_then(|r| r.get("step")), Some(&8));
+    assert!(blueprint_text(&file).0.contains("identified factors"));
+}
+
+#[test]
 fn another_tasks_scene_is_drawn_from_its_models_geoms() {
     let dir = tempfile::tempdir().unwrap();
     for (task, moving, fixed) in [
