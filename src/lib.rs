@@ -58,6 +58,11 @@ impl ChildGuard {
         self.child().id()
     }
 
+    /// The child's piped stdout, taken out of the guard (spawn it with `Stdio::piped()`).
+    pub fn take_stdout(&mut self) -> std::process::ChildStdout {
+        self.0.as_mut().expect("the child is still guarded").stdout.take().expect("stdout was piped and not taken yet")
+    }
+
     /// Whether the child has exited (and reaps it if so).
     pub fn has_exited(&mut self) -> bool {
         self.0.as_mut().expect("the child is still guarded").try_wait().expect("try_wait").is_some()

@@ -175,6 +175,7 @@ pub fn parse() -> Args {
     match (&mut args.command, matches.subcommand()) {
         (Some(Subcommand::Sweep(sweep)), Some((_, m))) => sweep.run.note_given(m),
         (Some(Subcommand::Budget(budget)), Some((_, m))) => budget.run.note_given(m),
+        (Some(Subcommand::Serve(serve)), Some((_, m))) => serve.run.note_given(m),
         _ => {}
     }
     args
@@ -190,6 +191,8 @@ pub enum Subcommand {
     Budget(crate::budget::BudgetArgs),
     /// List the tasks `--task` takes, one line each.
     Tasks,
+    /// Serve the planner to an outside world over TCP: state in, action out, one JSON line each.
+    Serve(crate::serve::ServeArgs),
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

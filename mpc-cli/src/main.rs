@@ -17,6 +17,7 @@ mod plot;
 mod recording;
 mod report;
 mod scene;
+mod serve;
 mod sweep;
 
 use std::path::Path;
@@ -133,6 +134,10 @@ fn main() -> ExitCode {
         Some(args::Subcommand::Bench(bench)) => bench::run(bench),
         Some(args::Subcommand::Sweep(sweep)) => sweep::run(sweep),
         Some(args::Subcommand::Budget(budget)) => budget::run(budget),
+        Some(args::Subcommand::Serve(serve)) => {
+            output::stop_gracefully();
+            serve::run(serve)
+        }
         Some(args::Subcommand::Tasks) => {
             list_tasks();
             Ok(())
@@ -143,7 +148,11 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         Err(message) => {
             eprintln!("error: {message}");
-            ExitCode::FAILURE
+            if output::shutting_down() {
+                ExitCode::from(130) // a graceful command stopped by Ctrl-C
+            } else {
+                ExitCode::FAILURE
+            }
         }
     }
 }

@@ -6,6 +6,7 @@
 use std::fs;
 use std::io::{self, Write};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 use tempfile::NamedTempFile;
@@ -17,9 +18,30 @@ fn pending() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
     PENDING.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// On SIGINT or SIGTERM: remove every pending temporary file, then exit with 130.
+/// Set by [`stop_gracefully`]: an interrupt asks the command to stop instead of exiting.
+static GRACEFUL: AtomicBool = AtomicBool::new(false);
+/// Set by an interrupt in graceful mode.
+static SHUTDOWN: AtomicBool = AtomicBool::new(false);
+
+/// From now on an interrupt sets [`shutting_down`] instead of exiting, for a command
+/// (`mpc serve`) that stops its threads itself and then exits 130.
+pub fn stop_gracefully() {
+    GRACEFUL.store(true, Ordering::SeqCst);
+}
+
+/// Whether an interrupt asked a graceful command to stop.
+pub fn shutting_down() -> bool {
+    SHUTDOWN.load(Ordering::SeqCst)
+}
+
+/// On SIGINT or SIGTERM: remove every pending temporary file, then exit with 130 (or,
+/// after [`stop_gracefully`], ask the command to stop).
 pub fn clean_up_on_interrupt() -> Result<(), String> {
     ctrlc::set_handler(|| {
+        if GRACEFUL.load(Ordering::SeqCst) {
+            SHUTDOWN.store(true, Ordering::SeqCst);
+            return;
+        }
         for path in pending().drain(..) {
             let _ = fs::remove_file(path);
         }

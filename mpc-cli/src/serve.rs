@@ -1,0 +1,192 @@
+//! `mpc serve`: the planner for an outside world, over TCP (loopback by default). The
+//! client sends its measured state, one JSON object per line,
+//! `{"time": T, "qpos": [...], "qvel": [...], "act": [...]}` (`act` only for a model
+//! with activations), and gets one line back: `{"action": [...], "time": T,
+//! "plan_age_s": 0.0}`, or `{"error": "..."}` for a bad message, after which the
+//! connection stays open. Each client gets its own agent (a lock-step [`Controller`]
+//! with its own model data and noise stream, seeded by `--seed`), so no answer is ever
+//! planned from another client's world; at most `--max-clients` are served at once, and
+//! one more is answered with an error line and closed. A line over 1 MiB, or bytes that
+//! are not UTF-8, close that connection with an error line. Ctrl-C stops accepting,
+//! lets every connection finish its request, joins every thread and exits 130.
+
+use std::io::{BufRead, BufReader, ErrorKind, Read, Write};
+use std::net::{TcpListener, TcpStream};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Duration;
+
+use clap::Args as ClapArgs;
+use mpc_core::{Controller, Method, Sim, State};
+use serde::Deserialize;
+use serde_json::json;
+
+use crate::args::{MethodArg, RunArgs};
+use crate::output::shutting_down;
+use crate::play::{validated_config, Setup};
+
+/// Serve the planner over TCP, one agent per client.
+#[derive(Debug, ClapArgs)]
+pub struct ServeArgs {
+    /// Address to listen on (port 0 picks a free one; the bound address is printed first).
+    #[arg(long, default_value = "127.0.0.1:7878")]
+    pub listen: String,
+    /// How scores update the sampling mean.
+    #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
+    pub method: MethodArg,
+    /// Seed of every client's planner noise.
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Clients served at once; one more is refused with an error line.
+    #[arg(long, default_value_t = 8)]
+    pub max_clients: usize,
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+/// Longest request line, bytes.
+const MAX_LINE: u64 = 1 << 20;
+
+/// How often a waiting thread looks whether Ctrl-C asked it to stop.
+const POLL: Duration = Duration::from_millis(50);
+
+/// One request: the client's measured state.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Request {
+    time: f64,
+    qpos: Vec<f64>,
+    qvel: Vec<f64>,
+    #[serde(default)]
+    act: Vec<f64>,
+}
+
+pub fn run(args: &ServeArgs) -> Result<(), String> {
+    let method: Method = args.method.into();
+    let config = validated_config(&args.run, method)?;
+    if args.max_clients == 0 {
+        return Err("invalid configuration: max_clients must be at least 1".into());
+    }
+    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
+    let listener = TcpListener::bind(&args.listen).map_err(|e| format!("cannot listen on {}: {e}", args.listen))?;
+    let address = listener.local_addr().map_err(|e| e.to_string())?;
+    listener.set_nonblocking(true).map_err(|e| e.to_string())?;
+    println!("listening on {address}");
+    let _ = std::io::stdout().flush();
+    let clients = AtomicUsize::new(0);
+    std::thread::scope(|scope| {
+        while !shutting_down() {
+            let (stream, peer) = match listener.accept() {
+                Ok(accepted) => accepted,
+                Err(e) if e.kind() == ErrorKind::WouldBlock => {
+                    std::thread::sleep(POLL / 5);
+                    continue;
+                }
+                Err(e) => {
+                    eprintln!("serve: accept failed: {e}");
+                    continue;
+                }
+            };
+            let _ = stream.set_nonblocking(false);
+            if clients.fetch_add(1, Ordering::SeqCst) >= args.max_clients {
+                clients.fetch_sub(1, Ordering::SeqCst);
+                refuse(stream, args.max_clients);
+                eprintln!("serve: refused {peer}: {} clients already", args.max_clients);
+                continue;
+            }
+            let (setup, config, clients) = (&setup, &config, &clients);
+            scope.spawn(move || {
+                if let Err(e) = serve_client(stream, setup, config, args) {
+                    eprintln!("serve: {peer}: {e}");
+                }
+                clients.fetch_sub(1, Ordering::SeqCst);
+            });
+        }
+    });
+    Err("interrupted; every connection closed".into())
+}
+
+fn refuse(mut stream: TcpStream, max: usize) {
+    let _ = writeln!(stream, "{}", json!({ "error": format!("the server is full ({max} clients); try again later") }));
+}
+
+/// Answers one client's requests until it disconnects, sends an unreadable line, or Ctrl-C.
+fn serve_client(
+    stream: TcpStream,
+    setup: &Setup,
+    config: &mpc_core::PlannerConfig,
+    args: &ServeArgs,
+) -> Result<(), String> {
+    stream.set_read_timeout(Some(POLL)).map_err(|e| e.to_string())?;
+    // one small reply per request: send it now, not after Nagle's wait for more
+    stream.set_nodelay(true).map_err(|e| e.to_string())?;
+    let mut writer = stream.try_clone().map_err(|e| e.to_string())?;
+    let mut reader = BufReader::new(stream);
+    let model = setup.planner_model();
+    let mut sim = Sim::new(model, 1).map_err(|e| e.to_string())?;
+    let noise = config.noise.seeded(args.seed, config.beta);
+    let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
+    let (nq, nv, na) = (model.nq(), model.nv(), model.na());
+    let mut last_time = f64::NEG_INFINITY;
+    let mut line = Vec::new();
+    loop {
+        match (&mut reader).take(MAX_LINE + 1 - line.len() as u64).read_until(b'\n', &mut line) {
+            Ok(0) if line.is_empty() => return Ok(()), // the client closed between requests
+            Ok(0) => return Err("disconnected in the middle of a line".into()),
+            Ok(_) if !line.ends_with(b"\n") && line.len() as u64 > MAX_LINE => {
+                let _ = writeln!(writer, "{}", json!({ "error": "line over 1 MiB; closing" }));
+                return Err("a line over 1 MiB".into());
+            }
+            Ok(_) if !line.ends_with(b"\n") => continue, // more of this line to come
+            Ok(_) => {}
+            Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => {
+                if shutting_down() {
+                    return Ok(());
+                }
+                continue;
+            }
+            Err(e) => return Err(e.to_string()),
+        }
+        let Ok(text) = std::str::from_utf8(&line) else {
+            let _ = writeln!(writer, "{}", json!({ "error": "the line is not UTF-8; closing" }));
+            return Err("a line that is not UTF-8".into());
+        };
+        let reply = match parse(text.trim(), (nq, nv, na), last_time) {
+            Ok(state) => match agent.act(&state, &mut ()) {
+                Ok(action) => {
+                    last_time = state.time;
+                    json!({ "action": action, "time": state.time, "plan_age_s": 0.0 })
+                }
+                Err(e) => json!({ "error": e.to_string() }),
+            },
+            Err(e) => json!({ "error": e }),
+        };
+        line.clear();
+        writeln!(writer, "{reply}").map_err(|e| e.to_string())?;
+    }
+}
+
+/// The state a request line holds, checked against the model's sizes and the client's clock.
+fn parse(text: &str, (nq, nv, na): (usize, usize, usize), last_time: f64) -> Result<State, String> {
+    let request: Request = serde_json::from_str(text).map_err(|e| format!("not a state: {e}"))?;
+    for (name, values, n) in [("qpos", &request.qpos, nq), ("qvel", &request.qvel, nv), ("act", &request.act, na)] {
+        if values.len() != n {
+            return Err(format!("{name} has {} values, the model has {n}", values.len()));
+        }
+        if let Some(i) = values.iter().position(|v| !v.is_finite()) {
+            return Err(format!("{name}[{i}] is not a finite number"));
+        }
+    }
+    if !request.time.is_finite() {
+        return Err("time is not a finite number".into());
+    }
+    if request.time < last_time {
+        return Err(format!("time went backwards: {} after {last_time}", request.time));
+    }
+    Ok(State {
+        time: request.time,
+        qpos: request.qpos,
+        qvel: request.qvel,
+        act: request.act,
+        qacc_warmstart: vec![0.0; nv],
+    })
+}
