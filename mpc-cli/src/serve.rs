@@ -122,7 +122,7 @@ fn serve_client(
     let mut writer = stream.try_clone().map_err(|e| e.to_string())?;
     let mut reader = BufReader::new(stream);
     let model = setup.planner_model();
-    let mut sim = Sim::new(model, 1).map_err(|e| e.to_string())?;
+    let mut sim = Sim::new(model, args.run.threads()).map_err(|e| e.to_string())?;
     let noise = config.noise.seeded(args.seed, config.beta);
     let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
     let (nq, nv, na) = (model.nq(), model.nv(), model.na());
