@@ -53,8 +53,10 @@ fn identification_runs_repeat_bit_for_bit_on_one_two_and_three_threads() {
         run_mpc_identifying(&mut env, &belief, threads, &task, &config, 25, noise, identify.clone(), &mut ()).unwrap()
     };
     let one = run(1);
-    assert_eq!(one.1.iter().map(|e| e.0).collect::<Vec<_>>(), [0, 5, 10, 15, 20]);
-    assert!((one.1[1].1[0] - 0.5).abs() < 1e-3, "estimated {:?}", one.1);
+    let estimates = &one.1.estimates;
+    assert_eq!(estimates.iter().map(|e| e.0).collect::<Vec<_>>(), [0, 5, 10, 15, 20]);
+    assert!((estimates[1].1[0] - 0.5).abs() < 1e-3, "estimated {estimates:?}");
+    assert_eq!(one.1.mj_steps, 42 * (5 + 10 + 10 + 10) * 2, "golden-section evaluations x transitions x frame skip");
     for threads in [2, 3] {
         assert_eq!(run(threads), one, "{threads} threads");
     }

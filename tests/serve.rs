@@ -101,7 +101,7 @@ fn four_clients_at_once_each_get_their_own_agents_answers() {
     let (_server, port) = server(&[]);
     let start = Instant::now();
     std::thread::scope(|scope| {
-        for angle in [3.14, 3.0, 2.5, -2.9] {
+        for angle in [3.1, 3.0, 2.5, -2.9] {
             scope.spawn(move || play_world(port, angle, 1000));
         }
     });

@@ -71,9 +71,9 @@ fn run(args: &Args) -> Result<(), String> {
     let report = Report::new(run, args.seed, &setup.source, &played, &task);
     if let Some(file) = trajectory {
         let mut csv = trajectory_csv(&task, mpc);
-        if let Some((estimates, _)) = &played.identified {
+        if let Some(identified) = &played.identified {
             let names: Vec<&str> = run.identify.iter().map(|e| e.name()).collect();
-            csv = report::with_estimates(csv, &names, estimates);
+            csv = report::with_estimates(csv, &names, &identified.estimates);
         }
         file.commit_bytes(csv.as_bytes())?;
     }
@@ -95,9 +95,9 @@ fn run(args: &Args) -> Result<(), String> {
         };
         let fans = &capture.steps;
         let summary = report.table();
-        let estimates = played.identified.as_ref().map(|(estimates, _)| {
+        let estimates = played.identified.as_ref().map(|identified| {
             let names = run.identify.iter().map(|e| e.name()).collect();
-            (names, report::estimates_per_step(estimates, mpc.steps.len()))
+            (names, report::estimates_per_step(&identified.estimates, mpc.steps.len()))
         });
         let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary, estimates };
         recording::write(file, "mpc-swingup", &data)?;

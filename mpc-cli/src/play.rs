@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use mpc_core::ensemble::member_factors;
 use mpc_core::{
-    run_mpc, run_mpc_identifying, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, Identify, LatencyStats,
-    Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
+    run_mpc, run_mpc_identifying, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, Identified, Identify,
+    LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
 };
 
 use crate::args::{ModelError, RunArgs};
@@ -156,8 +156,8 @@ pub struct Played {
     pub wall_s: f64,
     /// What the latency model did, when one was asked for.
     pub latency: Option<LatencyStats>,
-    /// The identification's estimates `(step, factors)` and its own mj_steps (`--identify`).
-    pub identified: Option<(Vec<(usize, Vec<f64>)>, u64)>,
+    /// What `--identify` estimated.
+    pub identified: Option<Identified>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -199,7 +199,7 @@ pub fn play(
                 window: run.identify_window,
             };
             let threads = run.threads();
-            let (mpc, estimates, work) = run_mpc_identifying(
+            let (mpc, identified) = run_mpc_identifying(
                 &mut env,
                 base,
                 threads,
@@ -211,7 +211,7 @@ pub fn play(
                 observer,
             )
             .map_err(err)?;
-            (mpc, None, Some((estimates, work)))
+            (mpc, None, Some(identified))
         }
         (None, true) => {
             (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None, None)

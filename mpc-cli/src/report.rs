@@ -164,7 +164,8 @@ impl Report {
             threads: run.threads(),
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
-            identify: played.identified.as_ref().map(|(estimates, work)| {
+            identify: played.identified.as_ref().map(|id| {
+                let (estimates, work) = (&id.estimates, &id.mj_steps);
                 let belief: Vec<f64> = (run.identify.iter())
                     .map(|&name| run.model_error.iter().filter(|(e, _)| *e == name).map(|(_, f)| f).product())
                     .collect();

@@ -49,6 +49,16 @@ impl Identify {
     }
 }
 
+/// What an identifying episode estimated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identified {
+    /// `(step, factors)`: the factors in force from that step on, one per parameter; the
+    /// first, at step 0, all 1 (the belief).
+    pub estimates: Vec<(usize, Vec<f64>)>,
+    /// Model `mj_step`s the identification itself took (its prediction errors).
+    pub mj_steps: u64,
+}
+
 /// One realised transition of the world.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Transition {
@@ -189,8 +199,7 @@ pub fn estimate_factor<T: Task>(
 /// An MPC episode whose planner identifies `identify.parameters` as it goes: it starts
 /// from `base` (its belief), re-estimates every `identify.every` steps from the world's
 /// newest transitions, and plans through `base` scaled by the estimate. Returns the
-/// episode, the estimates `(step, factors)` (the first, at step 0, all 1: the belief),
-/// and the `mj_step`s the identification itself took.
+/// episode and what it estimated.
 #[allow(clippy::too_many_arguments)]
 pub fn run_mpc_identifying<W, T, N>(
     env: &mut Data<W>,
@@ -202,7 +211,7 @@ pub fn run_mpc_identifying<W, T, N>(
     mut noise: N,
     identify: Identify,
     observer: &mut dyn Observer,
-) -> Result<(Episode, Vec<(usize, Vec<f64>)>, u64)>
+) -> Result<(Episode, Identified)>
 where
     W: Deref<Target = Model>,
     T: Task + Sync,
@@ -252,5 +261,5 @@ where
     }
     sim_mj_steps += sim.mj_steps();
     let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
-    Ok((episode, estimates, identify_mj_steps))
+    Ok((episode, Identified { estimates, mj_steps: identify_mj_steps }))
 }

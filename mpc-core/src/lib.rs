@@ -62,7 +62,7 @@ pub use controller::Controller;
 pub use ensemble::Risk;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
 pub use error::{Error, Result};
-pub use identify::{run_mpc_identifying, Identify};
+pub use identify::{run_mpc_identifying, Identified, Identify};
 pub use latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
