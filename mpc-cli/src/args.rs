@@ -137,6 +137,9 @@ pub struct RunArgs {
     /// From at most this many of the newest transitions.
     #[arg(long, default_value_t = 25, requires = "identify")]
     pub identify_window: usize,
+    /// Step the world at its control rate against the wall clock while the planner re-plans on its own thread from the newest state (not bitwise repeatable).
+    #[arg(long, conflicts_with_all = ["latency_steps", "latency_from_work", "identify"])]
+    pub realtime: bool,
     /// Each plan takes this many control steps: it is used from step k + L on, the world
     /// running meanwhile on the newest finished plan (0: the chapter's lock-step loop).
     #[arg(long, value_name = "L", conflicts_with = "latency_from_work")]

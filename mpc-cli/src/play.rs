@@ -3,12 +3,13 @@
 
 use std::fmt;
 use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use mpc_core::ensemble::member_factors;
 use mpc_core::{
-    run_mpc, run_mpc_identifying, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode, Identified, Identify,
-    LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, Sim, TaskName,
+    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode,
+    Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, RealtimeStats, Sim, Task,
+    TaskName,
 };
 
 use crate::args::{ModelError, RunArgs};
@@ -158,6 +159,8 @@ pub struct Played {
     pub latency: Option<LatencyStats>,
     /// What `--identify` estimated.
     pub identified: Option<Identified>,
+    /// What the clock saw (`--realtime`).
+    pub realtime: Option<RealtimeStats>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -189,6 +192,21 @@ pub fn play(
     let mut sim = setup.sim(run)?;
     let t0 = Instant::now();
     let noise = || config.noise.seeded(seed, config.beta);
+    if run.realtime {
+        crate::output::stop_gracefully(); // Ctrl-C ends the episode; the threads are joined
+        let period = Duration::from_secs_f64(setup.model.timestep() * setup.task.frame_skip() as f64);
+        let stop = || crate::output::shutting_down();
+        let (mpc, stats) =
+            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), period, &stop)
+                .map_err(err)?;
+        if crate::output::shutting_down() {
+            return Err("interrupted; outputs left as they were".into());
+        }
+        let wall_s = stats.wall_s;
+        let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
+        let realtime = Some(stats);
+        return Ok(Played { config, mpc, random, wall_s, latency: None, identified: None, realtime });
+    }
     let (mpc, latency, identified) = match (run.latency(), run.identify.is_empty()) {
         (None, false) => {
             let base = setup.planner_model();
@@ -225,5 +243,5 @@ pub fn play(
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
-    Ok(Played { config, mpc, random, wall_s, latency, identified })
+    Ok(Played { config, mpc, random, wall_s, latency, identified, realtime: None })
 }

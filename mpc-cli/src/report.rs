@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use mpc_core::{BuiltinTask, Episode, LatencyStats, Metrics, Task, TaskName};
+use mpc_core::{BuiltinTask, Episode, LatencyStats, Metrics, RealtimeStats, Task, TaskName};
 use serde::Serialize;
 
 use crate::args::RunArgs;
@@ -73,6 +73,38 @@ pub struct Report {
     pub latency: Option<LatencyJson>,
     /// What `--identify` estimated; null without it.
     pub identify: Option<IdentifyJson>,
+    /// What the wall clock saw (`--realtime`); null without it.
+    pub realtime: Option<RealtimeJson>,
+}
+
+/// A real-time episode against the wall clock.
+#[derive(Debug, Serialize)]
+pub struct RealtimeJson {
+    pub plans: usize,
+    pub plans_per_s: f64,
+    /// Age of the plan each tick's action came from, control steps: median and 99th percentile.
+    pub plan_age_p50: Option<usize>,
+    pub plan_age_p99: Option<usize>,
+    /// Ticks at which no plan newer than the last tick's was ready (the first ticks included).
+    pub ticks_without_new_plan: usize,
+    /// Ticks that started more than a control period late.
+    pub late_ticks: usize,
+}
+
+impl RealtimeJson {
+    fn new(stats: &RealtimeStats) -> RealtimeJson {
+        let mut ages = stats.plan_age.clone();
+        ages.sort_unstable();
+        let at = |q: f64| ages.get(((q * (ages.len().max(1) - 1) as f64).round()) as usize).copied();
+        RealtimeJson {
+            plans: stats.plans,
+            plans_per_s: stats.plans as f64 / stats.wall_s.max(1e-9),
+            plan_age_p50: at(0.5),
+            plan_age_p99: at(0.99),
+            ticks_without_new_plan: stats.ticks_without_new_plan,
+            late_ticks: stats.late_ticks,
+        }
+    }
 }
 
 /// The identification over the episode.
@@ -164,6 +196,7 @@ impl Report {
             threads: run.threads(),
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
+            realtime: played.realtime.as_ref().map(RealtimeJson::new),
             identify: played.identified.as_ref().map(|id| {
                 let (estimates, work) = (&id.estimates, &id.mj_steps);
                 let belief: Vec<f64> = (run.identify.iter())
@@ -194,6 +227,9 @@ impl Report {
                 (None, Some(us)) => _ = write!(s, " latency=work({us}us/mj_step)->{}", l.max_steps),
                 (None, None) => {}
             }
+        }
+        if self.realtime.is_some() {
+            s += " realtime";
         }
         if let Some(id) = &self.identify {
             let last = id.estimates.last().map(|e| e.1.clone()).unwrap_or_default();
@@ -271,6 +307,19 @@ impl Report {
             self.env_mj_steps,
             1e6 * self.wall_s / self.mj_steps.max(1) as f64
         );
+        if let Some(rt) = &self.realtime {
+            let age = |a: Option<usize>| a.map_or("-".into(), |a| a.to_string());
+            let _ = writeln!(
+                s,
+                "real time: {} plans ({:.1}/s), plan age p50 {} p99 {} control steps, {} ticks without a new plan, {} late",
+                rt.plans,
+                rt.plans_per_s,
+                age(rt.plan_age_p50),
+                age(rt.plan_age_p99),
+                rt.ticks_without_new_plan,
+                rt.late_ticks
+            );
+        }
         let plan_model = self.plan_model.as_ref().map(|p| format!("   plan model: {p}")).unwrap_or_default();
         let _ = writeln!(s, "model: {}{plan_model}", self.model);
         if self.diverged_rollouts > 0 {

@@ -1,0 +1,45 @@
+//! `--realtime`: the world steps against the wall clock while the planner re-plans on its
+//! own thread; every action comes from a plan at least one tick old; Ctrl-C ends it with
+//! 130, the threads joined and no partial file left.
+
+use std::fs;
+use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+use mpc_swingup::{mpc_binary, run_json, ChildGuard};
+
+#[test]
+fn a_realtime_run_keeps_the_clock_and_reports_its_plans() {
+    let v = run_json(&["--realtime", "--steps", "25", "--samples", "8", "--no-rrd"]);
+    let rt = &v["realtime"];
+    assert!(v["wall_s"].as_f64().unwrap() >= 24.0 * 0.02, "25 ticks of 20 ms take at least 0.48 s: {v}");
+    let plans = rt["plans"].as_u64().unwrap();
+    assert!((1..=25).contains(&plans), "{rt}");
+    assert!(rt["plan_age_p50"].as_u64().unwrap() >= 1, "a plan is used at least a tick after its state: {rt}");
+    assert!(rt["ticks_without_new_plan"].as_u64().unwrap() >= 1, "the first tick has no plan yet: {rt}");
+    assert_eq!(v["mpc"]["upright_frac"].as_f64().map(|f| (0.0..=1.0).contains(&f)), Some(true));
+    let lockstep = run_json(&["--steps", "2", "--samples", "4", "--no-rrd"]);
+    assert!(lockstep["realtime"].is_null());
+}
+
+#[cfg(unix)]
+#[test]
+fn ctrl_c_during_a_realtime_run_exits_130_and_leaves_no_partial_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let child = ChildGuard::spawn(
+        Command::new(mpc_binary())
+            .current_dir(dir.path())
+            .args(["--realtime", "--steps", "100000", "--samples", "8", "--trajectory", "t.csv", "--rrd", "r.rrd"])
+            .stdout(Stdio::null())
+            .stderr(Stdio::piped()),
+    );
+    std::thread::sleep(Duration::from_millis(600));
+    let t0 = Instant::now();
+    child.interrupt();
+    let out = child.wait_with_output();
+    assert!(t0.elapsed() < Duration::from_secs(10), "it stopped within a few ticks");
+    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted"));
+    let left: Vec<_> = fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
+    assert!(left.is_empty(), "no partial file: {left:?}");
+}
