@@ -42,6 +42,17 @@ pub fn run_json(args: &[&str]) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("mpc --json prints one JSON object")
 }
 
+/// Runs `mpc` in `dir` once per case, `case.0` then `common`, and asserts that each exits
+/// with `case.1` and one stderr naming `case.2`: the table of a bad-input test.
+pub fn assert_each_fails(dir: &Path, cases: &[(&[&str], i32, &str)], common: &[&str]) {
+    for &(args, code, needle) in cases {
+        let out = run_mpc_in(dir, &[args, common].concat());
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
+    }
+}
+
 /// A spawned child process that is killed and reaped when the guard drops, on every
 /// path out of a test, a panic included: no test leaves an `mpc` running after it.
 #[derive(Debug)]

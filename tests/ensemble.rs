@@ -4,7 +4,7 @@
 //! flags are one clear error before any work.
 
 use mpc_core::{run_mpc, Cartpole, Data, Episode, Model, Parameter, PlannerConfig, Risk, Sim};
-use mpc_swingup::{asset, run_json, run_mpc_in};
+use mpc_swingup::{assert_each_fails, asset, run_json};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()
@@ -71,7 +71,7 @@ fn the_ensemble_holds_the_pole_where_one_wrong_model_drops_it() {
 #[test]
 fn bad_ensemble_flags_are_one_clear_error() {
     let dir = tempfile::tempdir().unwrap();
-    for (args, code, needle) in [
+    let cases: &[(&[&str], i32, &str)] = &[
         (&["--ensemble", "pole-width=0.5..2"][..], 2, "unknown parameter `pole-width`"),
         (&["--ensemble", "pole-length=2..0.5"], 2, "inverted"),
         (&["--ensemble", "pole-length=0..2"], 2, "must be finite, > 0"),
@@ -80,10 +80,6 @@ fn bad_ensemble_flags_are_one_clear_error() {
         (&["--ensemble", "pole-length=0.5..2", "--risk", "cvar:1.5"], 2, "in (0, 1]"),
         (&["--ensemble", "pole-length=0.5..2", "--risk", "max"], 2, "unknown risk measure"),
         (&["--risk", "worst"], 2, "--ensemble"),
-    ] {
-        let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
-    }
+    ];
+    assert_each_fails(dir.path(), cases, &["--steps", "3", "--samples", "4", "--no-rrd"]);
 }

@@ -4,7 +4,7 @@
 
 use mpc_core::identify::{estimate_factor, prediction_error, scaled, Transition};
 use mpc_core::{run_mpc_identifying, Cartpole, Data, Identify, Model, Parameter, PlannerConfig, Task};
-use mpc_swingup::{asset, run_json, run_mpc_in};
+use mpc_swingup::{assert_each_fails, asset, run_json, run_mpc_in};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()
@@ -109,17 +109,13 @@ fn two_parameters_are_found_together() {
 #[test]
 fn bad_identification_flags_are_one_clear_error() {
     let dir = tempfile::tempdir().unwrap();
-    for (args, code, needle) in [
+    let cases: &[(&[&str], i32, &str)] = &[
         (&["--identify", "pole-width"][..], 2, "invalid value"),
         (&["--identify", "gear", "--identify-range", "2..1"], 2, "inverted"),
         (&["--identify", "gear", "--identify-range", "0..1"], 2, "must be finite, > 0"),
         (&["--identify", "gear", "--identify-every", "0"], 1, "every >= 1"),
         (&["--identify", "gear", "--ensemble", "gear=1..2"], 2, "cannot be used with"),
         (&["--identify-every", "3"], 2, "--identify"),
-    ] {
-        let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
-    }
+    ];
+    assert_each_fails(dir.path(), cases, &["--steps", "3", "--samples", "4", "--no-rrd"]);
 }

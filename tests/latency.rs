@@ -6,7 +6,7 @@
 use mpc_core::{
     run_mpc, run_mpc_with_latency, Cartpole, Data, Episode, Latency, LatencyStats, Model, PlannerConfig, Sim,
 };
-use mpc_swingup::{asset, run_mpc_in};
+use mpc_swingup::{assert_each_fails, asset, run_mpc_in};
 
 fn cartpole() -> (Model, Cartpole) {
     let model = Model::from_xml(asset("cartpole.xml")).unwrap();
@@ -67,19 +67,15 @@ fn latency_from_work_counts_the_plans_own_mj_steps() {
 #[test]
 fn a_bad_latency_is_one_clear_error_before_any_work() {
     let dir = tempfile::tempdir().unwrap();
-    for (args, code, needle) in [
+    let cases: &[(&[&str], i32, &str)] = &[
         (&["--latency-steps", "13"][..], 1, "needs a horizon of at least 26"),
         (&["--latency-steps", "3", "--horizon", "5"], 1, "needs a horizon of at least 6"),
         (&["--latency-from-work", "-1"], 1, "must be finite and > 0"),
         (&["--latency-from-work", "NaN"], 1, "must be finite and > 0"),
         (&["--latency-steps", "1", "--latency-from-work", "1"], 2, "cannot be used with"),
         (&["--latency-steps", "-1"], 2, "unexpected argument"),
-    ] {
-        let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
-        let err = String::from_utf8_lossy(&out.stderr);
-        assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
-        assert!(err.contains(needle), "{args:?}: `{needle}` not in {err}");
-    }
+    ];
+    assert_each_fails(dir.path(), cases, &["--steps", "3", "--samples", "4", "--no-rrd"]);
     let out = run_mpc_in(dir.path(), &["--latency-steps", "2", "--steps", "6", "--samples", "4", "--no-rrd", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["latency"]["fixed_steps"], 2);
