@@ -117,6 +117,8 @@ fn serve_client(
     args: &ServeArgs,
 ) -> Result<(), String> {
     stream.set_read_timeout(Some(POLL)).map_err(|e| e.to_string())?;
+    // a client that stops reading cannot hold its thread (or Ctrl-C) forever
+    stream.set_write_timeout(Some(Duration::from_secs(5))).map_err(|e| e.to_string())?;
     // one small reply per request: send it now, not after Nagle's wait for more
     stream.set_nodelay(true).map_err(|e| e.to_string())?;
     let mut writer = stream.try_clone().map_err(|e| e.to_string())?;
@@ -129,6 +131,9 @@ fn serve_client(
     let mut last_time = f64::NEG_INFINITY;
     let mut line = Vec::new();
     loop {
+        if shutting_down() {
+            return Ok(());
+        }
         match (&mut reader).take(MAX_LINE + 1 - line.len() as u64).read_until(b'\n', &mut line) {
             Ok(0) if line.is_empty() => return Ok(()), // the client closed between requests
             Ok(0) => return Err("disconnected in the middle of a line".into()),

@@ -119,8 +119,8 @@ where
             let start = Instant::now();
             let mut last_plan_tick = None;
             for tick in 0..steps {
-                if stop() {
-                    break;
+                if stop() || planner.is_finished() {
+                    break; // asked to stop, or the planner failed (its error is returned below)
                 }
                 let due = start + period * tick as u32;
                 match due.checked_duration_since(Instant::now()) {
