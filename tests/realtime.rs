@@ -43,3 +43,36 @@ fn ctrl_c_during_a_realtime_run_exits_130_and_leaves_no_partial_file() {
     let left: Vec<_> = fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
     assert!(left.is_empty(), "no partial file: {left:?}");
 }
+
+#[test]
+fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
+    use mpc_core::{with_agent, Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
+    let model = Model::from_xml(mpc_swingup::asset("cartpole.xml")).unwrap();
+    let task = Cartpole::new(&model).unwrap();
+    let config = PlannerConfig { samples: 8, ..PlannerConfig::default() };
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let state = world.snapshot();
+    // what a lock-step controller plans first from the same state and draws
+    let mut lock_sim = Sim::new(&model, 1).unwrap();
+    let first = Controller::new(&mut lock_sim, &task, config.clone(), SeededNoise::new(0))
+        .unwrap()
+        .act(&state, &mut ())
+        .unwrap();
+    let mut sim = Sim::new(&model, 2).unwrap();
+    let ((now, later, past), plans) = with_agent(&mut sim, &task, &config, SeededNoise::new(0), |agent| {
+        assert_eq!(agent.action_at(0), None, "nothing is planned before a state arrives");
+        agent.observe(0, state.clone());
+        let t0 = Instant::now();
+        while agent.newest_plan_tick().is_none() {
+            assert!(t0.elapsed() < Duration::from_secs(20) && !agent.failed(), "the agent never planned");
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        (agent.action_at(0), agent.action_at(3), agent.action_at(config.horizon))
+    })
+    .unwrap();
+    assert!(plans >= 1);
+    assert_eq!(now, Some((first, 0)), "the first plan is the lock-step controller's");
+    assert_eq!(later.map(|(_, age)| age), Some(3), "read three ticks later, the plan is three ticks old");
+    assert_eq!(past, None, "past the newest plan's horizon there is no action");
+}

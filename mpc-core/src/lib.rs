@@ -70,7 +70,7 @@ pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, S
 pub use observer::{Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
 pub use preset::Preset;
-pub use realtime::{run_mpc_realtime, RealtimeStats};
+pub use realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
 pub use sim::{rollout_cost, Sim};
 pub use spline::{Interp, Spline};
 pub use task::{step_model, step_task, Task};

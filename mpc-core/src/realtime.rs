@@ -1,16 +1,18 @@
-//! Planning against the wall clock. The world steps at its control rate in real time
-//! (this thread sleeps to each tick) while a planner thread re-plans continuously from
-//! the newest measured state; at every tick the world's state is measured, and the world
-//! takes the action that the newest plan finished by then planned for that time (a plan
-//! made from the state at tick `k0` and read at tick `k` gives its action `k - k0`, so
-//! every plan is at least one tick old when used), never waiting for the planner. A run is as
-//! fast as the machine: unlike [`crate::latency`], it does not repeat bit for bit.
+//! Planning against the wall clock. An [`Agent`] plans on its own thread, continuously,
+//! from the newest state it was handed; the control side asks it for the action at a
+//! tick and gets what the newest finished plan planned for that tick (a plan made from
+//! the state at tick `k0` and read at tick `k` gives its action `k - k0`, with its age
+//! `k - k0`), never waiting for the planner. [`run_mpc_realtime`] is one such control
+//! side: a world stepping at its control rate in real time, measuring its state at each
+//! tick. Your own loop (a robot's, a simulator's) uses [`with_agent`] the same way. A run
+//! is as fast as the machine: unlike [`crate::latency`], it does not repeat bit for bit.
 
 use std::ops::Deref;
-use std::sync::{Arc, Condvar, Mutex};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
-use ndarray::Array2;
+use ndarray::{Array2, Array3};
 
 use crate::config::PlannerConfig;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
@@ -21,6 +23,135 @@ use crate::planner::plan;
 use crate::sim::Sim;
 use crate::task::Task;
 use crate::warm::WarmStart;
+
+/// A finished plan, stamped with the tick its state was measured at.
+struct Stamped {
+    tick: usize,
+    mean: Array2<f64>,
+    elites: Array3<f64>,
+}
+
+/// What the control side and the planner thread share.
+struct Shared {
+    /// The newest observed state and its tick.
+    state: Option<(usize, State)>,
+    /// The newest finished plan.
+    plan: Option<Arc<Stamped>>,
+    /// Set when the control side is done: the planner stops.
+    done: bool,
+}
+
+/// The shared state, even if a thread panicked holding it (every write is one assignment).
+fn lock(m: &Mutex<Shared>) -> MutexGuard<'_, Shared> {
+    m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+/// The control side's handle on an agent planning on its own thread ([`with_agent`]).
+#[derive(Debug)]
+pub struct Agent<'a> {
+    shared: &'a Mutex<Shared>,
+    wake: &'a Condvar,
+    failed: &'a AtomicBool,
+    ranges: Vec<(f64, f64)>,
+}
+
+impl std::fmt::Debug for Shared {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Shared").field("state_tick", &self.state.as_ref().map(|s| s.0)).finish()
+    }
+}
+
+impl Agent<'_> {
+    /// Hands the agent the state measured at `tick`: its next plan starts from the newest.
+    pub fn observe(&self, tick: usize, state: State) {
+        lock(self.shared).state = Some((tick, state));
+        self.wake.notify_all();
+    }
+
+    /// The action for `tick` (clipped to the actuators' ranges) from the newest finished
+    /// plan, with that plan's age in ticks; `None` before the first plan is done, or
+    /// once `tick` is past the newest plan's horizon.
+    pub fn action_at(&self, tick: usize) -> Option<(Vec<f64>, usize)> {
+        let newest = lock(self.shared).plan.clone()?;
+        let age = tick.checked_sub(newest.tick)?;
+        let row = (age < newest.mean.nrows()).then(|| newest.mean.row(age))?;
+        Some((row.iter().zip(&self.ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect(), age))
+    }
+
+    /// The tick of the newest finished plan's state, if any.
+    pub fn newest_plan_tick(&self) -> Option<usize> {
+        lock(self.shared).plan.as_ref().map(|p| p.tick)
+    }
+
+    /// Whether the planner stopped with an error ([`with_agent`] returns it).
+    pub fn failed(&self) -> bool {
+        self.failed.load(Ordering::SeqCst)
+    }
+}
+
+/// Runs `control` with an [`Agent`] planning through `sim` on its own thread; when
+/// `control` returns, the planner is stopped and joined. Returns `control`'s result and
+/// the number of plans finished, or the planner's error.
+pub fn with_agent<M, T, N, R>(
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    mut noise: N,
+    control: impl FnOnce(&Agent<'_>) -> R,
+) -> Result<(R, usize)>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource + Send,
+{
+    let nu = sim.model().nu();
+    config.validate_for(nu, sim.model().nq())?;
+    let ranges = sim.model().ctrl_ranges().to_vec();
+    let shared = Mutex::new(Shared { state: None, plan: None, done: false });
+    let (wake, failed) = (Condvar::new(), AtomicBool::new(false));
+    std::thread::scope(|scope| {
+        let planner = scope.spawn(|| -> Result<usize> {
+            let mut plans = 0;
+            let mut last: Option<Arc<Stamped>> = None;
+            loop {
+                let (tick, state) = {
+                    let mut s = lock(&shared);
+                    let newer =
+                        |s: &Shared| s.state.as_ref().is_some_and(|(t, _)| last.as_ref().is_none_or(|p| p.tick < *t));
+                    while !s.done && !newer(&s) {
+                        s = wake.wait(s).unwrap_or_else(|p| p.into_inner());
+                    }
+                    if s.done {
+                        return Ok(plans);
+                    }
+                    s.state.clone().expect("a newer state is there")
+                };
+                let mut warm = WarmStart::zeros(config.horizon, nu);
+                if let Some(p) = &last {
+                    warm = WarmStart { mean: p.mean.clone(), elites: p.elites.clone() };
+                    (p.tick..tick).for_each(|_| warm.shift());
+                }
+                let planned = match plan(sim, task, &state, &warm, config, &mut noise, &mut ()) {
+                    Ok(planned) => planned,
+                    Err(e) => {
+                        failed.store(true, Ordering::SeqCst);
+                        return Err(e);
+                    }
+                };
+                plans += 1;
+                let stamped = Arc::new(Stamped { tick, mean: planned.mean, elites: planned.elites });
+                last = Some(stamped.clone());
+                lock(&shared).plan = Some(stamped);
+            }
+        });
+        let agent = Agent { shared: &shared, wake: &wake, failed: &failed, ranges };
+        let result = control(&agent);
+        lock(&shared).done = true;
+        wake.notify_all();
+        let plans = planner.join().expect("the planner thread does not panic")?;
+        Ok((result, plans))
+    })
+}
 
 /// What the clock saw over a real-time episode.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -37,31 +168,10 @@ pub struct RealtimeStats {
     pub late_ticks: usize,
 }
 
-/// The shared state, even if a thread panicked holding it (the data stays consistent:
-/// every write is a single assignment).
-fn lock(m: &Mutex<Shared>) -> std::sync::MutexGuard<'_, Shared> {
-    m.lock().unwrap_or_else(|p| p.into_inner())
-}
-
-/// A finished plan, stamped with the tick its state was measured at.
-struct Stamped {
-    tick: usize,
-    mean: Array2<f64>,
-    elites: ndarray::Array3<f64>,
-}
-
-/// What the world thread and the planner thread share.
-struct Shared {
-    /// The newest measured state and its tick; `None` once the episode is over.
-    state: Option<(usize, State)>,
-    /// The newest finished plan.
-    plan: Option<Arc<Stamped>>,
-    /// Set when the world is done (or failed): the planner stops.
-    done: bool,
-}
-
-/// One real-time episode of `steps` ticks of `period` each; `stop` is polled every tick
-/// (a Ctrl-C, say) and ends the episode early with what it has.
+/// One real-time episode of `steps` ticks of `period` each: at each tick the world's
+/// state is measured and handed to the agent, and the world takes the agent's action for
+/// that tick (zeros before the first plan); `stop` is polled every tick (a Ctrl-C, say)
+/// and ends the episode early with what it has.
 #[allow(clippy::too_many_arguments)]
 pub fn run_mpc_realtime<M, T, N>(
     env: &mut Data<M>,
@@ -69,7 +179,7 @@ pub fn run_mpc_realtime<M, T, N>(
     task: &T,
     config: &PlannerConfig,
     steps: usize,
-    mut noise: N,
+    noise: N,
     period: Duration,
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<(Episode, RealtimeStats)>
@@ -78,88 +188,45 @@ where
     T: Task + Sync,
     N: NoiseSource + Send,
 {
-    let nu = sim.model().nu();
-    config.validate_for(nu, sim.model().nq())?;
     task.reset(env)?;
     let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
-    let ranges = sim.model().ctrl_ranges().to_vec();
-    let shared = Mutex::new(Shared { state: None, plan: None, done: false });
-    let wake = Condvar::new();
+    let nu = sim.model().nu();
     let mut stats = RealtimeStats::default();
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
-    let planner_result = std::thread::scope(|scope| -> Result<Result<()>> {
-        let planner = scope.spawn(|| -> Result<(usize, usize)> {
-            let (mut plans, mut diverged) = (0, 0);
-            let mut last: Option<Arc<Stamped>> = None;
-            loop {
-                let (tick, state) = {
-                    let mut s = lock(&shared);
-                    while !s.done && s.state.as_ref().is_none_or(|(t, _)| last.as_ref().is_some_and(|p| p.tick >= *t)) {
-                        s = wake.wait(s).unwrap_or_else(|p| p.into_inner());
-                    }
-                    if s.done {
-                        return Ok((plans, diverged));
-                    }
-                    s.state.clone().expect("checked above")
-                };
-                let mut warm = WarmStart::zeros(config.horizon, nu);
-                if let Some(p) = &last {
-                    warm = WarmStart { mean: p.mean.clone(), elites: p.elites.clone() };
-                    (p.tick..tick).for_each(|_| warm.shift());
-                }
-                let planned = plan(sim, task, &state, &warm, config, &mut noise, &mut ())?;
-                diverged += planned.diverged;
-                plans += 1;
-                let stamped = Arc::new(Stamped { tick, mean: planned.mean, elites: planned.elites });
-                last = Some(stamped.clone());
-                lock(&shared).plan = Some(stamped);
+    let (world, plans) = with_agent(sim, task, config, noise, |agent| -> Result<()> {
+        let start = Instant::now();
+        let mut last_plan_tick = None;
+        for tick in 0..steps {
+            if stop() || agent.failed() {
+                break; // asked to stop, or the planner failed (with_agent returns its error)
             }
-        });
-        let world = (|| -> Result<()> {
-            let start = Instant::now();
-            let mut last_plan_tick = None;
-            for tick in 0..steps {
-                if stop() || planner.is_finished() {
-                    break; // asked to stop, or the planner failed (its error is returned below)
-                }
-                let due = start + period * tick as u32;
-                match due.checked_duration_since(Instant::now()) {
-                    Some(wait) => std::thread::sleep(wait),
-                    None if Instant::now() - due > period => stats.late_ticks += 1,
-                    None => {}
-                }
-                // The state is measured now, at the tick: the planner can start from it, but
-                // this tick's action comes from a plan finished before now.
-                let newest = {
-                    let mut s = lock(&shared);
-                    s.state = Some((tick, env.snapshot()));
-                    s.plan.clone()
-                };
-                wake.notify_all();
-                let action: Vec<f64> = match &newest {
-                    Some(p) if tick - p.tick < config.horizon => {
-                        stats.plan_age.push(tick - p.tick);
-                        p.mean.row(tick - p.tick).iter().zip(&ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect()
-                    }
-                    _ => vec![0.0; nu],
-                };
-                if newest.as_ref().map(|p| p.tick) == last_plan_tick {
-                    stats.ticks_without_new_plan += 1;
-                }
-                last_plan_tick = newest.as_ref().map(|p| p.tick);
-                records.push(advance_world(env, task, &action, tick)?);
+            let due = start + period * tick as u32;
+            match due.checked_duration_since(Instant::now()) {
+                Some(wait) => std::thread::sleep(wait),
+                None if Instant::now() - due > period => stats.late_ticks += 1,
+                None => {}
             }
-            stats.wall_s = start.elapsed().as_secs_f64();
-            Ok(())
-        })();
-        lock(&shared).done = true;
-        wake.notify_all();
-        let (plans, diverged) = planner.join().expect("the planner thread does not panic")?;
-        stats.plans = plans;
-        let _ = diverged;
-        Ok(world)
-    });
-    planner_result??;
+            // This tick's action comes from a plan finished before now, read before the
+            // state measured now is handed over, so no plan is used at its own tick.
+            let (action, newest) = match agent.action_at(tick) {
+                Some((action, age)) => {
+                    stats.plan_age.push(age);
+                    (action, Some(tick - age))
+                }
+                None => (vec![0.0; nu], None),
+            };
+            agent.observe(tick, env.snapshot());
+            if newest == last_plan_tick {
+                stats.ticks_without_new_plan += 1;
+            }
+            last_plan_tick = newest;
+            records.push(advance_world(env, task, &action, tick)?);
+        }
+        stats.wall_s = start.elapsed().as_secs_f64();
+        Ok(())
+    })?;
+    world?;
+    stats.plans = plans;
     let sim_mj_steps = sim.mj_steps() - sim_start;
     let episode =
         Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 };
