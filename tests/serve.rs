@@ -174,3 +174,34 @@ fn ctrl_c_stops_the_server_with_130_and_every_thread_joined() {
     assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
     assert!(String::from_utf8_lossy(&out.stderr).contains("interrupted"));
 }
+
+#[test]
+fn an_async_server_answers_from_its_agents_newest_plan_with_that_plans_age() {
+    let (_server, port) = server(&["--async"]);
+    let model = Model::from_xml(asset("cartpole.xml")).unwrap();
+    let task = Cartpole::new(&model).unwrap();
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let mut sim = Sim::new(&model, 1).unwrap();
+    let first = Controller::new(&mut sim, &task, config(), SeededNoise::new(0))
+        .unwrap()
+        .act(&world.snapshot(), &mut ())
+        .unwrap();
+    let mut client = Client::connect(port);
+    for step in 0..40 {
+        let reply = client.ask(&state_json(&world));
+        let action: Vec<f64> = serde_json::from_value(reply["action"].clone()).unwrap_or_else(|_| panic!("{reply}"));
+        let age_s = reply["plan_age_s"].as_f64().unwrap();
+        let ticks = age_s / 0.02;
+        assert!(ticks >= 0.0 && (ticks - ticks.round()).abs() < 1e-9, "step {step}: age {age_s} s is not whole ticks");
+        if step == 0 {
+            assert_eq!(
+                (action.clone(), age_s),
+                (first.clone(), 0.0),
+                "the first answer waits for the first plan, from this state"
+            );
+        }
+        assert!(action.iter().all(|a| (-1.0..=1.0).contains(a)));
+        mpc_core::step_task(&mut world, &task, &action).unwrap();
+    }
+}

@@ -3,9 +3,11 @@
 //! `{"time": T, "qpos": [...], "qvel": [...], "act": [...]}` (`act` only for a model
 //! with activations), and gets one line back: `{"action": [...], "time": T,
 //! "plan_age_s": 0.0}`, or `{"error": "..."}` for a bad message, after which the
-//! connection stays open. Each client gets its own agent (a lock-step [`Controller`]
-//! with its own model data and noise stream, seeded by `--seed`), so no answer is ever
-//! planned from another client's world; at most `--max-clients` are served at once, and
+//! connection stays open. Each client gets its own agent with its own model data and
+//! noise stream, seeded by `--seed`, so no answer is ever planned from another client's
+//! world: a lock-step [`Controller`] that plans from each request's state (plan age 0),
+//! or with `--async` an [`Agent`] that re-plans on its own thread from the newest state
+//! and answers from its newest finished plan; at most `--max-clients` are served at once, and
 //! one more is answered with an error line and closed. A line over 1 MiB, or bytes that
 //! are not UTF-8, close that connection with an error line. Ctrl-C stops accepting,
 //! lets every connection finish its request, joins every thread and exits 130.
@@ -16,7 +18,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use clap::Args as ClapArgs;
-use mpc_core::{Controller, Method, Sim, State};
+use mpc_core::{with_agent, Agent, Controller, Method, Sim, State, Task};
 use serde::Deserialize;
 use serde_json::json;
 
@@ -39,6 +41,11 @@ pub struct ServeArgs {
     /// Clients served at once; one more is refused with an error line.
     #[arg(long, default_value_t = 8)]
     pub max_clients: usize,
+    /// Give each client an asynchronous agent that re-plans on its own thread from the
+    /// newest state it sent; a reply is the newest finished plan's action for the
+    /// request's time (its tick: time / control period), with that plan's age.
+    #[arg(long = "async")]
+    pub asynchronous: bool,
     #[command(flatten)]
     pub run: RunArgs,
 }
@@ -121,13 +128,56 @@ fn serve_client(
     stream.set_write_timeout(Some(Duration::from_secs(5))).map_err(|e| e.to_string())?;
     // one small reply per request: send it now, not after Nagle's wait for more
     stream.set_nodelay(true).map_err(|e| e.to_string())?;
-    let mut writer = stream.try_clone().map_err(|e| e.to_string())?;
-    let mut reader = BufReader::new(stream);
+    let writer = stream.try_clone().map_err(|e| e.to_string())?;
+    let reader = BufReader::new(stream);
     let model = setup.planner_model();
+    let dims = (model.nq(), model.nv(), model.na());
     let mut sim = Sim::new(model, args.run.threads()).map_err(|e| e.to_string())?;
     let noise = config.noise.seeded(args.seed, config.beta);
-    let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
-    let (nq, nv, na) = (model.nq(), model.nv(), model.na());
+    if !args.asynchronous {
+        let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
+        let mut answer = |state: State| agent.act(&state, &mut ()).map(|a| (a, 0.0)).map_err(|e| e.to_string());
+        return requests(reader, writer, dims, &mut answer);
+    }
+    let period = model.timestep() * setup.task.frame_skip() as f64;
+    let served = with_agent(&mut sim, &setup.task, config, noise, |agent| {
+        let mut answer = |state: State| -> Result<(Vec<f64>, f64), String> {
+            let tick = (state.time.max(0.0) / period).round() as usize;
+            let newest = agent.action_at(tick); // read before this state is handed over
+            agent.observe(tick, state);
+            let (action, age) = match newest {
+                Some(found) => found,
+                None => first_plan_for(agent, tick)?,
+            };
+            Ok((action, age as f64 * period))
+        };
+        requests(reader, writer, dims, &mut answer)
+    });
+    served.map_err(|e| e.to_string())?.0
+}
+
+/// With no plan covering `tick` yet, waits for the agent's plan from the state at `tick`.
+fn first_plan_for(agent: &Agent<'_>, tick: usize) -> Result<(Vec<f64>, usize), String> {
+    let t0 = std::time::Instant::now();
+    loop {
+        if let Some(found) = agent.action_at(tick).filter(|_| agent.newest_plan_tick() >= Some(tick)) {
+            return Ok(found);
+        }
+        if agent.failed() || shutting_down() || t0.elapsed() > Duration::from_secs(30) {
+            return Err("the agent has no plan for this time".into());
+        }
+        std::thread::sleep(Duration::from_millis(1));
+    }
+}
+
+/// Reads request lines and writes one reply each, with `answer` turning a state into
+/// `(action, plan age in seconds)`.
+fn requests(
+    mut reader: BufReader<TcpStream>,
+    mut writer: TcpStream,
+    dims: (usize, usize, usize),
+    answer: &mut dyn FnMut(State) -> Result<(Vec<f64>, f64), String>,
+) -> Result<(), String> {
     let mut last_time = f64::NEG_INFINITY;
     let mut line = Vec::new();
     loop {
@@ -143,26 +193,24 @@ fn serve_client(
             }
             Ok(_) if !line.ends_with(b"\n") => continue, // more of this line to come
             Ok(_) => {}
-            Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => {
-                if shutting_down() {
-                    return Ok(());
-                }
-                continue;
-            }
+            Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => continue,
             Err(e) => return Err(e.to_string()),
         }
         let Ok(text) = std::str::from_utf8(&line) else {
             let _ = writeln!(writer, "{}", json!({ "error": "the line is not UTF-8; closing" }));
             return Err("a line that is not UTF-8".into());
         };
-        let reply = match parse(text.trim(), (nq, nv, na), last_time) {
-            Ok(state) => match agent.act(&state, &mut ()) {
-                Ok(action) => {
-                    last_time = state.time;
-                    json!({ "action": action, "time": state.time, "plan_age_s": 0.0 })
+        let reply = match parse(text.trim(), dims, last_time) {
+            Ok(state) => {
+                let time = state.time;
+                match answer(state) {
+                    Ok((action, age_s)) => {
+                        last_time = time;
+                        json!({ "action": action, "time": time, "plan_age_s": age_s })
+                    }
+                    Err(e) => json!({ "error": e }),
                 }
-                Err(e) => json!({ "error": e.to_string() }),
-            },
+            }
             Err(e) => json!({ "error": e }),
         };
         line.clear();
