@@ -9,6 +9,9 @@ use mpc_core::{Interp, Method, NoiseKind, PlannerConfig, Preset, TaskName};
 /// Where every run writes its recording unless told otherwise, as the chapter does.
 pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
 
+/// The address `--connect` streams to when it names none: a viewer started with `rerun`.
+pub const DEFAULT_VIEWER: &str = "rerun+http://127.0.0.1:9876/proxy";
+
 /// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
 /// with zero learning. Prints the chapter's table: the planner against a no-plan
 /// random baseline from the same start.
@@ -34,6 +37,12 @@ pub struct Args {
     /// Write no recording.
     #[arg(long)]
     pub no_rrd: bool,
+    /// Also send the recording to a running Rerun viewer (default address: one started with `rerun`), when the episode ends.
+    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_VIEWER)]
+    pub connect: Option<String>,
+    /// Also start a Rerun viewer (`rerun` on PATH) and send it the recording when the episode ends.
+    #[arg(long, conflicts_with = "connect")]
+    pub spawn: bool,
     /// Sampled plans shown per control step in the recording and the poster.
     #[arg(long, default_value_t = 18)]
     pub fan_out: usize,

@@ -55,6 +55,13 @@ fn run(args: &Args) -> Result<(), String> {
     if args.plot.is_some() && args.plot_step >= run.steps {
         return Err(format!("--plot-step {} is past the episode's last step ({})", args.plot_step, run.steps - 1));
     }
+    // A bad viewer address fails first, before any output is reserved.
+    #[cfg(feature = "rerun")]
+    let viewer = recording::viewer("mpc-swingup", args.connect.as_deref(), args.spawn)?;
+    #[cfg(not(feature = "rerun"))]
+    if args.connect.is_some() || args.spawn {
+        return Err("this mpc was built without the `rerun` feature: --connect and --spawn are not available".into());
+    }
     // Reserve every output before the episode, so a bad path fails in milliseconds.
     let trajectory = args.trajectory.as_deref().map(PendingFile::reserve).transpose()?;
     let recording = reserve_recording(args)?;
@@ -62,6 +69,9 @@ fn run(args: &Args) -> Result<(), String> {
 
     let setup = Setup::load(run)?.with_plan_model(run)?;
     let task = setup.task;
+    #[cfg(feature = "rerun")]
+    let pictures = recording.is_some() || poster.is_some() || viewer.is_some();
+    #[cfg(not(feature = "rerun"))]
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
     let observer: &mut dyn Observer = if pictures { &mut capture } else { &mut () };
@@ -82,7 +92,7 @@ fn run(args: &Args) -> Result<(), String> {
         plot::poster(file, scene, mpc, random, &capture.steps[args.plot_step], args.plot_step, &report)?;
     }
     #[cfg(feature = "rerun")]
-    if let Some(file) = recording {
+    if recording.is_some() || viewer.is_some() {
         let threshold = task.success_threshold();
         let task = task.name();
         let model_scene = match scene {
@@ -100,9 +110,16 @@ fn run(args: &Args) -> Result<(), String> {
             (names, report::estimates_per_step(&identified.estimates, mpc.steps.len()))
         });
         let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary, estimates };
-        recording::write(file, "mpc-swingup", &data)?;
-        // On stderr, so `--json` output stays one clean object.
-        eprintln!("wrote the recording {0}; open it with: rerun {0}", args.rrd.display());
+        if let Some(file) = recording {
+            recording::write(file, "mpc-swingup", &data)?;
+            // On stderr, so `--json` output stays one clean object.
+            eprintln!("wrote the recording {0}; open it with: rerun {0}", args.rrd.display());
+        }
+        if let Some(rec) = viewer {
+            let to = args.connect.as_deref().unwrap_or("the spawned viewer");
+            recording::send(rec, &data, to)?;
+            eprintln!("sent the recording to {to}");
+        }
     }
     #[cfg(not(feature = "rerun"))]
     let _ = recording;

@@ -4,6 +4,8 @@
 //! temporary file and renamed into place complete.
 
 use mpc_core::{Episode, StepRecord, TaskName};
+use std::time::Duration;
+
 use rerun::{
     Boxes2D, Boxes3D, Color, LineStrips2D, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
     TextDocument, ViewCoordinates,
@@ -168,6 +170,39 @@ fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) ->
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
+    log_all(&rec, data)?;
+    // The footer is written when the last handle drops: flush, drop, then rename.
+    rec.flush_blocking().map_err(err)?;
+    drop(rec);
+    file.commit()
+}
+
+/// How long a viewer gets to take the recording before the run reports that it did not.
+const VIEWER_TIMEOUT: Duration = Duration::from_secs(10);
+
+/// A stream to a viewer, opened before the episode so a bad address fails at once:
+/// `--connect URL` (a running viewer) or `--spawn` (start one, then connect).
+pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Result<Option<RecordingStream>, String> {
+    let builder = RecordingStreamBuilder::new(app_id);
+    let rec = match (connect, spawn) {
+        (Some(url), _) => {
+            builder.connect_grpc_opts(url).map_err(|e| format!("cannot connect to the viewer at {url}: {e}"))?
+        }
+        (None, true) => builder.spawn().map_err(|e| format!("cannot start a viewer (`rerun` on PATH): {e}"))?,
+        (None, false) => return Ok(None),
+    };
+    Ok(Some(rec))
+}
+
+/// Logs the whole recording to a viewer's stream and waits (at most ten seconds) until
+/// the viewer has it.
+pub fn send(rec: RecordingStream, data: &RunData<'_>, to: &str) -> Result<(), String> {
+    log_all(&rec, data)?;
+    rec.flush_with_timeout(VIEWER_TIMEOUT).map_err(|e| format!("the viewer at {to} did not take the recording: {e}"))
+}
+
+/// Everything a recording holds: the layout, the styles, the summary and every step.
+fn log_all(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
     rec.set_log_time_enabled(false);
     let layout = crate::blueprint::layout(
         progress_path(data.task),
@@ -175,16 +210,16 @@ pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Res
         data.model_scene.is_some(),
         data.estimates.is_some(),
     );
-    crate::blueprint::send(&rec, &layout)?;
-    log_static_styles(&rec, data)?;
+    crate::blueprint::send(rec, &layout)?;
+    log_static_styles(rec, data)?;
     // A fenced block, so the table's columns line up in the viewer's monospace font.
     let summary = format!("```text\n{}```\n", data.summary);
     rec.log_static("summary", &TextDocument::from_markdown(summary)).map_err(err)?;
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
-        log_step(&rec, data, r)?;
+        log_step(rec, data, r)?;
         if let Some((scene, poses)) = &data.model_scene {
-            log_model_scene(&rec, scene, &poses[step])?;
+            log_model_scene(rec, scene, &poses[step])?;
         }
         if let Some((names, per_step)) = &data.estimates {
             for (name, factor) in names.iter().zip(&per_step[step]) {
@@ -192,15 +227,12 @@ pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Res
             }
         }
         if let (Some(fan), Some(scene)) = (data.fans.get(step), &data.scene) {
-            log_fan(&rec, scene, fan)?;
+            log_fan(rec, scene, fan)?;
         }
     }
     for (step, r) in data.random.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
         rec.log(format!("{}/random", progress_path(data.task)), &Scalars::single(r.progress)).map_err(err)?;
     }
-    // The footer is written when the last handle drops: flush, drop, then rename.
-    rec.flush_blocking().map_err(err)?;
-    drop(rec);
-    file.commit()
+    Ok(())
 }

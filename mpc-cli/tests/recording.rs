@@ -158,3 +158,34 @@ fn no_rrd_writes_nothing() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+#[test]
+fn a_viewer_that_is_not_there_is_a_clear_error_and_the_file_is_still_written() {
+    let dir = tempfile::tempdir().unwrap();
+    // a bad address fails before any work
+    let out = mpc(dir.path(), &["--steps", "3", "--samples", "4", "--connect", "not-a-url"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot connect to the viewer at not-a-url"));
+    assert!(!dir.path().join("outputs").exists(), "nothing was written");
+    // nobody listening: the recording is still on disk, and the run says the viewer did not take it
+    let t0 = std::time::Instant::now();
+    let out = mpc(dir.path(), &["--steps", "3", "--samples", "4", "--connect", "rerun+http://127.0.0.1:1/proxy"]);
+    assert!(t0.elapsed() < std::time::Duration::from_secs(30), "it gave up in bounded time");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("did not take the recording"), "{err}");
+    assert!(dir.path().join("outputs/ch3.9-mpc/mpc.rrd").is_file(), "the file is not lost: {err}");
+    // no viewer to start: one clear error before any work
+    let out = Command::new(env!("CARGO_BIN_EXE_mpc"))
+        .current_dir(dir.path())
+        .env("PATH", "/nonexistent")
+        .args(["--steps", "3", "--samples", "4", "--no-rrd", "--spawn"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(1));
+    assert!(
+        String::from_utf8_lossy(&out.stderr).contains("cannot start a viewer"),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
