@@ -23,7 +23,9 @@ mod sweep;
 use std::path::Path;
 use std::process::ExitCode;
 
-use mpc_core::{Observer, Task};
+use mpc_core::Observer;
+#[cfg(feature = "rerun")]
+use mpc_core::Task;
 
 use crate::args::Args;
 use crate::capture::FanOutCapture;
