@@ -19,6 +19,7 @@ mod report;
 mod scene;
 mod serve;
 mod sweep;
+mod trajectory;
 
 use std::path::Path;
 use std::process::ExitCode;
@@ -31,8 +32,9 @@ use crate::args::Args;
 use crate::capture::FanOutCapture;
 use crate::output::PendingFile;
 use crate::play::{play, validated_config, Setup};
-use crate::report::{trajectory_csv, Report};
+use crate::report::Report;
 use crate::scene::Scene;
+use crate::trajectory::trajectory_csv;
 
 /// The recording to write, reserved before the episode runs.
 fn reserve_recording(args: &Args) -> Result<Option<PendingFile>, String> {
@@ -85,7 +87,7 @@ fn run(args: &Args) -> Result<(), String> {
         let mut csv = trajectory_csv(&task, mpc);
         if let Some(identified) = &played.identified {
             let names: Vec<&str> = run.identify.iter().map(|e| e.name()).collect();
-            csv = report::with_estimates(csv, &names, &identified.estimates);
+            csv = trajectory::with_estimates(csv, &names, &identified.estimates);
         }
         file.commit_bytes(csv.as_bytes())?;
     }
@@ -109,7 +111,7 @@ fn run(args: &Args) -> Result<(), String> {
         let summary = report.table();
         let estimates = played.identified.as_ref().map(|identified| {
             let names = run.identify.iter().map(|e| e.name()).collect();
-            (names, report::estimates_per_step(&identified.estimates, mpc.steps.len()))
+            (names, trajectory::estimates_per_step(&identified.estimates, mpc.steps.len()))
         });
         let data = recording::RunData { task, scene, model_scene, mpc, random, fans, threshold, summary, estimates };
         if let Some(file) = recording {
