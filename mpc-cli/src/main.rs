@@ -9,6 +9,8 @@ mod capture;
 #[cfg(feature = "rerun")]
 mod geom_drawing;
 #[cfg(feature = "rerun")]
+mod live;
+#[cfg(feature = "rerun")]
 mod model_scene;
 mod output;
 mod play;
@@ -56,6 +58,9 @@ fn run(args: &Args) -> Result<(), String> {
     if args.plot.is_some() && run.task_name()? != mpc_core::TaskName::Cartpole {
         return Err(format!("--plot draws the cartpole's poster; the {} has none yet", run.task));
     }
+    if args.plot.is_some() && run.realtime {
+        return Err("--plot draws the planner's fan-out, which a --realtime run does not record".into());
+    }
     if args.plot.is_some() && args.plot_step >= run.steps {
         return Err(format!("--plot-step {} is past the episode's last step ({})", args.plot_step, run.steps - 1));
     }
@@ -78,8 +83,30 @@ fn run(args: &Args) -> Result<(), String> {
     #[cfg(not(feature = "rerun"))]
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
+    #[cfg(feature = "rerun")]
+    let mut live = match &viewer {
+        Some(rec) => {
+            let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
+            Some(live::LiveView::start(rec, task.name(), task.success_threshold(), setup.model.nu(), scene)?)
+        }
+        None => None,
+    };
+    #[cfg(feature = "rerun")]
+    let mut both;
     let observer: &mut dyn Observer = if pictures { &mut capture } else { &mut () };
+    #[cfg(feature = "rerun")]
+    let observer: &mut dyn Observer = match live.as_mut() {
+        Some(live) => {
+            both = mpc_core::Both(observer, live);
+            &mut both
+        }
+        None => observer,
+    };
     let played = play(&setup, run, args.method.into(), args.seed, observer)?;
+    #[cfg(feature = "rerun")]
+    if let Some(error) = live.and_then(|l| l.error) {
+        eprintln!("warning: the live view stopped: {error}");
+    }
     let (mpc, random) = (&played.mpc, &played.random);
 
     let report = Report::new(run, args.seed, &setup.source, &played, &task);

@@ -197,7 +197,7 @@ pub fn play(
         let period = Duration::from_secs_f64(setup.model.timestep() * setup.task.frame_skip() as f64);
         let stop = || crate::output::shutting_down();
         let (mpc, stats) =
-            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), period, &stop)
+            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), period, &stop, observer)
                 .map_err(err)?;
         if crate::output::shutting_down() {
             return Err("interrupted; outputs left as they were".into());

@@ -45,7 +45,7 @@ const FAINT: Color = Color(rerun::datatypes::Rgba32(0x96969630));
 /// Half the width of the 2-D scene's frame, m.
 const FRAME_HALF_WIDTH: f32 = 4.5;
 
-fn err(e: impl std::fmt::Display) -> String {
+pub(crate) fn err(e: impl std::fmt::Display) -> String {
     format!("cannot write the recording: {e}")
 }
 
@@ -56,7 +56,7 @@ fn flat(p: [f64; 2]) -> [f32; 2] {
 
 /// Where the progress readout goes: the cartpole's `plots/upright_cos` (the chapter's
 /// name), every other task's `plots/progress`.
-fn progress_path(task: TaskName) -> &'static str {
+pub(crate) fn progress_path(task: TaskName) -> &'static str {
     if task == TaskName::Cartpole {
         "plots/upright_cos"
     } else {
@@ -65,7 +65,7 @@ fn progress_path(task: TaskName) -> &'static str {
 }
 
 /// The action's plot: `plots/action` for one actuator, `plots/action/I` for several.
-fn action_paths(nu: usize) -> Vec<String> {
+pub(crate) fn action_paths(nu: usize) -> Vec<String> {
     if nu == 1 {
         vec!["plots/action".into()]
     } else {
@@ -74,12 +74,28 @@ fn action_paths(nu: usize) -> Vec<String> {
 }
 
 fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
-    let progress = progress_path(data.task);
-    let threshold_name = if data.task == TaskName::Cartpole {
-        "upright (cos 0.9)".into()
-    } else {
-        format!("threshold ({})", data.threshold)
-    };
+    let nu = data.mpc.steps.first().map_or(1, |s| s.action.len());
+    log_series_styles(rec, data.task, data.threshold, nu)?;
+    if let Some((scene, _)) = &data.model_scene {
+        rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
+        log_geoms(rec, "scene3d/world", scene.fixed.iter().map(|(g, pose)| (g, *pose)), true)?;
+    }
+    if data.scene.is_some() {
+        log_cartpole_statics(rec)?;
+    }
+    Ok(())
+}
+
+/// The plots' names and colours.
+pub(crate) fn log_series_styles(
+    rec: &RecordingStream,
+    task: TaskName,
+    threshold: f64,
+    nu: usize,
+) -> Result<(), String> {
+    let progress = progress_path(task);
+    let threshold_name =
+        if task == TaskName::Cartpole { "upright (cos 0.9)".into() } else { format!("threshold ({threshold})") };
     let series = [
         (format!("{progress}/mpc"), "MPC".to_string(), ORANGE),
         (format!("{progress}/random"), "random (no plan)".into(), GREY),
@@ -89,18 +105,15 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     for (path, name, color) in series {
         rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([color])).map_err(err)?;
     }
-    let nu = data.mpc.steps.first().map_or(1, |s| s.action.len());
     for (i, path) in action_paths(nu).into_iter().enumerate() {
         let name = if nu == 1 { "action".to_string() } else { format!("action {i}") };
         rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([BLUE])).map_err(err)?;
     }
-    if let Some((scene, _)) = &data.model_scene {
-        rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
-        log_geoms(rec, "scene3d/world", scene.fixed.iter().map(|(g, pose)| (g, *pose)), true)?;
-    }
-    if data.scene.is_none() {
-        return Ok(());
-    }
+    Ok(())
+}
+
+/// The cartpole scene's fixed parts: the rail in 2-D and 3-D, and the 2-D frame.
+pub(crate) fn log_cartpole_statics(rec: &RecordingStream) -> Result<(), String> {
     rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
     rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
         .map_err(err)?;
@@ -117,7 +130,7 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     Ok(())
 }
 
-fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> Result<(), String> {
+pub(crate) fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> Result<(), String> {
     let (x, tip) = (scene.cart_x(qpos), scene.tip(qpos));
     rec.log("scene/cart", &Boxes2D::from_centers_and_half_sizes([(x as f32, 0.0)], [(0.2, 0.1)]).with_colors([BLUE]))
         .map_err(err)?;

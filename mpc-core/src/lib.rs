@@ -67,7 +67,7 @@ pub use identify::{run_mpc_identifying, Identified, Identify};
 pub use latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
-pub use observer::{Iteration, Observer};
+pub use observer::{Both, Iteration, Observer};
 pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
 pub use preset::Preset;
 pub use realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};

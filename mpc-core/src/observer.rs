@@ -53,3 +53,40 @@ pub trait Observer {
 }
 
 impl Observer for () {}
+
+/// Two observers as one: every call goes to both, the first first.
+#[derive(Debug)]
+pub struct Both<A, B>(pub A, pub B);
+
+impl<A: Observer, B: Observer> Observer for Both<A, B> {
+    fn wants_rollout_paths(&self) -> bool {
+        self.0.wants_rollout_paths() || self.1.wants_rollout_paths()
+    }
+    fn on_iteration(&mut self, iteration: &Iteration<'_>) {
+        self.0.on_iteration(iteration);
+        self.1.on_iteration(iteration);
+    }
+    fn on_plan(&mut self, step: usize, start: &State, plan: &Plan) {
+        self.0.on_plan(step, start, plan);
+        self.1.on_plan(step, start, plan);
+    }
+    fn on_step(&mut self, step: usize, record: &StepRecord) {
+        self.0.on_step(step, record);
+        self.1.on_step(step, record);
+    }
+}
+
+impl<O: Observer + ?Sized> Observer for &mut O {
+    fn wants_rollout_paths(&self) -> bool {
+        (**self).wants_rollout_paths()
+    }
+    fn on_iteration(&mut self, iteration: &Iteration<'_>) {
+        (**self).on_iteration(iteration);
+    }
+    fn on_plan(&mut self, step: usize, start: &State, plan: &Plan) {
+        (**self).on_plan(step, start, plan);
+    }
+    fn on_step(&mut self, step: usize, record: &StepRecord) {
+        (**self).on_step(step, record);
+    }
+}

@@ -19,6 +19,7 @@ use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::Result;
 use crate::mujoco::{Data, Model, State};
 use crate::noise::NoiseSource;
+use crate::observer::Observer;
 use crate::planner::plan;
 use crate::sim::Sim;
 use crate::task::Task;
@@ -170,8 +171,9 @@ pub struct RealtimeStats {
 
 /// One real-time episode of `steps` ticks of `period` each: at each tick the world's
 /// state is measured and handed to the agent, and the world takes the agent's action for
-/// that tick (zeros before the first plan); `stop` is polled every tick (a Ctrl-C, say)
-/// and ends the episode early with what it has.
+/// that tick (zeros before the first plan); `observer` sees every realised step as it
+/// happens (`on_step` only: the planning runs on the agent's thread); `stop` is polled
+/// every tick (a Ctrl-C, say) and ends the episode early with what it has.
 #[allow(clippy::too_many_arguments)]
 pub fn run_mpc_realtime<M, T, N>(
     env: &mut Data<M>,
@@ -182,6 +184,7 @@ pub fn run_mpc_realtime<M, T, N>(
     noise: N,
     period: Duration,
     stop: &(dyn Fn() -> bool + Sync),
+    observer: &mut dyn Observer,
 ) -> Result<(Episode, RealtimeStats)>
 where
     M: Deref<Target = Model> + Send,
@@ -220,7 +223,9 @@ where
                 stats.ticks_without_new_plan += 1;
             }
             last_plan_tick = newest;
-            records.push(advance_world(env, task, &action, tick)?);
+            let record = advance_world(env, task, &action, tick)?;
+            observer.on_step(tick, &record);
+            records.push(record);
         }
         stats.wall_s = start.elapsed().as_secs_f64();
         Ok(())

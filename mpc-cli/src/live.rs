@@ -1,0 +1,65 @@
+//! The live view (`--connect`, `--spawn`): each realised step goes to the viewer as it
+//! happens (the progress readout, the threshold, the cost, the action and, for the
+//! cartpole, its scene), in the recording's own layout; the whole recording follows
+//! when the episode ends (the baseline, the planned fan-out, any task's model scene).
+
+use mpc_core::{Observer, StepRecord, TaskName};
+use rerun::{RecordingStream, Scalars};
+
+use crate::recording::{action_paths, err, log_cartpole_statics, log_scene, log_series_styles, progress_path};
+use crate::scene::Scene;
+
+/// An observer that streams each realised step to a viewer.
+#[derive(Debug)]
+pub struct LiveView<'a> {
+    rec: &'a RecordingStream,
+    task: TaskName,
+    threshold: f64,
+    scene: Option<Scene>,
+    /// The first error logging met; later steps are not sent.
+    pub error: Option<String>,
+}
+
+impl<'a> LiveView<'a> {
+    /// Sends the layout and the fixed parts, so the viewer shows the run as it starts.
+    pub fn start(
+        rec: &'a RecordingStream,
+        task: TaskName,
+        threshold: f64,
+        nu: usize,
+        scene: Option<Scene>,
+    ) -> Result<Self, String> {
+        rec.set_log_time_enabled(false);
+        let layout = crate::blueprint::layout(progress_path(task), scene.is_some(), task != TaskName::Cartpole, false);
+        crate::blueprint::send(rec, &layout)?;
+        log_series_styles(rec, task, threshold, nu)?;
+        if scene.is_some() {
+            log_cartpole_statics(rec)?;
+        }
+        Ok(LiveView { rec, task, threshold, scene, error: None })
+    }
+
+    fn log_step(&self, step: usize, r: &StepRecord) -> Result<(), String> {
+        let rec = self.rec;
+        rec.set_time_sequence("step", step as i64);
+        let progress = progress_path(self.task);
+        rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
+        rec.log(format!("{progress}/threshold"), &Scalars::single(self.threshold)).map_err(err)?;
+        rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
+        for (path, &a) in action_paths(r.action.len()).into_iter().zip(&r.action) {
+            rec.log(path, &Scalars::single(a)).map_err(err)?;
+        }
+        match &self.scene {
+            Some(scene) => log_scene(rec, scene, &r.qpos),
+            None => Ok(()),
+        }
+    }
+}
+
+impl Observer for LiveView<'_> {
+    fn on_step(&mut self, step: usize, record: &StepRecord) {
+        if self.error.is_none() {
+            self.error = self.log_step(step, record).err();
+        }
+    }
+}
