@@ -76,3 +76,10 @@ fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
     assert_eq!(later.map(|(_, age)| age), Some(3), "read three ticks later, the plan is three ticks old");
     assert_eq!(past, None, "past the newest plan's horizon there is no action");
 }
+
+#[test]
+fn a_poster_of_a_realtime_run_is_refused_before_any_work() {
+    let out = mpc_swingup::run_mpc(&["--realtime", "--plot", "p.svg", "--steps", "3"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("does not record"));
+}

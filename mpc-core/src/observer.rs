@@ -90,3 +90,31 @@ impl<O: Observer + ?Sized> Observer for &mut O {
         (**self).on_step(step, record);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[derive(Default)]
+    struct Steps(Vec<usize>, bool);
+    impl Observer for Steps {
+        fn wants_rollout_paths(&self) -> bool {
+            self.1
+        }
+        fn on_step(&mut self, step: usize, _record: &StepRecord) {
+            self.0.push(step);
+        }
+    }
+
+    #[test]
+    fn both_observers_see_every_call_and_paths_are_wanted_if_either_wants_them() {
+        let (mut a, mut b) = (Steps::default(), Steps(vec![], true));
+        let record = StepRecord { action: vec![0.0], qpos: vec![0.0], qvel: vec![0.0], cost: 0.0, progress: 0.0 };
+        let mut both = Both(&mut a, &mut b);
+        assert!(both.wants_rollout_paths());
+        both.on_step(3, &record);
+        both.on_step(4, &record);
+        assert_eq!((a.0, b.0), (vec![3, 4], vec![3, 4]));
+        assert!(!Both(Steps::default(), ()).wants_rollout_paths());
+    }
+}
