@@ -3,8 +3,12 @@
 use std::path::PathBuf;
 
 use clap::parser::ValueSource;
-use clap::{ArgMatches, CommandFactory, FromArgMatches, Parser, ValueEnum};
-use mpc_core::{Interp, Method, NoiseKind, PlannerConfig, Preset, TaskName};
+use clap::{ArgMatches, CommandFactory, FromArgMatches, Parser};
+use mpc_core::{Method, PlannerConfig, Preset, TaskName};
+
+mod values;
+use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
+pub use values::{Break, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
 
 /// Where every run writes its recording unless told otherwise, as the chapter does.
 pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
@@ -205,153 +209,6 @@ pub enum Subcommand {
     Tasks,
     /// Serve the planner to an outside world over TCP: state in, action out, one JSON line each.
     Serve(crate::serve::ServeArgs),
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum MethodArg {
-    Cem,
-    Mppi,
-    /// Predictive sampling, MJPC's default: the nominal is a candidate, the best wins.
-    Ps,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Method {
-        match m {
-            MethodArg::Cem => Method::Cem,
-            MethodArg::Mppi => Method::Mppi,
-            MethodArg::Ps => Method::Ps,
-        }
-    }
-}
-
-/// A parameter `--model-error` can scale in the planner's model.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ModelError {
-    PoleMass,
-    PoleLength,
-    CartMass,
-    Gear,
-    Damping,
-}
-
-impl ModelError {
-    /// The flag's name for it.
-    pub fn name(self) -> &'static str {
-        match self {
-            ModelError::PoleMass => "pole-mass",
-            ModelError::PoleLength => "pole-length",
-            ModelError::CartMass => "cart-mass",
-            ModelError::Gear => "gear",
-            ModelError::Damping => "damping",
-        }
-    }
-}
-
-fn parse_model_error(s: &str) -> Result<(ModelError, f64), String> {
-    let (name, factor) = s.split_once('=').ok_or("expected NAME=FACTOR, e.g. pole-mass=2")?;
-    let name = ModelError::from_str(name, false)
-        .map_err(|_| format!("unknown parameter `{name}` (pole-mass, pole-length, cart-mass, gear, damping)"))?;
-    let factor: f64 = factor.parse().map_err(|e| format!("`{factor}` is not a factor: {e}"))?;
-    if !(factor.is_finite() && factor > 0.0) {
-        return Err(format!("the factor must be finite and > 0, got {factor}"));
-    }
-    Ok((name, factor))
-}
-
-fn parse_ensemble(s: &str) -> Result<(ModelError, f64, f64), String> {
-    let (name, range) = s.split_once('=').ok_or("expected NAME=LO..HI, e.g. pole-length=0.5..2")?;
-    let name = ModelError::from_str(name, false)
-        .map_err(|_| format!("unknown parameter `{name}` (pole-mass, pole-length, cart-mass, gear, damping)"))?;
-    let (lo, hi) = parse_range(range)?;
-    Ok((name, lo, hi))
-}
-
-fn parse_range(range: &str) -> Result<(f64, f64), String> {
-    let (lo, hi) = range.split_once("..").ok_or_else(|| format!("`{range}` is not a range LO..HI"))?;
-    let num = |t: &str| t.parse::<f64>().map_err(|e| format!("`{t}` is not a factor: {e}"));
-    let (lo, hi) = (num(lo)?, num(hi)?);
-    if !(lo.is_finite() && hi.is_finite() && lo > 0.0) {
-        return Err(format!("the range {lo}..{hi} must be finite, > 0 and not inverted"));
-    }
-    if lo > hi {
-        return Err(format!("the range {lo}..{hi} is inverted"));
-    }
-    Ok((lo, hi))
-}
-
-fn parse_risk(s: &str) -> Result<mpc_core::Risk, String> {
-    s.parse().map_err(|e: mpc_core::Error| e.to_string())
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PresetArg {
-    /// The chapter's defaults.
-    Chapter,
-    /// 5 linear knots, N 4, iters 1.
-    Spline,
-    /// iCEM-style: colored noise (beta 2), the best elite kept and shifted, the mean a candidate; N 3, iters 1.
-    Icem,
-}
-
-impl From<PresetArg> for Preset {
-    fn from(p: PresetArg) -> Preset {
-        match p {
-            PresetArg::Chapter => Preset::Chapter,
-            PresetArg::Spline => Preset::Spline,
-            PresetArg::Icem => Preset::Icem,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum NoiseArg {
-    White,
-    Colored,
-}
-
-impl From<NoiseArg> for NoiseKind {
-    fn from(n: NoiseArg) -> NoiseKind {
-        match n {
-            NoiseArg::White => NoiseKind::White,
-            NoiseArg::Colored => NoiseKind::Colored,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum InterpArg {
-    Zero,
-    Linear,
-}
-
-impl From<InterpArg> for Interp {
-    fn from(i: InterpArg) -> Interp {
-        match i {
-            InterpArg::Zero => Interp::Zero,
-            InterpArg::Linear => Interp::Linear,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Break {
-    Horizon,
-    Samples,
-}
-
-impl Break {
-    pub fn name(self) -> &'static str {
-        match self {
-            Break::Horizon => "horizon",
-            Break::Samples => "samples",
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum Device {
-    Cpu,
 }
 
 impl RunArgs {
