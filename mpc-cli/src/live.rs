@@ -4,9 +4,9 @@
 //! when the episode ends (the baseline, the planned fan-out, any task's model scene).
 
 use mpc_core::{Observer, StepRecord, TaskName};
-use rerun::{RecordingStream, Scalars};
+use rerun::RecordingStream;
 
-use crate::recording::{action_paths, err, log_cartpole_statics, log_scene, log_series_styles, progress_path};
+use crate::recording::{log_cartpole_statics, log_series_styles, log_step, progress_path};
 use crate::scene::Scene;
 
 /// An observer that streams each realised step to a viewer.
@@ -38,28 +38,13 @@ impl<'a> LiveView<'a> {
         }
         Ok(LiveView { rec, task, threshold, scene, error: None })
     }
-
-    fn log_step(&self, step: usize, r: &StepRecord) -> Result<(), String> {
-        let rec = self.rec;
-        rec.set_time_sequence("step", step as i64);
-        let progress = progress_path(self.task);
-        rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
-        rec.log(format!("{progress}/threshold"), &Scalars::single(self.threshold)).map_err(err)?;
-        rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
-        for (path, &a) in action_paths(r.action.len()).into_iter().zip(&r.action) {
-            rec.log(path, &Scalars::single(a)).map_err(err)?;
-        }
-        match &self.scene {
-            Some(scene) => log_scene(rec, scene, &r.qpos),
-            None => Ok(()),
-        }
-    }
 }
 
 impl Observer for LiveView<'_> {
     fn on_step(&mut self, step: usize, record: &StepRecord) {
         if self.error.is_none() {
-            self.error = self.log_step(step, record).err();
+            self.rec.set_time_sequence("step", step as i64);
+            self.error = log_step(self.rec, self.task, self.threshold, self.scene.as_ref(), record).err();
         }
     }
 }

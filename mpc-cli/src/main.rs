@@ -83,12 +83,10 @@ fn run(args: &Args) -> Result<(), String> {
     #[cfg(not(feature = "rerun"))]
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
+    let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
     #[cfg(feature = "rerun")]
     let mut live = match &viewer {
-        Some(rec) => {
-            let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
-            Some(live::LiveView::start(rec, task.name(), task.success_threshold(), setup.model.nu(), scene)?)
-        }
+        Some(rec) => Some(live::LiveView::start(rec, task.name(), task.success_threshold(), setup.model.nu(), scene)?),
         None => None,
     };
     #[cfg(feature = "rerun")]
@@ -118,7 +116,6 @@ fn run(args: &Args) -> Result<(), String> {
         }
         file.commit_bytes(csv.as_bytes())?;
     }
-    let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
     if let (Some(file), Some(scene)) = (poster, &scene) {
         plot::poster(file, scene, mpc, random, &capture.steps[args.plot_step], args.plot_step, &report)?;
     }

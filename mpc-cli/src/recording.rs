@@ -162,15 +162,22 @@ fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), St
     Ok(())
 }
 
-fn log_step(rec: &RecordingStream, data: &RunData<'_>, r: &StepRecord) -> Result<(), String> {
-    let progress = progress_path(data.task);
+/// One realised step's plots (and the cartpole's scene, when there is one) at the current time.
+pub(crate) fn log_step(
+    rec: &RecordingStream,
+    task: TaskName,
+    threshold: f64,
+    scene: Option<&Scene>,
+    r: &StepRecord,
+) -> Result<(), String> {
+    let progress = progress_path(task);
     rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
-    rec.log(format!("{progress}/threshold"), &Scalars::single(data.threshold)).map_err(err)?;
+    rec.log(format!("{progress}/threshold"), &Scalars::single(threshold)).map_err(err)?;
     rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
     for (path, &a) in action_paths(r.action.len()).into_iter().zip(&r.action) {
         rec.log(path, &Scalars::single(a)).map_err(err)?;
     }
-    match &data.scene {
+    match scene {
         Some(scene) => log_scene(rec, scene, &r.qpos),
         None => Ok(()),
     }
@@ -230,7 +237,7 @@ fn log_all(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
     rec.log_static("summary", &TextDocument::from_markdown(summary)).map_err(err)?;
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
-        log_step(rec, data, r)?;
+        log_step(rec, data.task, data.threshold, data.scene.as_ref(), r)?;
         if let Some((scene, poses)) = &data.model_scene {
             log_model_scene(rec, scene, &poses[step])?;
         }

@@ -15,6 +15,12 @@ use crate::sim::Sim;
 use crate::task::Task;
 use crate::warm::WarmStart;
 
+/// `action` clipped to each actuator's `(low, high)` range: what a plan's row becomes
+/// when it is applied.
+pub(crate) fn clipped(action: ndarray::ArrayView1<f64>, ranges: &[(f64, f64)]) -> Vec<f64> {
+    action.iter().zip(ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect()
+}
+
 /// Model-predictive control over `sim` for `task`.
 ///
 /// ```
@@ -67,9 +73,7 @@ where
         let planned = plan(self.sim, self.task, state, &self.warm, &self.config, &mut self.noise, observer)?;
         self.warm.mean.assign(&planned.mean);
         self.warm.elites = planned.elites.clone();
-        let action: Vec<f64> = (self.warm.mean.row(0).iter().zip(self.sim.model().ctrl_ranges()))
-            .map(|(a, &(lo, hi))| a.clamp(lo, hi))
-            .collect();
+        let action = clipped(self.warm.mean.row(0), self.sim.model().ctrl_ranges());
         self.warm.shift();
         self.last = Some(planned);
         Ok(action)

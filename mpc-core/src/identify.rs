@@ -9,6 +9,7 @@ use std::ops::Deref;
 use std::sync::Arc;
 
 use crate::config::PlannerConfig;
+use crate::controller::clipped;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, Parameter, State};
@@ -247,8 +248,7 @@ where
         diverged_rollouts += planned.diverged;
         warm.mean.assign(&planned.mean);
         warm.elites = planned.elites;
-        let action: Vec<f64> =
-            warm.mean.row(0).iter().zip(base.ctrl_ranges()).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect();
+        let action: Vec<f64> = clipped(warm.mean.row(0), base.ctrl_ranges());
         warm.shift();
         let record = advance_world(env, task, &action, step)?;
         observer.on_step(step, &record);

@@ -13,6 +13,7 @@ use std::ops::Deref;
 use ndarray::{Array2, Array3};
 
 use crate::config::PlannerConfig;
+use crate::controller::clipped;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::{Error, Result};
 use crate::mujoco::Model;
@@ -150,7 +151,7 @@ where
             Some(p) => {
                 let age = step - p.started;
                 stats.plan_age.push(age);
-                p.mean.row(age).iter().zip(&ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect()
+                clipped(p.mean.row(age), &ranges)
             }
             None => {
                 stats.steps_without_plan += 1;
@@ -169,8 +170,5 @@ where
 /// The warm start of a plan started at `step`: the newest finished plan (and its kept
 /// elites) moved to `step`'s time, a tick per step since its state was measured.
 fn warm_start(newest: Option<&Finished>, step: usize, horizon: usize, nu: usize) -> WarmStart {
-    let Some(p) = newest else { return WarmStart::zeros(horizon, nu) };
-    let mut warm = WarmStart { mean: p.mean.clone(), elites: p.elites.clone() };
-    (p.started..step).for_each(|_| warm.shift());
-    warm
+    newest.map_or_else(|| WarmStart::zeros(horizon, nu), |p| WarmStart::aged(&p.mean, &p.elites, step - p.started))
 }

@@ -15,6 +15,7 @@ use std::time::{Duration, Instant};
 use ndarray::{Array2, Array3};
 
 use crate::config::PlannerConfig;
+use crate::controller::clipped;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::Result;
 use crate::mujoco::{Data, Model, State};
@@ -76,7 +77,7 @@ impl Agent<'_> {
         let newest = lock(self.shared).plan.clone()?;
         let age = tick.checked_sub(newest.tick)?;
         let row = (age < newest.mean.nrows()).then(|| newest.mean.row(age))?;
-        Some((row.iter().zip(&self.ranges).map(|(a, &(lo, hi))| a.clamp(lo, hi)).collect(), age))
+        Some((clipped(row, &self.ranges), age))
     }
 
     /// The tick of the newest finished plan's state, if any.
@@ -127,11 +128,10 @@ where
                     }
                     s.state.clone().expect("a newer state is there")
                 };
-                let mut warm = WarmStart::zeros(config.horizon, nu);
-                if let Some(p) = &last {
-                    warm = WarmStart { mean: p.mean.clone(), elites: p.elites.clone() };
-                    (p.tick..tick).for_each(|_| warm.shift());
-                }
+                let warm = last.as_ref().map_or_else(
+                    || WarmStart::zeros(config.horizon, nu),
+                    |p| WarmStart::aged(&p.mean, &p.elites, tick - p.tick),
+                );
                 let planned = match plan(sim, task, &state, &warm, config, &mut noise, &mut ()) {
                     Ok(planned) => planned,
                     Err(e) => {

@@ -28,6 +28,14 @@ impl WarmStart {
         WarmStart { mean, elites: Array3::zeros((0, h, nu)) }
     }
 
+    /// A finished plan's mean and kept elites, moved `ticks` ticks later: the warm start
+    /// of a plan started that long after the state they were planned from.
+    pub fn aged(mean: &Array2<f64>, elites: &Array3<f64>, ticks: usize) -> Self {
+        let mut warm = WarmStart { mean: mean.clone(), elites: elites.clone() };
+        (0..ticks).for_each(|_| warm.shift());
+        warm
+    }
+
     /// One tick later: every plan drops the action just executed, moves each later one
     /// slot earlier and gets 0 as its new last action.
     pub fn shift(&mut self) {
