@@ -14,6 +14,17 @@ pub fn asset(name: &str) -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
 }
 
+/// An MJCF `<size/>` element with a stack too small for a few contacts, in the words of
+/// the MuJoCo these tests were built against: 2.x sizes the stack in mjtNums (`nstack`),
+/// 3.x and 4.x size the whole arena in bytes (`memory`).
+pub fn small_stack() -> &'static str {
+    if mpc_core::mujoco::built_version().starts_with("2.") {
+        r#"<size nstack="500"/>"#
+    } else {
+        r#"<size memory="20K"/>"#
+    }
+}
+
 /// Runs `mpc` with `args` in `dir` and returns its output. Panics with a hint if the
 /// binary is missing (`cargo test --workspace` builds it, through `mpc-cli`'s tests).
 pub fn run_mpc_in(dir: &Path, args: &[&str]) -> Output {

@@ -6,7 +6,7 @@ use std::ops::Deref;
 
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
 use mpc_core::{Interp, NoiseKind, SeededNoise, WarmStart};
-use mpc_swingup::asset;
+use mpc_swingup::{asset, small_stack};
 use proptest::prelude::*;
 
 fn cartpole() -> Model {
@@ -18,19 +18,19 @@ fn a_mujoco_error_at_run_time_is_an_err_and_the_library_stays_usable() {
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("boxes.xml");
     // Compiles (no contact at the start), then overflows MuJoCo's stack when the boxes land.
-    std::fs::write(
-        &path,
-        r#"<mujoco><size nstack="500"/><worldbody><geom type="plane" size="5 5 .1"/>
+    let xml = format!(
+        r#"<mujoco>{}<worldbody><geom type="plane" size="5 5 .1"/>
         <body pos="0 0 1"><freejoint/><geom type="box" size=".1 .1 .1"/></body>
         <body pos="0.05 0 1.3"><freejoint/><geom type="box" size=".1 .1 .1"/></body>
         </worldbody></mujoco>"#,
-    )
-    .unwrap();
+        small_stack()
+    );
+    std::fs::write(&path, xml).unwrap();
     let model = Model::from_xml(&path).unwrap();
     let mut data = Data::new(&model).unwrap();
     let first_failure = (0..2000).find_map(|i| data.step(1).err().map(|e| (i, e)));
     let (step, err) = first_failure.expect("the stack overflows once the boxes land");
-    assert!(matches!(&err, Error::Mujoco(m) if m.contains("Stack overflow")), "{err}");
+    assert!(matches!(&err, Error::Mujoco(m) if m.to_lowercase().contains("stack overflow")), "{err}");
     // The shim reset the data: it runs again from the start, and fails at the same step.
     assert_eq!(data.qpos()[2], 1.0, "reset to the model's initial state");
     let again = (0..2000).find_map(|i| data.step(1).err().map(|_| i));

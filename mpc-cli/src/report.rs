@@ -45,6 +45,8 @@ pub struct Report {
     pub interp: &'static str,
     pub steps: usize,
     pub model: String,
+    /// The MuJoCo release that ran it, e.g. "2.2.2".
+    pub mujoco: String,
     /// The planner's own model, when it differs from the world's.
     pub plan_model: Option<String>,
     /// Parameters scaled in the planner's model only, as NAME=FACTOR.
@@ -179,6 +181,7 @@ impl Report {
             interp: config.interp.name(),
             steps: run.steps,
             model: model.to_string(),
+            mujoco: mpc_core::mujoco::loaded_version(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
             model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
             ensemble: run.ensemble.iter().map(|(e, lo, hi)| format!("{}={lo}..{hi}", e.name())).collect(),
@@ -321,7 +324,7 @@ impl Report {
             );
         }
         let plan_model = self.plan_model.as_ref().map(|p| format!("   plan model: {p}")).unwrap_or_default();
-        let _ = writeln!(s, "model: {}{plan_model}", self.model);
+        let _ = writeln!(s, "model: {}{plan_model}   MuJoCo {}", self.model, self.mujoco);
         if self.diverged_rollouts > 0 {
             let _ = writeln!(s, "diverged rollouts (scored as infinitely bad): {}", self.diverged_rollouts);
         }

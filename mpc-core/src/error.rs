@@ -14,6 +14,18 @@ pub enum Error {
         /// What went wrong, in MuJoCo's words where it said something.
         message: String,
     },
+    /// The MuJoCo library loaded at run time is not the release the bindings were built
+    /// against (struct layouts differ between releases, so nothing else is tried).
+    #[error(
+        "the MuJoCo library loaded at run time is {loaded}, but mpc-core was built against {built}: \
+         rebuild against it, or load {built} (check LD_LIBRARY_PATH)"
+    )]
+    MujocoVersion {
+        /// The release of the headers the bindings came from.
+        built: String,
+        /// The release `mj_versionString()` reports.
+        loaded: String,
+    },
     /// MuJoCo raised an error while running (its message). The data was reset.
     #[error("MuJoCo error: {0}")]
     Mujoco(String),

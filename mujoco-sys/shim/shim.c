@@ -63,6 +63,15 @@ int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out) 
 // Places the text in `vfs` as `name` and compiles it; 2 if it could not be placed.
 static int place_and_load(mjVFS* vfs, const char* name, const char* xml, int len, char* error, int error_sz,
                           mjModel** out) {
+#ifdef MJSHIM_BUFFER_VFS
+  // 3.x and 4.x: the VFS is opaque and copies a buffer in.
+  int rc = mj_addBufferVFS(vfs, name, xml, len);
+  if (rc != 0) {
+    snprintf(error, error_sz, "could not place `%s` in MuJoCo's virtual file system (code %d)", name, rc);
+    return 2;
+  }
+#else
+  // 2.x: a fixed table of files, filled in place.
   int rc = mj_makeEmptyFileVFS(vfs, name, len);
   int index = rc == 0 ? mj_findFileVFS(vfs, name) : -1;
   if (index < 0) {
@@ -70,6 +79,7 @@ static int place_and_load(mjVFS* vfs, const char* name, const char* xml, int len
     return 2;
   }
   memcpy(vfs->filedata[index], xml, (size_t)len);
+#endif
   *out = mj_loadXML(name, vfs, error, error_sz);
   return 0;
 }
@@ -93,6 +103,14 @@ int mjshim_load_xml_string(const char* name, const char* xml, int len, char* err
   mj_deleteVFS(vfs);
   free(vfs);
   return rc != 0 ? rc : placed;
+}
+
+long long mjshim_actuator_count(const mjModel* m) {
+#ifdef MJSHIM_NACTUATOR
+  return (long long)m->nactuator;
+#else
+  return (long long)m->nu;
+#endif
 }
 
 int mjshim_copy_model(const mjModel* m, mjModel** out) {

@@ -1,4 +1,5 @@
-// A small C shim over MuJoCo 2.2 that makes its errors recoverable.
+// A small C shim over MuJoCo (2.2 and newer) that makes its errors recoverable, and
+// hides the few things that moved between releases.
 //
 // MuJoCo's default error handler prints "Press Enter to exit", blocks on stdin, appends
 // to MUJOCO_LOG.TXT and exits the process. The shim installs process-wide handlers that
@@ -35,5 +36,9 @@ int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);
 // Recomputes the model's derived constants (subtree masses, ...) after a parameter change.
 int mjshim_set_const(mjModel* m, mjData* d);
+
+// Number of actuators: `nactuator` where the release has it (4.x, where `nu` counts
+// scalar controls), else `nu`.
+long long mjshim_actuator_count(const mjModel* m);
 
 #endif

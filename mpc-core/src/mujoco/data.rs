@@ -57,7 +57,7 @@ impl<M: Deref<Target = Model>> std::fmt::Debug for Data<M> {
 impl<M: Deref<Target = Model>> Data<M> {
     /// Makes data for `model`, in the model's default state (`qpos0`, at rest).
     pub fn new(model: M) -> Result<Self> {
-        ensure_handlers();
+        ensure_handlers()?;
         let mut raw: *mut sys::mjData = std::ptr::null_mut();
         // SAFETY: the model pointer is valid; raw is a valid out pointer; the guard
         // catches an allocation error raised by mj_makeData.
@@ -203,9 +203,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// rollout that tripped this is invalid whatever its cost says.
     pub fn diverged(&self) -> bool {
         let w = &self.raw().warning;
-        [sys::mjtWarning__mjWARN_BADQPOS, sys::mjtWarning__mjWARN_BADQVEL, sys::mjtWarning__mjWARN_BADQACC]
-            .iter()
-            .any(|&i| w[i as usize].number > 0)
+        [sys::mjWARN_BADQPOS, sys::mjWARN_BADQVEL, sys::mjWARN_BADQACC].iter().any(|&i| w[i as usize].number > 0)
     }
 
     /// Snapshot of the full dynamical state.

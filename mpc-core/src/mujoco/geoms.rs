@@ -57,7 +57,7 @@ impl Model {
         let rgba = unsafe { slice_or_empty(self.raw().geom_rgba, 4 * n as usize) };
         (0..n as usize)
             .map(|i| Geom {
-                name: self.id_to_name(sys::mjtObj__mjOBJ_GEOM, i),
+                name: self.id_to_name(sys::mjOBJ_GEOM, i),
                 shape: shape_of(kinds[i]),
                 size: std::array::from_fn(|k| sizes[3 * i + k]),
                 rgba: std::array::from_fn(|k| rgba[4 * i + k]),
@@ -69,12 +69,12 @@ impl Model {
 
 fn shape_of(kind: i32) -> GeomShape {
     match kind as sys::mjtGeom {
-        sys::mjtGeom__mjGEOM_PLANE => GeomShape::Plane,
-        sys::mjtGeom__mjGEOM_SPHERE => GeomShape::Sphere,
-        sys::mjtGeom__mjGEOM_CAPSULE => GeomShape::Capsule,
-        sys::mjtGeom__mjGEOM_ELLIPSOID => GeomShape::Ellipsoid,
-        sys::mjtGeom__mjGEOM_CYLINDER => GeomShape::Cylinder,
-        sys::mjtGeom__mjGEOM_BOX => GeomShape::Box,
+        sys::mjGEOM_PLANE => GeomShape::Plane,
+        sys::mjGEOM_SPHERE => GeomShape::Sphere,
+        sys::mjGEOM_CAPSULE => GeomShape::Capsule,
+        sys::mjGEOM_ELLIPSOID => GeomShape::Ellipsoid,
+        sys::mjGEOM_CYLINDER => GeomShape::Cylinder,
+        sys::mjGEOM_BOX => GeomShape::Box,
         _ => GeomShape::Other,
     }
 }

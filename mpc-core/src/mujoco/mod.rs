@@ -9,7 +9,7 @@
 use std::ffi::{CStr, CString};
 use std::path::Path;
 use std::ptr::NonNull;
-use std::sync::Once;
+use std::sync::OnceLock;
 
 use mujoco_sys as sys;
 
@@ -22,22 +22,31 @@ pub use data::{Data, State};
 pub use geoms::{Geom, GeomShape};
 pub use readouts::{Mocap, Sensor};
 
-static INSTALL_HANDLERS: Once = Once::new();
+static READY: OnceLock<std::result::Result<(), (String, String)>> = OnceLock::new();
 
-/// Installs the shim's error and warning handlers once per process.
-fn ensure_handlers() {
-    INSTALL_HANDLERS.call_once(|| {
+/// Installs the shim's error and warning handlers once per process, and checks that the
+/// library loaded at run time is the release the bindings were generated for (a
+/// `LD_LIBRARY_PATH` can swap it; struct layouts differ between releases).
+fn ensure_handlers() -> Result<()> {
+    let ready = READY.get_or_init(|| {
+        let loaded = loaded_version();
+        if loaded != sys::BUILT_VERSION {
+            return Err((sys::BUILT_VERSION.to_string(), loaded));
+        }
         // SAFETY: the shim only stores two function pointers in MuJoCo's globals; this
         // runs once, before any other MuJoCo call of this library.
-        unsafe { sys::mjshim_install_handlers() }
+        unsafe { sys::mjshim_install_handlers() };
+        Ok(())
     });
+    ready.clone().map_err(|(built, loaded)| Error::MujocoVersion { built, loaded })
 }
 
-/// This thread's last MuJoCo error message.
+/// This thread's last MuJoCo error message, on one line (3.x and 4.x add lines of
+/// detail to some).
 fn last_error() -> String {
     // SAFETY: the shim returns a pointer to a NUL-terminated thread-local buffer that
     // lives as long as the thread; we copy it out at once.
-    unsafe { CStr::from_ptr(sys::mjshim_last_error()) }.to_string_lossy().into_owned()
+    one_line(&unsafe { CStr::from_ptr(sys::mjshim_last_error()) }.to_string_lossy())
 }
 
 /// MuJoCo's messages span lines; an error is one line.
@@ -45,10 +54,15 @@ fn one_line(text: &str) -> String {
     text.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 
-/// The library's MuJoCo version, e.g. 222 for 2.2.2.
-pub fn mujoco_version() -> i32 {
-    // SAFETY: mj_version has no preconditions.
-    unsafe { sys::mj_version() }
+/// The MuJoCo release loaded at run time, e.g. `"2.2.2"` or `"3.17.0"`.
+pub fn loaded_version() -> String {
+    // SAFETY: mj_versionString has no preconditions and returns a static string.
+    unsafe { CStr::from_ptr(sys::mj_versionString()) }.to_string_lossy().into_owned()
+}
+
+/// The MuJoCo release the bindings were built against, e.g. `"2.2.2"`.
+pub fn built_version() -> &'static str {
+    sys::BUILT_VERSION
 }
 
 /// A compiled MuJoCo model. Read-only once loaded, so it is `Send` and `Sync`.
@@ -79,7 +93,7 @@ impl Model {
     /// MuJoCo's compiler swaps the process-wide error handler for its own while it runs:
     /// load models before other threads start stepping, not while they step.
     pub fn from_xml(path: impl AsRef<Path>) -> Result<Model> {
-        ensure_handlers();
+        ensure_handlers()?;
         let path = path.as_ref();
         let load_error = |message: String| Error::Load { path: path.to_path_buf(), message };
         if path.is_dir() {
@@ -100,7 +114,7 @@ impl Model {
     /// [`crate::TaskName::model`] are loaded this way, touching no file). `name` stands for
     /// its file name in errors; the text should not include other files.
     pub fn from_xml_str(name: &str, xml: &str) -> Result<Model> {
-        ensure_handlers();
+        ensure_handlers()?;
         let load_error = |message: &str| Error::Load { path: name.into(), message: message.into() };
         let c_name = CString::new(name).map_err(|_| load_error("the name contains a NUL byte"))?;
         if xml.trim().is_empty() {
@@ -140,6 +154,14 @@ impl Model {
         match NonNull::new(raw) {
             Some(ptr) if rc == 0 => {
                 let mut model = Model { ptr, ctrl_ranges: Vec::new() };
+                // SAFETY: the model is valid; the shim only reads a count.
+                let actuators = unsafe { sys::mjshim_actuator_count(ptr.as_ptr()) };
+                if usize::try_from(actuators).ok() != Some(model.nu()) {
+                    return Err(load_error(format!(
+                        "{actuators} actuators drive {} controls: actuators with several controls are not supported",
+                        model.nu()
+                    )));
+                }
                 model.ctrl_ranges = model.read_ctrl_ranges();
                 // MuJoCo rejects `ctrlrange="1 -1"` but not a NaN bound (its check is
                 // `low >= high`), and clipping an action to a NaN bound would panic.
@@ -148,7 +170,7 @@ impl Model {
                 }
                 Ok(model)
             }
-            _ if rc == 1 => Err(load_error(one_line(&last_error()))),
+            _ if rc == 1 => Err(load_error(last_error())),
             _ if text.is_empty() => Err(load_error("MuJoCo returned no model and no message".into())),
             _ => Err(load_error(text)),
         }
@@ -156,14 +178,14 @@ impl Model {
 
     /// A deep copy with its own memory (a parameter scaled in one does not touch the other).
     pub fn try_clone(&self) -> Result<Model> {
-        ensure_handlers();
+        ensure_handlers()?;
         let mut raw: *mut sys::mjModel = std::ptr::null_mut();
         // SAFETY: the model is valid and only read; raw is a valid out pointer; the guard
         // catches an allocation error.
         let rc = unsafe { sys::mjshim_copy_model(self.ptr.as_ptr(), &mut raw) };
         match NonNull::new(raw) {
             Some(ptr) if rc == 0 => Ok(Model { ptr, ctrl_ranges: self.ctrl_ranges.clone() }),
-            _ => Err(Error::Mujoco(one_line(&last_error()))),
+            _ => Err(Error::Mujoco(last_error())),
         }
     }
 
@@ -211,29 +233,29 @@ impl Model {
 
     /// Index of the named joint's first coordinate in `qpos`.
     pub fn joint_qpos_index(&self, name: &str) -> Result<usize> {
-        let id = self.name_to_id(sys::mjtObj__mjOBJ_JOINT, name).ok_or_else(|| Error::MissingJoint(name.into()))?;
+        let id = self.name_to_id(sys::mjOBJ_JOINT, name).ok_or_else(|| Error::MissingJoint(name.into()))?;
         Ok(self.int_slice(self.raw().jnt_qposadr, self.raw().njnt)[id] as usize)
     }
 
     /// Index of the named joint's first degree of freedom in `qvel`.
     pub fn joint_dof_index(&self, name: &str) -> Result<usize> {
-        let id = self.name_to_id(sys::mjtObj__mjOBJ_JOINT, name).ok_or_else(|| Error::MissingJoint(name.into()))?;
+        let id = self.name_to_id(sys::mjOBJ_JOINT, name).ok_or_else(|| Error::MissingJoint(name.into()))?;
         Ok(self.int_slice(self.raw().jnt_dofadr, self.raw().njnt)[id] as usize)
     }
 
     /// Index of the named actuator in `ctrl`.
     pub fn actuator_index(&self, name: &str) -> Result<usize> {
-        self.name_to_id(sys::mjtObj__mjOBJ_ACTUATOR, name).ok_or_else(|| Error::MissingActuator(name.into()))
+        self.name_to_id(sys::mjOBJ_ACTUATOR, name).ok_or_else(|| Error::MissingActuator(name.into()))
     }
 
     /// Index of the named body.
     pub fn body_index(&self, name: &str) -> Result<usize> {
-        self.name_to_id(sys::mjtObj__mjOBJ_BODY, name).ok_or_else(|| Error::MissingBody(name.into()))
+        self.name_to_id(sys::mjOBJ_BODY, name).ok_or_else(|| Error::MissingBody(name.into()))
     }
 
     /// Index of the named site, if the model has one.
     pub fn site_index(&self, name: &str) -> Option<usize> {
-        self.name_to_id(sys::mjtObj__mjOBJ_SITE, name)
+        self.name_to_id(sys::mjOBJ_SITE, name)
     }
 
     /// Each actuator's control range `(low, high)`; unlimited actuators get `(-inf, inf)`.
@@ -243,9 +265,9 @@ impl Model {
 
     fn read_ctrl_ranges(&self) -> Vec<(f64, f64)> {
         let nu = self.raw().nu;
-        let limited = self.byte_slice(self.raw().actuator_ctrllimited, nu);
+        let limited = self.flag_slice(self.raw().actuator_ctrllimited, nu);
         let range = self.num_slice(self.raw().actuator_ctrlrange, 2 * nu);
-        (0..nu as usize)
+        (0..count(nu))
             .map(
                 |i| if limited[i] != 0 { (range[2 * i], range[2 * i + 1]) } else { (f64::NEG_INFINITY, f64::INFINITY) },
             )
@@ -305,19 +327,27 @@ impl Model {
         }
     }
 
-    fn int_slice(&self, ptr: *const i32, len: i32) -> &[i32] {
+    // MuJoCo's sizes are `int` up to 3.x and `mjtSize` (int64) from 4.0: the helpers take either.
+    fn int_slice(&self, ptr: *const i32, len: impl Into<i64>) -> &[i32] {
         // SAFETY: ptr is one of the model's arrays, allocated with `len` elements by the
         // compiler, and lives as long as the model.
-        unsafe { slice_or_empty(ptr, len as usize) }
+        unsafe { slice_or_empty(ptr, count(len)) }
     }
-    fn byte_slice(&self, ptr: *const u8, len: i32) -> &[u8] {
+    /// A flag array (`mjtByte` up to 3.x, `mjtBool` in 4.x: one byte, 0 or 1, either way).
+    fn flag_slice<T>(&self, ptr: *const T, len: impl Into<i64>) -> &[u8] {
+        const { assert!(std::mem::size_of::<T>() == 1) };
+        // SAFETY: as in int_slice; T is one byte holding 0 or 1, read here as a u8.
+        unsafe { slice_or_empty(ptr.cast::<u8>(), count(len)) }
+    }
+    fn num_slice(&self, ptr: *const f64, len: impl Into<i64>) -> &[f64] {
         // SAFETY: as in int_slice.
-        unsafe { slice_or_empty(ptr, len as usize) }
+        unsafe { slice_or_empty(ptr, count(len)) }
     }
-    fn num_slice(&self, ptr: *const f64, len: i32) -> &[f64] {
-        // SAFETY: as in int_slice.
-        unsafe { slice_or_empty(ptr, len as usize) }
-    }
+}
+
+/// A MuJoCo size (never negative) as a length.
+fn count(n: impl Into<i64>) -> usize {
+    usize::try_from(n.into()).unwrap_or(0)
 }
 
 #[cfg(unix)]

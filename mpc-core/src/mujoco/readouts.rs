@@ -47,7 +47,7 @@ impl Model {
 
     /// Where the named sensor writes in `sensordata`.
     pub fn sensor(&self, name: &str) -> Result<Sensor> {
-        let id = self.name_to_id(sys::mjtObj__mjOBJ_SENSOR, name).ok_or_else(|| Error::MissingSensor(name.into()))?;
+        let id = self.name_to_id(sys::mjOBJ_SENSOR, name).ok_or_else(|| Error::MissingSensor(name.into()))?;
         let n = self.raw().nsensor;
         let adr = self.int_slice(self.raw().sensor_adr, n)[id] as usize;
         let dim = self.int_slice(self.raw().sensor_dim, n)[id] as usize;
