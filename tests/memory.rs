@@ -4,8 +4,9 @@
 //! runs the planner and the random baseline; everything is dropped before the next one.
 //! A leak of one `mjData` per episode (its ~3.3 MB arena is cleared, so touched, when
 //! made) would add ~600 MB between episode 20 and episode 200; the bound is 8 MB, so a
-//! steady leak of ~100 kB per episode fails too (tried: 100 kB fails, 60 kB is absorbed by
-//! the allocator's free space).
+//! steady leak of ~60 kB per episode fails too (tried, with a `Vec` forgotten per
+//! episode: 3.3 MB adds 531 MB, 100 kB 16 MB, 60 kB 9.9 MB, all failing; 30 kB is
+//! absorbed by the allocator's free space).
 //!
 //! This file holds ONE test so that no other test of the same binary runs beside it and
 //! moves the process's resident size.
@@ -45,8 +46,28 @@ fn episode(config: &PlannerConfig, threads: usize, seed: u64) -> f64 {
     mpc.metrics(task.success_threshold()).mean_cost
 }
 
+/// glibc's malloc raises its mmap threshold to the size of each large block freed, so after
+/// the first episode a freed 3.3 MB mjData arena stays in whichever thread's heap it came
+/// from, and with the pool's threads coming and going those heaps keep a few arenas
+/// each: the resident size then wanders by several arenas, a leak or not (seen once in
+/// CI: +10 MB). The measured process runs with the threshold pinned at glibc's default
+/// 128 kB, so every arena is mapped when made and unmapped when freed.
+const PINNED: &str = "glibc.malloc.mmap_threshold=131072";
+
 #[test]
 fn two_hundred_episodes_in_one_process_do_not_grow_resident_memory() {
+    if std::env::var("GLIBC_TUNABLES").as_deref() != Ok(PINNED) {
+        let test = "two_hundred_episodes_in_one_process_do_not_grow_resident_memory";
+        let out = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", test, "--nocapture", "--test-threads", "1"])
+            .env("GLIBC_TUNABLES", PINNED)
+            .output()
+            .unwrap();
+        let text = String::from_utf8_lossy(&out.stdout) + String::from_utf8_lossy(&out.stderr);
+        assert!(out.status.success() && text.contains("1 passed"), "the pinned run failed:\n{text}");
+        eprintln!("{}", text.lines().filter(|l| l.starts_with("RSS")).collect::<Vec<_>>().join("\n"));
+        return;
+    }
     let page = page_size();
     let config = PlannerConfig { horizon: 10, samples: 4, ..PlannerConfig::default() };
     let started = std::time::Instant::now();
