@@ -4,7 +4,7 @@
 
 use std::fs;
 
-use mpc_core::{run_mpc, run_random, Data, Episode, Model, PlannerConfig, Sim, Task, TaskName};
+use mpc_core::{run_mpc, run_random, Data, Episode, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
 use mpc_swingup::{asset, run_mpc_in};
 
 fn load(task: TaskName) -> (Model, mpc_core::BuiltinTask) {
@@ -35,7 +35,14 @@ fn every_task_loads_and_its_cost_is_finite_at_the_start() {
         built.reset(&mut data).unwrap();
         let cost = built.state_cost(&data, &vec![0.0; model.nu()]);
         assert!(cost.is_finite() && cost > 0.0, "{task}: start cost {cost}");
-        assert!(built.progress(&data) < built.success_threshold(), "{task} starts already done");
+        let start = StepRecord {
+            action: vec![0.0; model.nu()],
+            qpos: data.qpos().to_vec(),
+            qvel: data.qvel().to_vec(),
+            cost,
+            progress: built.progress(&data),
+        };
+        assert!(!built.succeeded(&[start]), "{task} starts already done");
         assert_eq!(task.name().parse::<TaskName>().unwrap(), task);
         task.defaults().config.validate_for(model.nu(), model.nq()).unwrap();
     }
@@ -52,7 +59,7 @@ fn the_particle_tracks_its_moving_goal_and_random_does_not() {
         let error = |e: &Episode| -e.progress()[50..].iter().sum::<f64>() / (steps - 50) as f64;
         assert!(error(&mpc) < 0.03, "seed {seed}: MPC tracks to {} m", error(&mpc));
         assert!(error(&rand) > 5.0 * error(&mpc), "seed {seed}: random {} vs MPC {}", error(&rand), error(&mpc));
-        assert!(!task.succeeded(&rand.progress()));
+        assert!(!task.succeeded(&rand.steps));
     }
 }
 
@@ -86,8 +93,26 @@ fn the_double_cartpole_planner_brings_both_poles_up_and_random_does_not() {
 }
 
 #[test]
+fn the_walker_planner_keeps_it_up_and_moving_and_random_falls() {
+    let config = PlannerConfig { samples: 32, ..TaskName::Walker.defaults().config };
+    let steps = 50;
+    let (model, task) = load(TaskName::Walker);
+    let rootx = model.joint_dof_index("rootx").unwrap();
+    let lowest = |e: &Episode| e.progress().into_iter().fold(f64::INFINITY, f64::min);
+    let mpc = episode(TaskName::Walker, &config, steps, 0, 2);
+    let rand = random(TaskName::Walker, steps, 0);
+    // progress is the torso's height: 1.3 m standing, 0.8 m the fall line
+    assert!(lowest(&mpc) > mpc_core::tasks::walker::FALL_HEIGHT, "MPC let the torso drop to {} m", lowest(&mpc));
+    assert!(lowest(&rand) < mpc_core::tasks::walker::FALL_HEIGHT, "random stayed up: lowest {} m", lowest(&rand));
+    let speed: f64 = mpc.steps[25..].iter().map(|s| s.qvel[rootx]).sum::<f64>() / 25.0;
+    assert!(speed > 0.3, "MPC's mean forward speed over the second half second: {speed} m/s");
+    assert!(mpc.metrics(0.8).mean_cost < rand.metrics(0.8).mean_cost);
+    assert!(!task.succeeded(&rand.steps));
+}
+
+#[test]
 fn every_task_gives_the_same_bits_on_one_two_and_three_threads() {
-    for task in [TaskName::Particle, TaskName::Acrobot, TaskName::DoubleCartpole] {
+    for task in [TaskName::Particle, TaskName::Acrobot, TaskName::DoubleCartpole, TaskName::Walker] {
         let config = PlannerConfig { samples: 12, horizon: 10, knots: 0, ..task.defaults().config };
         let one = episode(task, &config, 30, 3, 1);
         for threads in [2, 3] {
@@ -145,10 +170,13 @@ fn a_bad_task_or_a_model_without_what_it_needs_is_one_clear_error() {
             .replace("joint=\"elbow\"", "joint=\"knee\""),
     )
     .unwrap();
+    let walker = fs::read_to_string(asset("walker.xml")).unwrap();
+    fs::write(dir.path().join("noroot.xml"), walker.replace("name=\"rootx\"", "name=\"slide_x\"")).unwrap();
     let double = fs::read_to_string(asset("double_cartpole.xml")).unwrap();
     fs::write(dir.path().join("onepole.xml"), double.replace("name=\"hinge_2\"", "name=\"hinge_b\"")).unwrap();
     for (args, needle) in [
-        (&["--task", "walker"][..], "unknown task `walker`"),
+        (&["--task", "humanoid"][..], "unknown task `humanoid`"),
+        (&["--task", "walker", "--model", "noroot.xml"], "no joint named `rootx`"),
         (&["--task", "particle", "--model", "nogoal.xml"], "not a mocap body"),
         (&["--task", "acrobot", "--model", "noelbow.xml"], "no joint named `elbow`"),
         (&["--task", "double-cartpole", "--model", "onepole.xml"], "no joint named `hinge_2`"),

@@ -102,7 +102,7 @@ fn try_samples(
         bar.set_message(format!("{} N {} iters {} seed {seed}", Method::from(method), run.samples, run.iters));
         let played = play(setup, run, method.into(), seed, &mut ())?;
         let metrics = played.mpc.metrics(setup.task.success_threshold());
-        if !setup.task.succeeded(&played.mpc.progress()) {
+        if !setup.task.succeeded(&played.mpc.steps) {
             return Ok(None);
         }
         let up = metrics.first_upright_step.unwrap_or(0);

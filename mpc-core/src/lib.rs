@@ -74,5 +74,5 @@ pub use realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
 pub use sim::{rollout_cost, Sim};
 pub use spline::{Interp, Spline};
 pub use task::{step_model, step_task, Task};
-pub use tasks::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName};
+pub use tasks::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName, Walker};
 pub use warm::WarmStart;

@@ -2,6 +2,7 @@
 
 use std::ops::Deref;
 
+use crate::episode::StepRecord;
 use crate::error::Result;
 use crate::mujoco::{Data, Model};
 
@@ -34,12 +35,13 @@ pub trait Task {
         let _ = data;
     }
 
-    /// Whether an episode whose realised progress readouts were `progress` did the task.
-    /// The default: progress at or above the threshold for the whole settle window, the
-    /// last quarter of the episode (the chapter's "upright frac 1.00").
-    fn succeeded(&self, progress: &[f64]) -> bool {
+    /// Whether an episode whose realised steps were `steps` did the task. The default:
+    /// progress at or above the threshold for the whole settle window, the last quarter
+    /// of the episode (the chapter's "upright frac 1.00").
+    fn succeeded(&self, steps: &[StepRecord]) -> bool {
+        let progress: Vec<f64> = steps.iter().map(|s| s.progress).collect();
         let threshold = self.success_threshold();
-        !progress.is_empty() && crate::episode::Metrics::of(&[], progress, threshold).upright_frac >= 1.0
+        !progress.is_empty() && crate::episode::Metrics::of(&[], &progress, threshold).upright_frac >= 1.0
     }
 }
 

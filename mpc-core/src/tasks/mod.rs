@@ -10,6 +10,7 @@ pub mod acrobot;
 pub mod cartpole;
 pub mod double_cartpole;
 pub mod particle;
+pub mod walker;
 
 use std::fmt;
 use std::ops::Deref;
@@ -19,8 +20,10 @@ pub use acrobot::Acrobot;
 pub use cartpole::Cartpole;
 pub use double_cartpole::DoubleCartpole;
 pub use particle::Particle;
+pub use walker::Walker;
 
 use crate::config::PlannerConfig;
+use crate::episode::StepRecord;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model};
 use crate::task::Task;
@@ -37,6 +40,8 @@ pub enum TaskName {
     DoubleCartpole,
     /// A point mass tracking a moving goal among walls and an obstacle, contacts on.
     Particle,
+    /// A planar walker on two legs, walking at a commanded speed, contacts on.
+    Walker,
 }
 
 /// What a task runs with unless told otherwise.
@@ -50,8 +55,8 @@ pub struct TaskDefaults {
 
 impl TaskName {
     /// Every built-in task, in the order `mpc tasks` lists them.
-    pub const ALL: [TaskName; 4] =
-        [TaskName::Cartpole, TaskName::Acrobot, TaskName::DoubleCartpole, TaskName::Particle];
+    pub const ALL: [TaskName; 5] =
+        [TaskName::Cartpole, TaskName::Acrobot, TaskName::DoubleCartpole, TaskName::Particle, TaskName::Walker];
 
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
@@ -60,6 +65,7 @@ impl TaskName {
             TaskName::Acrobot => "acrobot",
             TaskName::DoubleCartpole => "double-cartpole",
             TaskName::Particle => "particle",
+            TaskName::Walker => "walker",
         }
     }
 
@@ -71,6 +77,7 @@ impl TaskName {
             TaskName::Acrobot => "acrobot.xml",
             TaskName::DoubleCartpole => "double_cartpole.xml",
             TaskName::Particle => "particle.xml",
+            TaskName::Walker => "walker.xml",
         }
     }
 
@@ -81,6 +88,7 @@ impl TaskName {
             TaskName::Acrobot => include_str!("../../models/acrobot.xml"),
             TaskName::DoubleCartpole => include_str!("../../models/double_cartpole.xml"),
             TaskName::Particle => include_str!("../../models/particle.xml"),
+            TaskName::Walker => include_str!("../../models/walker.xml"),
         }
     }
 
@@ -105,6 +113,9 @@ impl TaskName {
             TaskName::Particle => {
                 "track a goal moving on (0.25 sin t, 0.25 cos(t/pi)) past an obstacle; mean error < 0.02 m after 1 s"
             }
+            TaskName::Walker => {
+                "walk at 1 m/s on two legs; the torso never below 0.8 m, mean speed over the last 5 s within 20%"
+            }
         }
     }
 
@@ -126,6 +137,13 @@ impl TaskName {
             },
             // MJPC's 0.5 s horizon: the chapter's 25 steps of 20 ms.
             TaskName::Particle => TaskDefaults { steps: 250, config: chapter },
+            // hydrax's 0.6 s ahead (30 steps of 20 ms) on 5 knots, over 10 s; one
+            // refinement, as predictive sampling plans it; 256 samples, not hydrax's 128,
+            // which let the torso dip under the fall line on one seed of ten (README).
+            TaskName::Walker => TaskDefaults {
+                steps: 500,
+                config: PlannerConfig { horizon: 30, knots: 5, samples: 256, iters: 1, init_std: 0.3, ..chapter },
+            },
         }
     }
 
@@ -136,6 +154,7 @@ impl TaskName {
             TaskName::Acrobot => BuiltinTask::Acrobot(Acrobot::new(model)?),
             TaskName::DoubleCartpole => BuiltinTask::DoubleCartpole(DoubleCartpole::new(model)?),
             TaskName::Particle => BuiltinTask::Particle(Particle::new(model)?),
+            TaskName::Walker => BuiltinTask::Walker(Walker::new(model)?),
         })
     }
 }
@@ -167,6 +186,8 @@ pub enum BuiltinTask {
     DoubleCartpole(DoubleCartpole),
     /// The particle.
     Particle(Particle),
+    /// The walker.
+    Walker(Walker),
 }
 
 impl BuiltinTask {
@@ -177,6 +198,7 @@ impl BuiltinTask {
             BuiltinTask::Acrobot(_) => TaskName::Acrobot,
             BuiltinTask::DoubleCartpole(_) => TaskName::DoubleCartpole,
             BuiltinTask::Particle(_) => TaskName::Particle,
+            BuiltinTask::Walker(_) => TaskName::Walker,
         }
     }
 }
@@ -189,6 +211,7 @@ macro_rules! forward {
             BuiltinTask::Acrobot($task) => $call,
             BuiltinTask::DoubleCartpole($task) => $call,
             BuiltinTask::Particle($task) => $call,
+            BuiltinTask::Walker($task) => $call,
         }
     };
 }
@@ -212,7 +235,7 @@ impl Task for BuiltinTask {
     fn before_step<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
         forward!(self, t => t.before_step(data))
     }
-    fn succeeded(&self, progress: &[f64]) -> bool {
-        forward!(self, t => t.succeeded(progress))
+    fn succeeded(&self, steps: &[StepRecord]) -> bool {
+        forward!(self, t => t.succeeded(steps))
     }
 }

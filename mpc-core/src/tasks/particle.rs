@@ -7,6 +7,7 @@ use std::f64::consts::PI;
 use std::ops::Deref;
 
 use crate::cost::{CostTable, Norm, Term};
+use crate::episode::StepRecord;
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Mocap, Model};
 use crate::task::Task;
@@ -115,9 +116,10 @@ impl Task for Particle {
     }
 
     /// Mean tracking error over the control steps after [`SETTLE_S`] below [`MAX_MEAN_ERROR`].
-    fn succeeded(&self, progress: &[f64]) -> bool {
+    fn succeeded(&self, steps: &[StepRecord]) -> bool {
         let skip = (SETTLE_S / self.control_dt).round() as usize;
-        let tracked = progress.get(skip..).unwrap_or(&[]);
-        !tracked.is_empty() && -tracked.iter().sum::<f64>() / (tracked.len() as f64) < MAX_MEAN_ERROR
+        let tracked = steps.get(skip..).unwrap_or(&[]);
+        !tracked.is_empty()
+            && -tracked.iter().map(|s| s.progress).sum::<f64>() / (tracked.len() as f64) < MAX_MEAN_ERROR
     }
 }
