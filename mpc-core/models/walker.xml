@@ -3,7 +3,9 @@
      and foot (0.2 m) capsules on hip, knee and ankle hinges: 9 DOF. Six motors, gear 100
      at the hips, 50 at the knees and 20 at the ankles, ctrl in [-1, 1]. Density 1000:
      28.5 kg in all. Contacts between the body and the floor only (not leg on leg).
-     5 ms Euler steps; 50 Hz control = 4 steps. It starts standing at rest, the torso's
+     The floor is a plane, endless for contacts, drawn 11 m each way (the size only
+     frames the picture; 10 s at 1 m/s ends near x = 10). 5 ms Euler steps; 50 Hz
+     control = 4 steps. It starts standing at rest, the torso's
      centre 1.3 m up. -->
 <mujoco model="walker">
   <compiler angle="degree" inertiafromgeom="true"/>
@@ -15,7 +17,7 @@
   </default>
   <worldbody>
     <light pos="0 0 4" dir="0 0 -1"/>
-    <geom name="floor" type="plane" size="60 2 0.1" conaffinity="1" rgba="0.85 0.85 0.85 1"/>
+    <geom name="floor" type="plane" size="11 1 0.1" conaffinity="1" rgba="0.85 0.85 0.85 1"/>
     <body name="torso" pos="0 0 1.3">
       <joint name="rootz" type="slide" axis="0 0 1" limited="false" damping="0" armature="0"/>
       <joint name="rootx" type="slide" axis="1 0 0" limited="false" damping="0" armature="0"/>
