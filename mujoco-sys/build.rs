@@ -42,8 +42,15 @@ fn link(found: &Found, out_dir: &Path) {
             Link::Unversioned => "libmujoco.so".into(),
         };
         let target = std::fs::canonicalize(found.lib_dir.join(&name)).unwrap_or_else(|e| fail(&format!("{name}: {e}")));
-        std::os::unix::fs::symlink(&target, libs.join(&name))
-            .unwrap_or_else(|e| fail(&format!("cannot link {} into {}: {e}", target.display(), libs.display())));
+        // The name linked against, and the file's own name (which a `libmujoco.so` link's
+        // target usually is, and its soname, which the loader looks for).
+        let mut names = vec![name];
+        names.extend(target.file_name().and_then(|n| n.to_str()).map(String::from));
+        names.dedup();
+        for name in names {
+            std::os::unix::fs::symlink(&target, libs.join(&name))
+                .unwrap_or_else(|e| fail(&format!("cannot link {} into {}: {e}", target.display(), libs.display())));
+        }
         println!("cargo:rustc-link-search=native={}", libs.display());
         // For binaries run outside cargo (mpc-cli's build script adds it as an rpath).
         println!("cargo:lib_dir={}", found.lib_dir.display());
