@@ -108,6 +108,23 @@ fn the_walker_planner_keeps_it_up_and_moving_and_random_falls() {
     assert!(speed > 0.3, "MPC's mean forward speed over the second half second: {speed} m/s");
     assert!(mpc.metrics(0.8).mean_cost < rand.metrics(0.8).mean_cost);
     assert!(!task.succeeded(&rand.steps));
+
+    // Success as the walker defines it, on steps made to walk at exactly 1 m/s, 1.2 m up.
+    let walking = |n: usize| {
+        let mut steps = vec![mpc.steps[0].clone(); n];
+        steps.iter_mut().for_each(|s| (s.qvel[rootx], s.progress) = (1.0, 1.2));
+        steps
+    };
+    assert!(task.succeeded(&walking(300)), "6 s of walking at the command");
+    assert!(!task.succeeded(&walking(200)), "4 s is shorter than the 5 s speed window");
+    let mut stumbled = walking(300);
+    stumbled[10].progress = 0.79;
+    assert!(!task.succeeded(&stumbled), "one step below the fall line");
+    let mut slow = walking(300);
+    slow[50..].iter_mut().for_each(|s| s.qvel[rootx] = 0.79);
+    assert!(!task.succeeded(&slow), "0.79 m/s over the last 5 s");
+    slow[50..].iter_mut().for_each(|s| s.qvel[rootx] = 0.81);
+    assert!(task.succeeded(&slow), "0.81 m/s is within 20%");
 }
 
 #[test]

@@ -83,10 +83,15 @@ impl Walker {
         data.qvel()[self.rootx_dof]
     }
 
-    /// The mean forward speed over the last [`SPEED_WINDOW_S`] of `steps`, m/s.
+    /// Control steps in [`SPEED_WINDOW_S`].
+    fn window(&self) -> usize {
+        ((SPEED_WINDOW_S / self.control_dt).round() as usize).max(1)
+    }
+
+    /// The mean forward speed over the last [`SPEED_WINDOW_S`] of `steps` (all of them
+    /// when there are fewer), m/s.
     pub fn final_speed(&self, steps: &[StepRecord]) -> f64 {
-        let window = ((SPEED_WINDOW_S / self.control_dt).round() as usize).clamp(1, steps.len().max(1));
-        let last = &steps[steps.len().saturating_sub(window)..];
+        let last = &steps[steps.len().saturating_sub(self.window())..];
         last.iter().map(|s| s.qvel[self.rootx_dof]).sum::<f64>() / last.len().max(1) as f64
     }
 }
@@ -119,9 +124,10 @@ impl Task for Walker {
     }
 
     /// Never below [`FALL_HEIGHT`], and the mean forward speed over the last
-    /// [`SPEED_WINDOW_S`] within [`SPEED_TOLERANCE`] of [`SPEED`].
+    /// [`SPEED_WINDOW_S`] within [`SPEED_TOLERANCE`] of [`SPEED`]; an episode shorter
+    /// than that window has not shown it walks.
     fn succeeded(&self, steps: &[StepRecord]) -> bool {
-        !steps.is_empty()
+        steps.len() >= self.window()
             && steps.iter().all(|s| s.progress >= FALL_HEIGHT)
             && (self.final_speed(steps) - SPEED).abs() <= SPEED_TOLERANCE * SPEED
     }
