@@ -25,6 +25,26 @@ pub fn small_stack() -> &'static str {
     }
 }
 
+/// The words MuJoCo uses for that overflow: "Stack overflow" in 2.x, "stack overflow"
+/// from 3.0 on.
+pub fn stack_overflow_words() -> &'static str {
+    if mpc_core::mujoco::built_version().starts_with("2.") {
+        "Stack overflow"
+    } else {
+        "stack overflow"
+    }
+}
+
+/// The words MuJoCo uses for an empty MJCF file: `XML_ERROR_EMPTY_DOCUMENT` in 2.x,
+/// "empty file" from 3.0 on.
+pub fn empty_file_words() -> &'static str {
+    if mpc_core::mujoco::built_version().starts_with("2.") {
+        "XML_ERROR_EMPTY_DOCUMENT"
+    } else {
+        "empty file"
+    }
+}
+
 /// Runs `mpc` with `args` in `dir` and returns its output. Panics with a hint if the
 /// binary is missing (`cargo test --workspace` builds it, through `mpc-cli`'s tests).
 pub fn run_mpc_in(dir: &Path, args: &[&str]) -> Output {

@@ -7,20 +7,20 @@ use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use mpc_swingup::{asset, mpc_binary, run_mpc_in, small_stack, ChildGuard};
+use mpc_swingup::{asset, empty_file_words, mpc_binary, run_mpc_in, small_stack, stack_overflow_words, ChildGuard};
 
 fn cartpole_xml() -> String {
     fs::read_to_string(asset("cartpole.xml")).unwrap()
 }
 
 /// Runs `mpc` in `dir` and checks what every failure must look like: exit 1, one
-/// `error:` line naming `needle` (in any case), nothing on stdout, no MuJoCo log, no prompt.
+/// `error:` line naming `needle`, nothing on stdout, no MuJoCo log, no prompt.
 fn assert_fails(dir: &Path, args: &[&str], needle: &str) {
     let out = run_mpc_in(dir, args);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{args:?}: {err}");
     assert!(err.starts_with("error: ") && err.trim_end().lines().count() == 1, "{args:?}: not one line: {err}");
-    assert!(err.to_lowercase().contains(&needle.to_lowercase()), "{args:?}: `{needle}` not in: {err}");
+    assert!(err.contains(needle), "{args:?}: `{needle}` not in: {err}");
     assert!(out.stdout.is_empty(), "{args:?}: {}", String::from_utf8_lossy(&out.stdout));
     assert!(!err.contains("Press Enter"));
     assert!(!dir.join("MUJOCO_LOG.TXT").exists(), "{args:?} wrote MUJOCO_LOG.TXT");
@@ -37,8 +37,7 @@ fn bad_models_get_one_clear_error() {
     let cases = [
         ("missing.xml".to_string(), "no such file"),
         (".".to_string(), "is a directory"),
-        // MuJoCo's words: 2.2's XML_ERROR_EMPTY_DOCUMENT, "empty file" from 3.0 on.
-        (write("blank.xml", ""), "empty"),
+        (write("empty.xml", ""), empty_file_words()),
         (write("malformed.xml", "<mujoco><worldbody><body></mujoco>"), "XML_ERROR_MISMATCHED_ELEMENT"),
         (write("html.xml", "<html><body/></html>"), "Unrecognized XML model type"),
         (
@@ -224,6 +223,6 @@ fn a_mujoco_error_at_run_time_is_reported_with_mujocos_message() {
     assert_fails(
         dir.path(),
         &["--model", "overflow.xml", "--steps", "200", "--samples", "4", "--no-rrd"],
-        "stack overflow",
+        stack_overflow_words(),
     );
 }

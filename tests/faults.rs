@@ -6,7 +6,7 @@ use std::ops::Deref;
 
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
 use mpc_core::{Interp, NoiseKind, SeededNoise, WarmStart};
-use mpc_swingup::{asset, small_stack};
+use mpc_swingup::{asset, small_stack, stack_overflow_words};
 use proptest::prelude::*;
 
 fn cartpole() -> Model {
@@ -30,7 +30,7 @@ fn a_mujoco_error_at_run_time_is_an_err_and_the_library_stays_usable() {
     let mut data = Data::new(&model).unwrap();
     let first_failure = (0..2000).find_map(|i| data.step(1).err().map(|e| (i, e)));
     let (step, err) = first_failure.expect("the stack overflows once the boxes land");
-    assert!(matches!(&err, Error::Mujoco(m) if m.to_lowercase().contains("stack overflow")), "{err}");
+    assert!(matches!(&err, Error::Mujoco(m) if m.contains(stack_overflow_words())), "{err}");
     // The shim reset the data: it runs again from the start, and fails at the same step.
     assert_eq!(data.qpos()[2], 1.0, "reset to the model's initial state");
     let again = (0..2000).find_map(|i| data.step(1).err().map(|_| i));

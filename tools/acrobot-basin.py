@@ -46,7 +46,7 @@ def holds(gain, frame_skip, deviation, seconds=10.0):
 
 deviations = [0.005, 0.01, 0.015, 0.02, 0.03, 0.05]
 print(f"MuJoCo {mujoco.__version__}, {model_path}: held for 10 s from a shoulder deviation of (rad)")
-print("control rate  R       " + "  ".join(f"{x:6}" for x in deviations))
+print("control rate  R       " + "  ".join(f"{x:6}" for x in deviations) + "   |u| asked at 0.01 rad")
 for frame_skip in [1, 2, 4]:
     a, b = linearised(frame_skip)
     for r in [0.01, 1.0, 100.0]:
@@ -55,4 +55,5 @@ for frame_skip in [1, 2, 4]:
         gain = np.linalg.solve(rr + b.T @ p @ b, b.T @ p @ a)
         row = [all(holds(gain, frame_skip, s * x) for s in (1, -1)) for x in deviations]
         rate = 1 / (m.opt.timestep * frame_skip)
-        print(f"{rate:5.0f} Hz     {r:<7}" + "  ".join(f"{'yes' if h else 'no':>6}" for h in row))
+        asked = abs(gain[0, 0]) * 0.01
+        print(f"{rate:5.0f} Hz     {r:<7}" + "  ".join(f"{'yes' if h else 'no':>6}" for h in row) + f"   {asked:.2f}")

@@ -165,11 +165,8 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let (config, steps) = (defaults.config, defaults.steps);
     let (h, nu) = (config.horizon, model.nu());
 
-    println!(
-        "MuJoCo {} (bindings built against {})",
-        mpc_core::mujoco::loaded_version(),
-        mpc_core::mujoco::built_version()
-    );
+    // The loaded release is the built one: the first model load checked it.
+    println!("MuJoCo {}", mpc_core::mujoco::loaded_version());
     let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
     let floor = median(&mut floor.clone());
     println!("floor: mj_step in a C loop                {floor:8.3} us per step");
