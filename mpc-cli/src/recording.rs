@@ -218,7 +218,16 @@ pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Resul
 /// the viewer has it.
 pub fn send(rec: RecordingStream, data: &RunData<'_>, to: &str) -> Result<(), String> {
     log_all(&rec, data)?;
-    rec.flush_with_timeout(VIEWER_TIMEOUT).map_err(|e| format!("the viewer at {to} did not take the recording: {e}"))
+    match rec.flush_with_timeout(VIEWER_TIMEOUT) {
+        Ok(()) => Ok(()),
+        Err(e) => {
+            // Dropping a stream whose viewer never answered joins its sender thread, which
+            // waits for that viewer without end (seen once in CI: a 9-minute hang). The
+            // run is about to exit with this error: leave the stream to the exit.
+            std::mem::forget(rec);
+            Err(format!("the viewer at {to} did not take the recording: {e}"))
+        }
+    }
 }
 
 /// Everything a recording holds: the layout, the styles, the summary and every step.
