@@ -7,6 +7,13 @@ rest with the shoulder a little off upright, run for 10 s on the project's own m
 The smallest deviation it cannot catch bounds what a planner has to arrive within (an
 optimal bounded controller may do somewhat better; a sampling planner, worse).
 
+Then a bound that holds for every controller, not only LQR: in the linearisation at the
+top, each unstable mode z = w.x (w a left eigenvector, eigenvalue lam > 0) obeys
+z' = lam z + (w.b) u, so with |u| <= 1 it can be brought back only while
+|z| < |w.b| / lam. Past that, no control in [-1, 1] stops it growing. The tool prints
+that limit for each unstable mode and, for the start it tests (shoulder off upright,
+elbow straight, at rest), the largest shoulder deviation inside every mode's limit.
+
     python3 -m venv v && v/bin/pip install mujoco==3.17.0 scipy
     v/bin/python tools/acrobot-basin.py [mpc-core/models/acrobot.xml]
 """
@@ -57,3 +64,21 @@ for frame_skip in [1, 2, 4]:
         rate = 1 / (m.opt.timestep * frame_skip)
         asked = abs(gain[0, 0]) * 0.01
         print(f"{rate:5.0f} Hz     {r:<7}" + "  ".join(f"{'yes' if h else 'no':>6}" for h in row) + f"   {asked:.2f}")
+
+
+# Every controller: the unstable modes of the continuous-time linearisation at the top.
+a, b = linearised(1)
+a_c, b_c = (a - np.eye(2 * m.nv)) / m.opt.timestep, b / m.opt.timestep
+eigenvalues, left = scipy.linalg.eig(a_c, left=True, right=False)
+print("\nany controller, linearised at the top: each unstable mode z = w.x must stay under |w.b| / lam")
+print("   lam (1/s)   |w.b| / lam   largest shoulder deviation at rest inside it (rad)")
+largest = np.inf
+for lam, w in zip(eigenvalues, left.T):
+    if lam.real <= 0:
+        continue
+    w = w.real
+    limit = abs(w @ b_c[:, 0]) / lam.real
+    shoulder = limit / abs(w[0])
+    largest = min(largest, shoulder)
+    print(f"   {lam.real:9.2f}   {limit:11.4f}   {shoulder:.4f}")
+print(f"no controller in [-1, 1] holds the top from a shoulder deviation past {largest:.3f} rad at rest")
