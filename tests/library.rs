@@ -129,6 +129,37 @@ fn the_controller_is_the_episode_runner_in_a_users_loop() {
 }
 
 #[test]
+fn a_resumed_controller_carries_on_the_same_run_through_another_sim() {
+    use mpc_core::{Controller, PlannerConfig, SeededNoise, Sim};
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    let config = PlannerConfig { samples: 16, ..Default::default() };
+    let mut env = Data::new(&model).unwrap();
+    let mut sim = Sim::new(&model, 1).unwrap();
+    let episode = mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 20, 4, &mut ()).unwrap();
+    // Ten steps through one Sim, then the warm start and noise handed to a controller
+    // over a fresh Sim of two threads: the run goes on as if nothing changed.
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let (mut first, mut second) = (Sim::new(&model, 1).unwrap(), Sim::new(&model, 2).unwrap());
+    let mut controller = Controller::new(&mut first, &task, config.clone(), SeededNoise::new(4)).unwrap();
+    for (step, record) in episode.steps.iter().enumerate() {
+        if step == 10 {
+            let (warm, noise) = controller.into_parts();
+            controller = Controller::resume(&mut second, &task, config.clone(), noise, warm).unwrap();
+        }
+        let action = controller.act(&world.snapshot(), &mut ()).unwrap();
+        assert_eq!(action, record.action, "step {step}");
+        mpc_core::step_model(&mut world, &action, task.frame_skip()).unwrap();
+    }
+    // a warm start of another horizon is refused, not truncated
+    let (warm, noise) = controller.into_parts();
+    let longer = PlannerConfig { horizon: 30, ..config };
+    let err = Controller::resume(&mut first, &task, longer, noise, warm).unwrap_err();
+    assert!(matches!(err, Error::Shape(_)), "{err}");
+}
+
+#[test]
 fn a_nan_control_range_is_a_load_error_not_a_panic_when_clipping() {
     // MuJoCo's compiler rejects a reversed range but lets NaN through (found by hand
     // while fuzzing, fuzz/known/ctrlrange-nan.xml); clipping to it used to panic.

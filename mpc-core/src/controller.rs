@@ -66,6 +66,28 @@ where
         Ok(Controller { sim, task, config, noise, warm, last: None })
     }
 
+    /// A controller that picks up where another left off: `warm` and `noise` from its
+    /// [`Controller::into_parts`], planning now through `sim` (a re-estimated model, say).
+    /// `Err` if the configuration is invalid or `warm` is not `(H, nu)`.
+    pub fn resume(sim: &'a mut Sim<M>, task: &'a T, config: PlannerConfig, noise: N, warm: WarmStart) -> Result<Self> {
+        let mut controller = Controller::new(sim, task, config, noise)?;
+        if warm.mean.dim() != controller.warm.mean.dim() {
+            let (h, nu) = controller.warm.mean.dim();
+            return Err(crate::error::Error::Shape(format!(
+                "a warm start of {:?} for a controller of horizon {h} and {nu} actuators",
+                warm.mean.dim()
+            )));
+        }
+        controller.warm = warm;
+        Ok(controller)
+    }
+
+    /// The warm start the next call would begin from, and the noise source, to carry
+    /// into a [`Controller::resume`].
+    pub fn into_parts(self) -> (WarmStart, N) {
+        (self.warm, self.noise)
+    }
+
     /// Plans from the measured `state` and returns the action to apply now (length nu,
     /// within the actuators' ranges). The plan, and any elites it kept, are then shifted
     /// one tick, with 0 appended, to warm-start the next call.

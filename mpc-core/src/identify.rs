@@ -9,13 +9,12 @@ use std::ops::Deref;
 use std::sync::Arc;
 
 use crate::config::PlannerConfig;
-use crate::controller::clipped;
+use crate::controller::Controller;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, Parameter, State};
 use crate::noise::NoiseSource;
 use crate::observer::Observer;
-use crate::planner::plan;
 use crate::sim::Sim;
 use crate::task::{step_task, Task};
 use crate::warm::WarmStart;
@@ -209,7 +208,7 @@ pub fn run_mpc_identifying<W, T, N>(
     task: &T,
     config: &PlannerConfig,
     steps: usize,
-    mut noise: N,
+    noise: N,
     identify: Identify,
     observer: &mut dyn Observer,
 ) -> Result<(Episode, Identified)>
@@ -225,14 +224,16 @@ where
     let env_start = env.mj_steps();
     let mut sim = Sim::new(Arc::new(base.try_clone()?), threads)?;
     let (mut sim_mj_steps, mut diverged_rollouts) = (0, 0);
-    let mut warm = WarmStart::zeros(config.horizon, nu);
+    let mut carried = (WarmStart::zeros(config.horizon, nu), noise);
     let k = identify.parameters.len();
     let mut estimates = vec![(0, vec![1.0; k])];
     let mut transitions: Vec<Transition> = Vec::new();
     let mut identify_mj_steps = 0;
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
-    for step in 0..steps {
-        if step > 0 && step % identify.every == 0 {
+    // Between re-estimates, one controller over one estimate; its warm start and noise
+    // carry over to the next.
+    for first in (0..steps).step_by(identify.every) {
+        if first > 0 {
             let newest = &transitions[transitions.len().saturating_sub(identify.window)..];
             let last = &estimates.last().expect("the belief is the first").1;
             let (factors, evaluations) =
@@ -240,24 +241,26 @@ where
             identify_mj_steps += (evaluations * newest.len() * task.frame_skip()) as u64;
             sim_mj_steps += sim.mj_steps();
             sim = Sim::new(Arc::new(scaled_all(base, &identify.parameters, &factors)?), threads)?;
-            estimates.push((step, factors));
+            estimates.push((first, factors));
         }
-        let start = env.snapshot();
-        let planned = plan(&mut sim, task, &start, &warm, config, &mut noise, observer)?;
-        observer.on_plan(step, &start, &planned);
-        diverged_rollouts += planned.diverged;
-        warm.mean.assign(&planned.mean);
-        warm.elites = planned.elites;
-        let action: Vec<f64> = clipped(warm.mean.row(0), base.ctrl_ranges());
-        warm.shift();
-        let record = advance_world(env, task, &action, step)?;
-        observer.on_step(step, &record);
-        transitions.push(Transition {
-            before: start,
-            action: record.action.clone(),
-            after: (record.qpos.clone(), record.qvel.clone()),
-        });
-        records.push(record);
+        let (warm, noise) = carried;
+        let mut controller = Controller::resume(&mut sim, task, config.clone(), noise, warm)?;
+        for step in first..(first + identify.every).min(steps) {
+            let start = env.snapshot();
+            let action = controller.act(&start, observer)?;
+            let planned = controller.last_plan().expect("act just planned");
+            observer.on_plan(step, &start, planned);
+            diverged_rollouts += planned.diverged;
+            let record = advance_world(env, task, &action, step)?;
+            observer.on_step(step, &record);
+            transitions.push(Transition {
+                before: start,
+                action: record.action.clone(),
+                after: (record.qpos.clone(), record.qvel.clone()),
+            });
+            records.push(record);
+        }
+        carried = controller.into_parts();
     }
     sim_mj_steps += sim.mj_steps();
     let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
