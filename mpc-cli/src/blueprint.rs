@@ -19,11 +19,22 @@ pub const SCENE_3D_VIEW: &str = "scene 3-D";
 pub const SUMMARY_VIEW: &str = "summary";
 pub const ESTIMATE_VIEW: &str = "identified factors (on the planner's belief)";
 
-/// The layout for a recording whose progress readout is under `progress` (for example
-/// `plots/upright_cos`), with the cartpole's 2-D and 3-D scenes when `cartpole_scene`,
-/// and the 3-D scene drawn from the model's geoms when `model_scene`.
-/// With `estimates`, a chart of the identified factors joins the action and the cost.
-pub fn layout(progress: &str, cartpole_scene: bool, model_scene: bool, estimates: bool) -> Blueprint {
+/// Which views a recording's layout holds: two equal `Panels` make the same layout.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Panels {
+    /// Where the progress readout is logged (for example `plots/upright_cos`).
+    pub progress: &'static str,
+    /// The cartpole's 2-D and 3-D scenes.
+    pub cartpole_scene: bool,
+    /// The 3-D scene drawn from the model's geoms.
+    pub model_scene: bool,
+    /// A chart of the identified factors beside the action and the cost.
+    pub estimates: bool,
+}
+
+/// The layout of `panels`.
+pub fn layout(panels: Panels) -> Blueprint {
+    let Panels { progress, cartpole_scene, model_scene, estimates } = panels;
     let chart = TimeSeriesView::new(PROGRESS_VIEW).with_origin(progress);
     let action = TimeSeriesView::new(ACTION_VIEW).with_origin("plots/action");
     let cost = TimeSeriesView::new(COST_VIEW).with_origin("plots/cost");

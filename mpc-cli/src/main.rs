@@ -102,9 +102,13 @@ fn run(args: &Args) -> Result<(), String> {
     };
     let played = play(&setup, run, args.method.into(), args.seed, observer)?;
     #[cfg(feature = "rerun")]
-    if let Some(error) = live.and_then(|l| l.error) {
-        eprintln!("warning: the live view stopped: {error}");
-    }
+    let sent = live.map(|live| {
+        let (sent, error) = live.finish();
+        if let Some(error) = error {
+            eprintln!("warning: the live view stopped: {error}");
+        }
+        sent
+    });
     let (mpc, random) = (&played.mpc, &played.random);
 
     let report = Report::new(run, args.seed, &setup.source, &played, &task);
@@ -145,7 +149,7 @@ fn run(args: &Args) -> Result<(), String> {
         }
         if let Some(rec) = viewer {
             let to = args.connect.as_deref().unwrap_or("the spawned viewer");
-            recording::send(rec, &data, to)?;
+            recording::send(rec, &data, sent.as_ref(), to)?;
             eprintln!("sent the recording to {to}");
         }
     }

@@ -11,6 +11,7 @@ use rerun::{
     TextDocument, ViewCoordinates,
 };
 
+use crate::blueprint::Panels;
 use crate::capture::StepFan;
 use crate::geom_drawing::log_geoms;
 use crate::model_scene::{ModelScene, Pose};
@@ -190,7 +191,7 @@ fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) ->
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.
 pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
-    log_all(&rec, data)?;
+    log_all(&rec, data, None)?;
     // The footer is written when the last handle drops: flush, drop, then rename.
     rec.flush_blocking().map_err(err)?;
     drop(rec);
@@ -214,10 +215,16 @@ pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Resul
     Ok(Some(rec))
 }
 
-/// Logs the whole recording to a viewer's stream and waits (at most ten seconds) until
-/// the viewer has it.
-pub fn send(rec: RecordingStream, data: &RunData<'_>, to: &str) -> Result<(), String> {
-    log_all(&rec, data)?;
+/// Logs the whole recording to a viewer's stream, less what a live view on that stream
+/// already `sent` (its layout, if it is the same, and its steps), and waits (at most ten
+/// seconds) until the viewer has it.
+pub fn send(
+    rec: RecordingStream,
+    data: &RunData<'_>,
+    sent: Option<&crate::live::Sent>,
+    to: &str,
+) -> Result<(), String> {
+    log_all(&rec, data, sent)?;
     match rec.flush_with_timeout(VIEWER_TIMEOUT) {
         Ok(()) => Ok(()),
         Err(e) => {
@@ -230,23 +237,34 @@ pub fn send(rec: RecordingStream, data: &RunData<'_>, to: &str) -> Result<(), St
     }
 }
 
-/// Everything a recording holds: the layout, the styles, the summary and every step.
-fn log_all(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
+/// The views `data`'s recording opens to.
+pub(crate) fn panels(data: &RunData<'_>) -> Panels {
+    Panels {
+        progress: progress_path(data.task),
+        cartpole_scene: data.scene.is_some(),
+        model_scene: data.model_scene.is_some(),
+        estimates: data.estimates.is_some(),
+    }
+}
+
+/// Everything a recording holds: the layout, the styles, the summary and every step;
+/// after a live view, only what it did not `sent`.
+fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&crate::live::Sent>) -> Result<(), String> {
     rec.set_log_time_enabled(false);
-    let layout = crate::blueprint::layout(
-        progress_path(data.task),
-        data.scene.is_some(),
-        data.model_scene.is_some(),
-        data.estimates.is_some(),
-    );
-    crate::blueprint::send(rec, &layout)?;
+    let panels = panels(data);
+    if sent.map(|s| s.panels) != Some(panels) {
+        crate::blueprint::send(rec, &crate::blueprint::layout(panels))?;
+    }
+    let steps_sent = sent.map_or(0, |s| s.steps);
     log_static_styles(rec, data)?;
     // A fenced block, so the table's columns line up in the viewer's monospace font.
     let summary = format!("```text\n{}```\n", data.summary);
     rec.log_static("summary", &TextDocument::from_markdown(summary)).map_err(err)?;
     for (step, r) in data.mpc.steps.iter().enumerate() {
         rec.set_time_sequence("step", step as i64);
-        log_step(rec, data.task, data.threshold, data.scene.as_ref(), r)?;
+        if step >= steps_sent {
+            log_step(rec, data.task, data.threshold, data.scene.as_ref(), r)?;
+        }
         if let Some((scene, poses)) = &data.model_scene {
             log_model_scene(rec, scene, &poses[step])?;
         }
