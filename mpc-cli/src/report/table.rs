@@ -1,0 +1,119 @@
+//! The chapter's table: the run's settings on one line, mean cost and upright fraction
+//! of MPC and random, then the first upright step, the wall time and the work done.
+
+use std::fmt::Write;
+
+use mpc_core::TaskName;
+
+use super::Report;
+
+impl Report {
+    /// The opt-in settings that are on, for the table's header line; empty for the chapter's.
+    fn options(&self) -> String {
+        let mut s = String::new();
+        if self.task != TaskName::Cartpole.name() {
+            let _ = write!(s, " task={}", self.task);
+        }
+        if let Some(l) = &self.latency {
+            match (l.fixed_steps, l.us_per_mj_step) {
+                (Some(steps), _) => _ = write!(s, " latency={steps}"),
+                (None, Some(us)) => _ = write!(s, " latency=work({us}us/mj_step)->{}", l.max_steps),
+                (None, None) => {}
+            }
+        }
+        if self.realtime.is_some() {
+            s += " realtime";
+        }
+        if let Some(id) = &self.identify {
+            let last = id.estimates.last().map(|e| e.1.clone()).unwrap_or_default();
+            let last: Vec<String> = last.iter().map(|f| format!("{f:.4}")).collect();
+            let _ = write!(s, " identify={}(last {})", id.parameters.join(","), last.join(","));
+        }
+        if !self.ensemble.is_empty() {
+            let (k, risk) = (self.members.unwrap_or(0), self.risk.as_deref().unwrap_or("mean"));
+            let _ = write!(s, " ensemble={}(K={k},risk={risk})", self.ensemble.join(","));
+        }
+        if let Some(preset) = self.preset {
+            let _ = write!(s, " preset={preset}");
+        }
+        if self.noise != "white" {
+            let _ = write!(s, " noise={}(beta={})", self.noise, self.beta);
+        }
+        if self.keep_elites > 0.0 {
+            let _ = write!(s, " keep_elites={}", self.keep_elites);
+        }
+        if self.nominal {
+            s += " nominal";
+        }
+        if self.knots > 0 {
+            let _ = write!(s, " knots={}({})", self.knots, self.interp);
+        }
+        s
+    }
+
+    /// The chapter's table, then the first upright step, the wall time and the work done.
+    pub fn table(&self) -> String {
+        let mut s = String::new();
+        let brk = self.break_.map(|b| format!("  --break {b}")).unwrap_or_default();
+        let _ = writeln!(
+            s,
+            "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{}{brk}",
+            self.seed,
+            self.method,
+            self.horizon,
+            self.samples,
+            self.iters,
+            self.init_std,
+            self.elite_frac,
+            self.temperature,
+            self.steps,
+            self.options()
+        );
+        let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", "upright frac");
+        let _ =
+            writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
+        let _ = writeln!(s, "{:24}{:9.3}{:14.2}", "random (no plan)", self.random.mean_cost, self.random.upright_frac);
+        let first = self.mpc.first_upright_step.map_or("never".to_string(), |t| t.to_string());
+        if self.task == TaskName::Cartpole.name() {
+            let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");
+        } else {
+            let summary = self.task.parse::<TaskName>().map(TaskName::summary).unwrap_or_default();
+            let yes = |b: bool| if b { "yes" } else { "no" };
+            let _ = writeln!(
+                s,
+                "\n(for the {}, \"upright frac\" is the settle window's share at its threshold)",
+                self.task
+            );
+            let _ = writeln!(s, "progress at threshold first at step: {first}");
+            let _ = writeln!(s, "success: MPC {}, random {}  ({summary})", yes(self.success), yes(self.random_success));
+        }
+        let _ = writeln!(
+            s,
+            "MPC episode wall-clock: {:.3} s   mj_step calls: {} (model {} + world {})   {:.3} us per mj_step",
+            self.wall_s,
+            self.mj_steps,
+            self.sim_mj_steps,
+            self.env_mj_steps,
+            1e6 * self.wall_s / self.mj_steps.max(1) as f64
+        );
+        if let Some(rt) = &self.realtime {
+            let age = |a: Option<usize>| a.map_or("-".into(), |a| a.to_string());
+            let _ = writeln!(
+                s,
+                "real time: {} plans ({:.1}/s), plan age p50 {} p99 {} control steps, {} ticks without a new plan, {} late",
+                rt.plans,
+                rt.plans_per_s,
+                age(rt.plan_age_p50),
+                age(rt.plan_age_p99),
+                rt.ticks_without_new_plan,
+                rt.late_ticks
+            );
+        }
+        let plan_model = self.plan_model.as_ref().map(|p| format!("   plan model: {p}")).unwrap_or_default();
+        let _ = writeln!(s, "model: {}{plan_model}   MuJoCo {}", self.model, self.mujoco);
+        if self.diverged_rollouts > 0 {
+            let _ = writeln!(s, "diverged rollouts (scored as infinitely bad): {}", self.diverged_rollouts);
+        }
+        s
+    }
+}
