@@ -105,15 +105,23 @@ fn recorded_noise_replays_the_default_run_bit_for_bit() {
     }
 }
 
-#[test]
-fn the_controller_is_the_episode_runner_in_a_users_loop() {
-    use mpc_core::{Controller, PlannerConfig, SeededNoise, Sim};
+/// A 20-step cartpole episode of seed 4 at N 16, run by `run_mpc`, with what it ran on.
+fn short_episode() -> (Model, Cartpole, mpc_core::PlannerConfig, mpc_core::Episode) {
     let model = cartpole();
     let task = Cartpole::new(&model).unwrap();
-    let config = PlannerConfig { samples: 16, ..Default::default() };
-    let mut env = Data::new(&model).unwrap();
+    let config = mpc_core::PlannerConfig { samples: 16, ..Default::default() };
+    let episode = {
+        let (mut env, mut sim) = (Data::new(&model).unwrap(), mpc_core::Sim::new(&model, 1).unwrap());
+        mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 20, 4, &mut ()).unwrap()
+    };
+    (model, task, config, episode)
+}
+
+#[test]
+fn the_controller_is_the_episode_runner_in_a_users_loop() {
+    use mpc_core::{Controller, SeededNoise, Sim};
+    let (model, task, config, episode) = short_episode();
     let mut sim = Sim::new(&model, 1).unwrap();
-    let episode = mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 20, 4, &mut ()).unwrap();
     // The same episode, driven by hand the way a robot's loop would.
     let mut world = Data::new(&model).unwrap();
     task.reset(&mut world).unwrap();
@@ -131,12 +139,7 @@ fn the_controller_is_the_episode_runner_in_a_users_loop() {
 #[test]
 fn a_resumed_controller_carries_on_the_same_run_through_another_sim() {
     use mpc_core::{Controller, PlannerConfig, SeededNoise, Sim};
-    let model = cartpole();
-    let task = Cartpole::new(&model).unwrap();
-    let config = PlannerConfig { samples: 16, ..Default::default() };
-    let mut env = Data::new(&model).unwrap();
-    let mut sim = Sim::new(&model, 1).unwrap();
-    let episode = mpc_core::run_mpc(&mut env, &mut sim, &task, &config, 20, 4, &mut ()).unwrap();
+    let (model, task, config, episode) = short_episode();
     // Ten steps through one Sim, then the warm start and noise handed to a controller
     // over a fresh Sim of two threads: the run goes on as if nothing changed.
     let mut world = Data::new(&model).unwrap();

@@ -8,7 +8,7 @@ use rand_chacha::ChaCha8Rng;
 use crate::config::PlannerConfig;
 use crate::controller::Controller;
 use crate::error::{Error, Result};
-use crate::mujoco::{Data, Model};
+use crate::mujoco::{Data, Model, State};
 use crate::noise::NoiseSource;
 use crate::observer::Observer;
 use crate::sim::Sim;
@@ -118,6 +118,32 @@ where
     })
 }
 
+/// One tick of the receding-horizon loop: plan from the true state of `env`, show the
+/// plan to `observer`, apply its first action to `env`, score the realised step and show
+/// that too. Returns the state planned from, the step, and how many rollouts diverged.
+pub(crate) fn control_step<M, W, T, N>(
+    controller: &mut Controller<'_, M, T, N>,
+    env: &mut Data<W>,
+    task: &T,
+    step: usize,
+    observer: &mut dyn Observer,
+) -> Result<(State, StepRecord, usize)>
+where
+    M: Deref<Target = Model> + Send,
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let start = env.snapshot();
+    let action = controller.act(&start, observer)?;
+    let planned = controller.last_plan().expect("act just planned");
+    observer.on_plan(step, &start, planned);
+    let diverged = planned.diverged;
+    let record = advance_world(env, task, &action, step)?;
+    observer.on_step(step, &record);
+    Ok((start, record, diverged))
+}
+
 /// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
 /// first action on `env`, score the realised step with the same `state_cost`, shift the
 /// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
@@ -160,13 +186,8 @@ where
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut diverged_rollouts = 0;
     for step in 0..steps {
-        let start = env.snapshot();
-        let action = controller.act(&start, observer)?;
-        let planned = controller.last_plan().expect("act just planned");
-        observer.on_plan(step, &start, planned);
-        diverged_rollouts += planned.diverged;
-        let record = advance_world(env, task, &action, step)?;
-        observer.on_step(step, &record);
+        let (_, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
+        diverged_rollouts += diverged;
         records.push(record);
     }
     let sim_mj_steps = controller.mj_steps() - sim_start;

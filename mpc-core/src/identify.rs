@@ -10,7 +10,7 @@ use std::sync::Arc;
 
 use crate::config::PlannerConfig;
 use crate::controller::Controller;
-use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::episode::{control_step, Episode, PREALLOCATED_STEPS};
 use crate::error::{Error, Result};
 use crate::mujoco::{Data, Model, Parameter, State};
 use crate::noise::NoiseSource;
@@ -246,13 +246,8 @@ where
         let (warm, noise) = carried;
         let mut controller = Controller::resume(&mut sim, task, config.clone(), noise, warm)?;
         for step in first..(first + identify.every).min(steps) {
-            let start = env.snapshot();
-            let action = controller.act(&start, observer)?;
-            let planned = controller.last_plan().expect("act just planned");
-            observer.on_plan(step, &start, planned);
-            diverged_rollouts += planned.diverged;
-            let record = advance_world(env, task, &action, step)?;
-            observer.on_step(step, &record);
+            let (start, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
+            diverged_rollouts += diverged;
             transitions.push(Transition {
                 before: start,
                 action: record.action.clone(),
