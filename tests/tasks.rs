@@ -197,7 +197,6 @@ fn a_bad_task_or_a_model_without_what_it_needs_is_one_clear_error() {
         (&["--task", "particle", "--model", "nogoal.xml"], "not a mocap body"),
         (&["--task", "acrobot", "--model", "noelbow.xml"], "no joint named `elbow`"),
         (&["--task", "double-cartpole", "--model", "onepole.xml"], "no joint named `hinge_2`"),
-        (&["--task", "particle", "--plot", "p.svg"], "poster"),
     ] {
         let out = run_mpc_in(dir.path(), &[args, &["--steps", "3", "--samples", "4", "--no-rrd"]].concat());
         let err = String::from_utf8_lossy(&out.stderr);
@@ -224,5 +223,24 @@ fn the_cli_runs_a_task_at_its_own_defaults_and_reports_success() {
     let text = String::from_utf8_lossy(&list.stdout);
     for task in TaskName::ALL {
         assert!(text.lines().any(|l| l.starts_with(task.name())), "{task} missing from `mpc tasks`: {text}");
+    }
+}
+
+#[test]
+fn every_task_draws_the_poster_of_its_own_progress_readout() {
+    let dir = tempfile::tempdir().unwrap();
+    for (task, readout, threshold) in [
+        ("particle", "minus the distance to the goal, m", "threshold (-0.02)"),
+        ("acrobot", "minus the distance from the tip to the top, m", "threshold (-0.2)"),
+    ] {
+        let file = format!("{task}.svg");
+        let args = ["--task", task, "--steps", "12", "--samples", "8", "--plot", &file, "--plot-step", "5", "--no-rrd"];
+        let out = run_mpc_in(dir.path(), &args);
+        assert!(out.status.success(), "{task}: {}", String::from_utf8_lossy(&out.stderr));
+        let svg = fs::read_to_string(dir.path().join(&file)).unwrap();
+        assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"), "{task}: a whole SVG");
+        for needle in [format!("the {task} · CEM"), format!("predicted {readout}"), threshold.to_string()] {
+            assert!(svg.contains(&needle), "{task}: `{needle}` not in the poster");
+        }
     }
 }

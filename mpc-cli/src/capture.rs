@@ -8,8 +8,9 @@ use ndarray::{Array2, Axis};
 /// One control step's predictions, each a `(H, nq)` array of `qpos` after every step.
 #[derive(Debug, Clone)]
 pub struct StepFan {
-    /// The state the plan started from.
+    /// The state the plan started from: its positions and its time.
     pub start_qpos: Vec<f64>,
+    pub start_time: f64,
     /// The first `fan_out` rollouts of the first iteration.
     pub fan: Vec<Array2<f64>>,
     /// The lowest-cost rollout of the last iteration: the plan the planner leaned on.
@@ -47,6 +48,11 @@ impl Observer for FanOutCapture {
 
     fn on_plan(&mut self, _step: usize, start: &State, _plan: &Plan) {
         let best = self.best.take().expect("on_iteration ran before on_plan");
-        self.steps.push(StepFan { start_qpos: start.qpos.clone(), fan: std::mem::take(&mut self.fan), best });
+        self.steps.push(StepFan {
+            start_qpos: start.qpos.clone(),
+            start_time: start.time,
+            fan: std::mem::take(&mut self.fan),
+            best,
+        });
     }
 }

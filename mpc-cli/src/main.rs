@@ -18,6 +18,7 @@ mod plot;
 #[cfg(feature = "rerun")]
 mod recording;
 mod report;
+#[cfg(feature = "rerun")]
 mod scene;
 mod serve;
 mod sweep;
@@ -35,6 +36,7 @@ use crate::capture::FanOutCapture;
 use crate::output::PendingFile;
 use crate::play::{play, validated_config, Setup};
 use crate::report::Report;
+#[cfg(feature = "rerun")]
 use crate::scene::Scene;
 use crate::trajectory::trajectory_csv;
 
@@ -55,9 +57,6 @@ fn reserve_recording(args: &Args) -> Result<Option<PendingFile>, String> {
 fn run(args: &Args) -> Result<(), String> {
     let run = &args.run;
     validated_config(run, args.method.into())?;
-    if args.plot.is_some() && run.task_name()? != mpc_core::TaskName::Cartpole {
-        return Err(format!("--plot draws the cartpole's poster; the {} has none yet", run.task));
-    }
     if args.plot.is_some() && run.realtime {
         return Err("--plot draws the planner's fan-out, which a --realtime run does not record".into());
     }
@@ -83,6 +82,7 @@ fn run(args: &Args) -> Result<(), String> {
     #[cfg(not(feature = "rerun"))]
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
+    #[cfg(feature = "rerun")]
     let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
     #[cfg(feature = "rerun")]
     let mut live = match &viewer {
@@ -120,8 +120,10 @@ fn run(args: &Args) -> Result<(), String> {
         }
         file.commit_bytes(csv.as_bytes())?;
     }
-    if let (Some(file), Some(scene)) = (poster, &scene) {
-        plot::poster(file, scene, mpc, random, &capture.steps[args.plot_step], args.plot_step, &report)?;
+    if let Some(file) = poster {
+        let readout =
+            plot::Readout::of(&setup.model, &task, &capture.steps[args.plot_step]).map_err(|e| e.to_string())?;
+        plot::poster(file, &readout, mpc, random, args.plot_step, &report)?;
     }
     #[cfg(feature = "rerun")]
     if recording.is_some() || viewer.is_some() {

@@ -7,7 +7,6 @@ use mpc_core::{BuiltinTask, Cartpole, Data, Model};
 pub struct Scene {
     pub task: Cartpole,
     /// Hinge to tip, m: the `tip` site's height with the pole upright, else 1 m.
-    #[cfg_attr(not(feature = "rerun"), allow(dead_code))] // read by the recording only
     pub pole_length: f64,
 }
 
@@ -28,19 +27,12 @@ impl Scene {
     }
 
     /// Cart position along the rail.
-    #[cfg_attr(not(feature = "rerun"), allow(dead_code))]
     pub fn cart_x(&self, qpos: &[f64]) -> f64 {
         qpos[self.task.slider]
     }
 
-    /// Upright cos of a state: +1 up, -1 hanging down.
-    pub fn task_cos(&self, qpos: &[f64]) -> f64 {
-        qpos[self.task.hinge].cos()
-    }
-
     /// Pole tip `(x, z)`: the hinge turns the pole about y, so angle 0 points up (+z)
     /// and a positive angle leans it toward +x.
-    #[cfg_attr(not(feature = "rerun"), allow(dead_code))]
     pub fn tip(&self, qpos: &[f64]) -> [f64; 2] {
         let (x, theta) = (qpos[self.task.slider], qpos[self.task.hinge]);
         [x + self.pole_length * theta.sin(), self.pole_length * theta.cos()]

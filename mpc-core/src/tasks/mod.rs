@@ -119,6 +119,17 @@ impl TaskName {
         }
     }
 
+    /// What its progress readout ([`Task::progress`]) measures, for axis labels.
+    pub fn progress_name(self) -> &'static str {
+        match self {
+            TaskName::Cartpole => "upright cos",
+            TaskName::Acrobot => "minus the distance from the tip to the top, m",
+            TaskName::DoubleCartpole => "min of the two poles' upright cos",
+            TaskName::Particle => "minus the distance to the goal, m",
+            TaskName::Walker => "torso height, m",
+        }
+    }
+
     /// Its defaults: the chapter's for the cartpole; for the others, what they need.
     pub fn defaults(self) -> TaskDefaults {
         let chapter = PlannerConfig::default();
