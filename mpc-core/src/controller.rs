@@ -68,14 +68,16 @@ where
 
     /// A controller that picks up where another left off: `warm` and `noise` from its
     /// [`Controller::into_parts`], planning now through `sim` (a re-estimated model, say).
-    /// `Err` if the configuration is invalid or `warm` is not `(H, nu)`.
+    /// `Err` if the configuration is invalid or `warm` (its mean and any elites) is not `(H, nu)`.
     pub fn resume(sim: &'a mut Sim<M>, task: &'a T, config: PlannerConfig, noise: N, warm: WarmStart) -> Result<Self> {
         let mut controller = Controller::new(sim, task, config, noise)?;
-        if warm.mean.dim() != controller.warm.mean.dim() {
-            let (h, nu) = controller.warm.mean.dim();
+        let (h, nu) = controller.warm.mean.dim();
+        let (_, elite_h, elite_nu) = warm.elites.dim();
+        if warm.mean.dim() != (h, nu) || (warm.elites.len_of(ndarray::Axis(0)) > 0 && (elite_h, elite_nu) != (h, nu)) {
             return Err(crate::error::Error::Shape(format!(
-                "a warm start of {:?} for a controller of horizon {h} and {nu} actuators",
-                warm.mean.dim()
+                "a warm start of {:?} (elites {:?}) for a controller of horizon {h} and {nu} actuators",
+                warm.mean.dim(),
+                warm.elites.dim()
             )));
         }
         controller.warm = warm;
