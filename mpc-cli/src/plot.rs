@@ -71,6 +71,9 @@ impl Readout {
             .chain([self.threshold])
             .filter(|v| v.is_finite());
         let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+        if !(lo.is_finite() && hi.is_finite()) {
+            return (-1.0, 1.0); // nothing finite to plot: any range shows that
+        }
         let pad = 0.05 * (hi - lo).max(1e-6);
         (lo - pad, hi + pad)
     }
