@@ -32,6 +32,7 @@ impl Readout {
     /// velocities zero (the paths hold positions only).
     pub fn of(model: &Model, task: &BuiltinTask, fan: &StepFan) -> mpc_core::Result<Readout> {
         let mut data = Data::new(model)?;
+        task.reset(&mut data)?; // what the task sets once (a fixed goal, say) is set here too
         let period = model.timestep() * task.frame_skip() as f64;
         let mut state = data.snapshot();
         // `steps_in`: how many control steps after the start the step that led here began.
