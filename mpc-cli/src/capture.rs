@@ -8,8 +8,9 @@ use ndarray::{Array2, Axis};
 /// One control step's predictions, each a `(H, nq)` array of `qpos` after every step.
 #[derive(Debug, Clone)]
 pub struct StepFan {
-    /// The state the plan started from: its positions and its time.
+    /// The positions the plan started from.
     pub start_qpos: Vec<f64>,
+    /// The time the plan started at, s (where a moving goal was then).
     pub start_time: f64,
     /// The first `fan_out` rollouts of the first iteration.
     pub fan: Vec<Array2<f64>>,

@@ -248,7 +248,7 @@ pub(crate) fn panels(data: &RunData<'_>) -> Panels {
 }
 
 /// Everything a recording holds: the layout, the styles, the summary and every step;
-/// after a live view, only what it did not `sent`.
+/// after a live view, less what that view has `sent` already.
 fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&crate::live::Sent>) -> Result<(), String> {
     rec.set_log_time_enabled(false);
     let panels = panels(data);
