@@ -19,8 +19,6 @@ pub struct Readout {
     pub best: Vec<f64>,
     /// The threshold of success.
     pub threshold: f64,
-    /// The cartpole's poster keeps the chapter's words and its fixed cos axis.
-    pub chapter: bool,
     /// The task, for the titles.
     pub task: TaskName,
 }
@@ -52,19 +50,18 @@ impl Readout {
         };
         let fans = fan.fan.iter().map(&mut series).collect::<mpc_core::Result<Vec<_>>>()?;
         let best = series(&fan.best)?;
-        let name = task.name();
-        Ok(Readout {
-            fan: fans,
-            best,
-            threshold: task.success_threshold(),
-            chapter: name == TaskName::Cartpole,
-            task: name,
-        })
+        Ok(Readout { fan: fans, best, threshold: task.success_threshold(), task: task.name() })
+    }
+
+    /// Whether this is the cartpole's poster, which keeps the chapter's words and its
+    /// fixed cos axis.
+    fn chapter(&self) -> bool {
+        self.task == TaskName::Cartpole
     }
 
     /// The y range: the cartpole's cos from -1 to 1; any other task's, what it plots.
     fn y_range(&self, mpc: &Episode, random: &Episode) -> (f64, f64) {
-        if self.chapter {
+        if self.chapter() {
             return (-1.05, 1.05);
         }
         let values = (self.fan.iter().flatten().chain(&self.best).copied())
@@ -138,7 +135,7 @@ pub fn poster(
         // Right: the realised episode against the no-plan baseline.
         let n = mpc.steps.len();
         let first = report.mpc.first_upright_step;
-        let title = match (readout.chapter, first) {
+        let title = match (readout.chapter(), first) {
             (true, Some(t)) => format!("the swing-up · {method} · upright @ step {t}"),
             (true, None) => format!("the swing-up · {method} · never upright"),
             (false, Some(t)) => format!("the {} · {method} · at threshold @ step {t}", readout.task),
@@ -168,7 +165,7 @@ pub fn poster(
         chart
             .draw_series(LineSeries::new(line(mpc), RGBColor(235, 120, 30).stroke_width(3)))
             .map_err(err)?
-            .label(if readout.chapter {
+            .label(if readout.chapter() {
                 format!("{method}: cost {:.3}, upright frac {:.2}", report.mpc.mean_cost, report.mpc.upright_frac)
             } else {
                 let success = if report.success { "success" } else { "no success" };
@@ -178,7 +175,7 @@ pub fn poster(
         chart
             .draw_series(DashedLineSeries::new([(0.0, threshold), (n as f64, threshold)], 6, 4, RED.stroke_width(1)))
             .map_err(err)?
-            .label(if readout.chapter {
+            .label(if readout.chapter() {
                 "upright (cos >= 0.9)".to_string()
             } else {
                 format!("threshold ({threshold})")
