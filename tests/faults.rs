@@ -111,13 +111,14 @@ proptest! {
         beta in prop_oneof![-1.0f64..6.0, Just(f64::NAN)],
         keep_elites in prop_oneof![-0.5f64..1.5, Just(f64::NAN)],
         knots in 0usize..14,
+        gradient_iters in 0usize..2,
         (nominal, colored, linear) in any::<(bool, bool, bool)>(),
     ) {
         let noise = if colored { NoiseKind::Colored } else { NoiseKind::White };
         let interp = if linear { Interp::Linear } else { Interp::Zero };
         let config = PlannerConfig {
             method, horizon, samples, iters, init_std, elite_frac, temperature,
-            noise, beta, keep_elites, nominal, knots, interp,
+            noise, beta, keep_elites, nominal, knots, interp, gradient_iters,
         };
         let model = cartpole();
         let task = Cartpole::new(&model).unwrap();

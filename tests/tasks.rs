@@ -4,7 +4,7 @@
 
 use std::fs;
 
-use mpc_core::{run_mpc, run_random, Data, Episode, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
+use mpc_core::{run_mpc, run_random, Data, Episode, Method, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
 use mpc_swingup::{asset, run_mpc_in};
 
 fn load(task: TaskName) -> (Model, mpc_core::BuiltinTask) {
@@ -65,7 +65,7 @@ fn the_particle_tracks_its_moving_goal_and_random_does_not() {
 
 #[test]
 fn the_acrobot_planner_pumps_energy_in_and_random_does_not() {
-    let config = PlannerConfig { samples: 32, ..TaskName::Acrobot.defaults().config };
+    let config = PlannerConfig { method: Method::Ps, ..TaskName::Acrobot.defaults().config };
     let steps = 60;
     let mpc = episode(TaskName::Acrobot, &config, steps, 0, 2);
     let rand = random(TaskName::Acrobot, steps, 0);
@@ -74,6 +74,20 @@ fn the_acrobot_planner_pumps_energy_in_and_random_does_not() {
     assert!(best(&mpc) > -2.5, "the tip never came within 2.5 m of the top: {}", best(&mpc));
     assert!(best(&rand) < -3.5, "random lifted the tip to {}", best(&rand));
     assert!(mpc.metrics(-0.2).mean_cost < rand.metrics(-0.2).mean_cost);
+}
+
+/// The acrobot's top is held by the gradient step (`gradient_iters`), not by sampling:
+/// the same samples without it never stay there.
+#[test]
+fn the_acrobot_is_caught_and_held_at_the_top_with_the_gradient_step_only() {
+    let defaults = PlannerConfig { method: Method::Ps, ..TaskName::Acrobot.defaults().config };
+    assert_eq!(defaults.gradient_iters, 2);
+    let (steps, window) = (400, 100);
+    let held = |e: &Episode| e.progress()[steps - window..].iter().all(|&p| p >= -0.2);
+    let with = episode(TaskName::Acrobot, &defaults, steps, 5, 2);
+    assert!(held(&with), "with iLQR the tip left the top in the last {window} steps");
+    let without = episode(TaskName::Acrobot, &PlannerConfig { gradient_iters: 0, ..defaults }, steps, 5, 2);
+    assert!(!held(&without), "sampling alone held the top");
 }
 
 #[test]
@@ -218,7 +232,7 @@ fn the_cli_runs_a_task_at_its_own_defaults_and_reports_success() {
     assert_eq!(v["random_success"], false);
     let out = run_mpc_in(dir.path(), &["--task", "acrobot", "--steps", "2", "--samples", "4", "--json", "--no-rrd"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!((v["horizon"].as_u64(), v["knots"].as_u64()), (Some(50), Some(10)), "the acrobot's own defaults");
+    assert_eq!((v["horizon"].as_u64(), v["gradient_iters"].as_u64()), (Some(100), Some(2)), "the acrobot's own");
     let list = run_mpc_in(dir.path(), &["tasks"]);
     let text = String::from_utf8_lossy(&list.stdout);
     for task in TaskName::ALL {

@@ -88,6 +88,9 @@ pub struct PlannerConfig {
     pub knots: usize,
     /// How the actions between knots are filled in.
     pub interp: Interp,
+    /// iLQR iterations on the sampled plan after the sampling ones ([`crate::ilqr`]);
+    /// 0 samples only, the chapter's.
+    pub gradient_iters: usize,
 }
 
 impl Default for PlannerConfig {
@@ -106,6 +109,7 @@ impl Default for PlannerConfig {
             nominal: false,
             knots: 0,
             interp: Interp::Linear,
+            gradient_iters: 0,
         }
     }
 }

@@ -42,6 +42,7 @@ pub mod ensemble;
 pub mod episode;
 pub mod error;
 pub mod identify;
+pub mod ilqr;
 pub mod latency;
 pub mod mujoco;
 pub mod noise;

@@ -7,7 +7,7 @@
 //! predictive sampling, [`ps_update`], as a third); everything around them is
 //! identical: the course's "same file, one idea differs". The opt-in settings (colored
 //! noise, kept elites, the nominal, spline knots) change what is sampled and remembered,
-//! not the loop.
+//! not the loop; `gradient_iters` adds iLQR steps on the result ([`crate::ilqr`]).
 
 use std::ops::Deref;
 
@@ -103,6 +103,10 @@ where
         first_samples.get_or_insert(samples);
     }
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
+    if config.gradient_iters > 0 {
+        // opt-in: iLQR steps from where the sampling ended (one data, so thread-count free)
+        mean = crate::ilqr::refine(sim.data_mut(), task, start, mean.view(), config.gradient_iters)?;
+    }
     Ok(Plan { mean, elites: kept, first_samples, diverged })
 }
 

@@ -128,6 +128,9 @@ pub struct RunArgs {
     /// How the actions between knots are filled in: held (zero) or straight lines (linear).
     #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
     pub interp: InterpArg,
+    /// iLQR iterations on the sampled plan at every control step (finite differences through the model); 0 samples only.
+    #[arg(long, default_value_t = 0)]
+    pub gradient_iters: usize,
     /// Plan over an ensemble: a parameter of the planner's model and the range of factors
     /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
     #[arg(long, value_name = "NAME=LO..HI", value_parser = parse_ensemble)]
@@ -262,6 +265,7 @@ impl RunArgs {
             nominal: self.nominal,
             knots: self.knots,
             interp: self.interp.into(),
+            gradient_iters: self.gradient_iters,
         };
         let base = PlannerConfig { method, ..self.task_name().unwrap_or_default().defaults().config };
         let mut config = preset.map_or(base.clone(), |p| p.apply(base));
@@ -273,7 +277,7 @@ impl RunArgs {
             )*};
         }
         given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
-        given_wins!(noise, beta, keep_elites, nominal, knots, interp);
+        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

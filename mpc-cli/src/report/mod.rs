@@ -34,6 +34,8 @@ pub struct Report {
     pub nominal: bool,
     pub knots: usize,
     pub interp: &'static str,
+    /// iLQR iterations after the sampling ones, per control step (0: sampling only).
+    pub gradient_iters: usize,
     pub steps: usize,
     pub model: String,
     /// The MuJoCo release that ran it, e.g. "2.2.2".
@@ -92,6 +94,7 @@ impl Report {
             nominal: config.nominal,
             knots: config.knots,
             interp: config.interp.name(),
+            gradient_iters: config.gradient_iters,
             steps: run.steps,
             model: model.to_string(),
             mujoco: mpc_core::mujoco::loaded_version(),

@@ -48,6 +48,9 @@ impl Report {
         if self.knots > 0 {
             let _ = write!(s, " knots={}({})", self.knots, self.interp);
         }
+        if self.gradient_iters > 0 {
+            let _ = write!(s, " gradient_iters={}", self.gradient_iters);
+        }
         s
     }
 

@@ -18,6 +18,7 @@ use crate::error::{Error, Result};
 mod data;
 mod geoms;
 mod readouts;
+mod tangent;
 pub use data::{Data, State};
 pub use geoms::{Geom, GeomShape};
 pub use readouts::{Mocap, Sensor};

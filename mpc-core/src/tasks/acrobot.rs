@@ -86,6 +86,12 @@ impl Acrobot {
         let [x, z] = self.tip(data);
         x.hypot(2.0 * LINK - z)
     }
+
+    /// The energy short of standing still at the top, in metres of lift (energy / m g).
+    pub fn energy_short<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
+        let [potential, kinetic] = data.energy();
+        (potential + kinetic - self.top_energy) / self.weight
+    }
 }
 
 impl Task for Acrobot {
@@ -105,8 +111,7 @@ impl Task for Acrobot {
 
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         let [x, z] = self.tip(data);
-        let [potential, kinetic] = data.energy();
-        let short = (potential + kinetic - self.top_energy) / self.weight;
+        let short = self.energy_short(data);
         let velocity = [data.qvel()[self.shoulder_dof], data.qvel()[self.elbow_dof]];
         COST.cost([&[x, 2.0 * LINK - z], &[short], &velocity, action])
     }

@@ -135,10 +135,22 @@ impl TaskName {
         let chapter = PlannerConfig::default();
         match self {
             TaskName::Cartpole => TaskDefaults { steps: 120, config: chapter },
-            // 2 s ahead (50 steps of 40 ms) on 10 linear knots, as MJPC plans it.
-            TaskName::Acrobot => {
-                TaskDefaults { steps: 250, config: PlannerConfig { horizon: 50, knots: 10, ..chapter } }
-            }
+            // 4 s ahead (100 steps of 40 ms), 16 samples of one refinement, then two
+            // iLQR steps on the result, over 20 s: sampling alone cannot hold the top
+            // (README, "Beyond the cartpole"). No knots: the gradient's plan is per step,
+            // and a spline would re-fit it every control step. Predictive sampling holds
+            // every seed; CEM and MPPI average the gradient's plan away.
+            TaskName::Acrobot => TaskDefaults {
+                steps: 500,
+                config: PlannerConfig {
+                    horizon: 100,
+                    samples: 16,
+                    iters: 1,
+                    init_std: 0.3,
+                    gradient_iters: 2,
+                    ..chapter
+                },
+            },
             // hydrax's 1 s ahead (50 steps of 20 ms) on 4 knots; 128 samples, and a
             // narrower start (0.3 of gear 20) than the chapter's 1.0, which loses the
             // balance on about half the seeds (README, "Beyond the cartpole").
