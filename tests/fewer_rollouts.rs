@@ -274,3 +274,21 @@ fn budget_starts_with_the_chapters_default_as_the_reference() {
     let text = String::from_utf8(table.stdout).unwrap();
     assert!(text.lines().nth(1).unwrap().contains("no N up to 64 held all 1 seeds"), "{text}");
 }
+
+/// A gradient step adds `mj_step`s of its own (finite differences, line search), which
+/// N x H x iters does not count: the shares are read against what the default measured.
+#[test]
+fn budget_reads_shares_against_the_defaults_measured_work_with_a_gradient_step() {
+    let args = ["budget", "--task", "particle", "--gradient-iters", "1", "--seeds", "0", "--methods", "cem"];
+    let grid = ["--presets", "chapter", "--sample-grid", "64", "--iter-grid", "2", "--json", "--threads", "1"];
+    let out = run_bin(&[&args[..], &grid].concat());
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows: Vec<Value> =
+        String::from_utf8(out.stdout).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(rows.len(), 2, "{rows:?}");
+    let sampling_only = 250 * 2 * 25 * 64 * 2;
+    for row in &rows {
+        assert!(row["model_mj_steps"].as_u64().expect("the particle holds seed 0") > sampling_only, "{row}");
+        assert_eq!(row["share_of_default"].as_f64(), Some(1.0), "the same settings as the default: {row}");
+    }
+}

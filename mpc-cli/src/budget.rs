@@ -53,9 +53,11 @@ pub struct Row {
     pub iters: usize,
     /// The smallest N that held on every seed; `None` when no N on the grid did.
     pub samples: Option<usize>,
-    /// Model (planner) `mj_step`s of one episode at that N.
+    /// Model (planner) `mj_step`s of one episode at that N, the mean over the seeds
+    /// (they differ only when a gradient step's line search takes more tries on some).
     pub model_mj_steps: Option<u64>,
-    /// `model_mj_steps` over the chapter's default episode's (N 64, H 25, iters 2).
+    /// `model_mj_steps` over the task's default episode's: what the first default row
+    /// that held measured, else N x H x iters rollouts of every control step.
     pub share_of_default: Option<f64>,
     /// Means over the seeds at that N.
     pub mean_cost: Option<f64>,
@@ -107,11 +109,11 @@ fn try_samples(
         }
         let up = metrics.first_upright_step.unwrap_or(0);
         (cost, first, wall) = (cost + metrics.mean_cost, first + up as f64, wall + played.wall_s);
-        model_mj_steps = played.mpc.sim_mj_steps;
+        model_mj_steps += played.mpc.sim_mj_steps;
     }
     let n = seeds.len() as f64;
     Ok(Some(Passed {
-        model_mj_steps,
+        model_mj_steps: (model_mj_steps as f64 / n).round() as u64,
         mean_cost: cost / n,
         first_upright_mean: first / n,
         wall_ms_mean: 1e3 * wall / n,
@@ -153,8 +155,12 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
         }
     }
     let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
-    let default_steps =
+    // The shares' reference: the default's model work, N x H rollouts of every control
+    // step's iterations; the first default row that passes replaces it with what it
+    // measured, which is the same number unless a gradient step adds its own.
+    let mut default_steps =
         (args.run.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
+    let mut measured_default = false;
 
     let bar = progress_bar(searches.len());
     if !args.json {
@@ -171,6 +177,9 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
                 found = Some((samples, passed));
                 break;
             }
+        }
+        if let (false, "default", Some((_, passed))) = (measured_default, search.label, &found) {
+            (default_steps, measured_default) = (passed.model_mj_steps as f64, true);
         }
         let row = row(&search, found, default_steps, args.seeds.len());
         if args.json {

@@ -28,7 +28,7 @@ use crate::task::{step_task, Task};
 
 /// Step of the forward differences through the dynamics.
 const DYNAMICS_EPS: f64 = 1e-6;
-/// Step of the central differences of the cost (its Hessian is a second difference).
+/// Step of the finite differences of the cost (its Hessian is a second difference).
 const COST_EPS: f64 = 1e-4;
 /// Added to the actions' Hessian before it is inverted; grown tenfold while that fails.
 const REGULARISATION: f64 = 1e-2;
@@ -236,7 +236,10 @@ where
 /// Gradient and convex Hessian of the cost after a step, `state_cost(y, u)`, in
 /// `z = (dy, du)` around the state `after` and `action`: central differences for the
 /// gradient and the Hessian's diagonal, forward ones across it (1 + 2 nz + nz(nz - 1)/2
-/// evaluations, each a restore of a moved state).
+/// evaluations, each a restore of a moved state). A restore recomputes what the cost
+/// reads (`mj_forward`) at the moved state itself, where a rollout scores the data as
+/// `mj_step` leaves it, its derived quantities (site positions, energy) one physics step
+/// old: the fit is of the cost at the state, and the line search judges by the rollout's.
 fn fit_cost<M, T>(data: &mut Data<M>, task: &T, after: &State, action: &[f64]) -> Result<(DVector<f64>, DMatrix<f64>)>
 where
     M: Deref<Target = Model>,

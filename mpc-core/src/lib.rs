@@ -9,17 +9,19 @@
 //! 3. **Refine** the sampling distribution toward the good plans, a couple of times:
 //!    CEM refits a Gaussian to the elites ([`cem_update`]), MPPI takes a softmax-weighted
 //!    mean ([`mppi_update`]), predictive sampling keeps the best ([`ps_update`]). That is
-//!    the only place they differ: see [`plan`].
+//!    the only place they differ: see [`plan`]. Opt-in, a few gradient steps can follow
+//!    (iLQR through the same model, [`ilqr`]): what catches a balance sampling cannot aim at.
 //! 4. **Execute** only the first action on the world, and re-plan from where it lands
 //!    ([`Controller`] in your own loop, or [`run_mpc`] for a whole episode).
 //!
 //! The pieces: [`mujoco`] (safe [`Model`] and [`Data`] handles, the only `unsafe` of the
 //! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
-//! (see every iteration), [`task`] (the trait a task implements), [`cost`] (a cost as a
-//! short table of terms), [`latency`] (planning that takes time: a plan used L steps
-//! after its state, reproducibly), [`ensemble`] (planning over what the model does
-//! not know), [`identify`] (learning it while acting) and [`tasks`]: the chapter's [`cartpole`] and the
-//! others, one file each. To write your own task, start from any file in `tasks/`.
+//! (see every iteration), [`ilqr`] (the gradient step), [`task`] (the trait a task
+//! implements), [`cost`] (a cost as a short table of terms), [`latency`] (planning that
+//! takes time: a plan used L steps after its state, reproducibly), [`ensemble`]
+//! (planning over what the model does not know), [`identify`] (learning it while
+//! acting) and [`tasks`]: the chapter's [`cartpole`] and the others, one file each. To
+//! write your own task, start from any file in `tasks/`.
 //!
 //! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, PlannerConfig, Sim, Task, TaskName};
