@@ -171,7 +171,10 @@ fn list_tasks() {
     for task in mpc_core::TaskName::ALL {
         let d = task.defaults();
         let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
-        println!("{:width$}  steps {:3}  H {:3}{knots:9}  {}", task.name(), d.steps, d.config.horizon, task.summary());
+        let gradient =
+            if d.config.gradient_iters > 0 { format!(" iLQR {}", d.config.gradient_iters) } else { String::new() };
+        let (steps, h) = (d.steps, d.config.horizon);
+        println!("{:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {}", task.name(), task.summary());
     }
 }
 
