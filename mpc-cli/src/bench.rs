@@ -94,6 +94,17 @@ fn episode_floor_us(model: &Model, task: &impl Task, episode: &Episode, n: usize
     Ok(1e6 * t0.elapsed().as_secs_f64() / (replays * per_replay) as f64)
 }
 
+/// The floor of `mj_forward`, which every restore (a rollout's start, each of the
+/// gradient step's cost evaluations) runs: `n` calls on one data at `state`, us per call.
+fn forward_floor_us(model: &Model, state: &mpc_core::State, n: usize) -> mpc_core::Result<f64> {
+    let mut data = Data::new(model)?;
+    data.restore(state)?;
+    (0..1000).try_for_each(|_| data.forward())?; // warm up
+    let t0 = Instant::now();
+    (0..n).try_for_each(|_| data.forward())?;
+    Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
+}
+
 /// A start in the middle of a swing, where plans are not trivial.
 fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::State> {
     let mut data = Data::new(model)?;
@@ -179,6 +190,9 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     println!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
 
     let start = mid_swing(&model, &task).map_err(err)?;
+    let forward_floors = (0..3).map(|_| forward_floor_us(&model, &start, 200_000));
+    let forward_floor = median(&mut forward_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
+    println!("floor: mj_forward at a mid-swing state    {forward_floor:8.3} us per call");
     let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
     let mut data = Data::new(&model).map_err(err)?;
     let reps = 2000;
@@ -223,7 +237,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         let mut last_s = f64::NAN;
         for &threads in &args.threads {
             let mut times = Vec::new();
-            let mut mj_steps = 0;
+            let (mut mj_steps, mut forwards) = (0, 0);
             for _ in 0..args.repeats {
                 let mut env = Data::new(&model).map_err(err)?;
                 let mut sim = Sim::new(&model, threads).map_err(err)?;
@@ -231,6 +245,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 let ep = run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?;
                 times.push(t0.elapsed().as_secs_f64());
                 mj_steps = ep.sim_mj_steps + ep.env_mj_steps;
+                forwards = sim.mj_forwards();
             }
             let s = median(&mut times);
             let us = 1e6 * s / mj_steps as f64;
@@ -238,9 +253,10 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             one_thread_s.get_or_insert(s);
             last_s = s;
             println!(
-                "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path{speedup}",
+                "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path, {:.2}x with its {forwards} mj_forwards{speedup}",
                 s / (mj_steps as f64 * floor * 1e-6),
-                s / (mj_steps as f64 * path_floor * 1e-6)
+                s / (mj_steps as f64 * path_floor * 1e-6),
+                s / ((mj_steps as f64 * path_floor + forwards as f64 * forward_floor) * 1e-6)
             );
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }

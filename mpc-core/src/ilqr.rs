@@ -381,6 +381,26 @@ mod tests {
         }
     }
 
+    /// The README's count: per horizon step, nx + nu + 1 restores for the dynamics and
+    /// 1 + 2 nz + nz (nz - 1) / 2 for the cost (acrobot: 6 + 21), one for the nominal
+    /// rollout and one per line-search try; a sampling rollout restores once.
+    #[test]
+    fn the_planners_forwards_are_counted_as_the_readme_counts_them() {
+        let model = TaskName::Acrobot.model().unwrap();
+        let (task, start) = acrobot_at(&model, 0.3);
+        let mut sim = crate::Sim::new(&model, 2).unwrap();
+        let config = crate::PlannerConfig { samples: 8, iters: 2, horizon: 20, ..Default::default() };
+        let warm = crate::WarmStart::zeros(20, 1);
+        let mut noise = crate::SeededNoise::new(0);
+        crate::plan(&mut sim, &task, &start, &warm, &config, &mut noise, &mut ()).unwrap();
+        assert_eq!(sim.mj_forwards(), 16, "one restore a rollout");
+        let with_gradient = crate::PlannerConfig { gradient_iters: 1, ..config };
+        crate::plan(&mut sim, &task, &start, &warm, &with_gradient, &mut noise, &mut ()).unwrap();
+        let spent = sim.mj_forwards() - 16 - 16;
+        let tries = spent - 1 - 20 * (6 + 21);
+        assert!((1..=STEP_LENGTHS.len() as u64).contains(&tries), "{spent} forwards: {tries} line-search tries");
+    }
+
     #[test]
     fn the_cost_fit_is_made_convex_and_left_alone_when_it_is() {
         let saddle = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -2.0]);

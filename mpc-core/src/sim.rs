@@ -138,6 +138,12 @@ impl<M: Deref<Target = Model>> Sim<M> {
         self.workers.iter().flatten().map(Data::mj_steps).sum()
     }
 
+    /// `mj_forward` calls made by all workers (every rollout's restore, and the
+    /// gradient step's finite differences of the cost).
+    pub fn mj_forwards(&self) -> u64 {
+        self.workers.iter().flatten().map(Data::mj_forwards).sum()
+    }
+
     /// The first worker's data (of the first member): the sim of a single-threaded planner.
     pub fn data_mut(&mut self) -> &mut Data<M> {
         &mut self.workers[0][0]

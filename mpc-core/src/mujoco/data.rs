@@ -33,6 +33,7 @@ pub struct Data<M: Deref<Target = Model>> {
     model: M,
     ptr: NonNull<sys::mjData>,
     mj_steps: u64,
+    mj_forwards: u64,
 }
 
 // SAFETY: the mjData is owned exclusively by this value; moving it to another thread
@@ -63,7 +64,7 @@ impl<M: Deref<Target = Model>> Data<M> {
         // catches an allocation error raised by mj_makeData.
         let rc = unsafe { sys::mjshim_make_data(model.ptr.as_ptr(), &mut raw) };
         match NonNull::new(raw) {
-            Some(ptr) if rc == 0 => Ok(Data { model, ptr, mj_steps: 0 }),
+            Some(ptr) if rc == 0 => Ok(Data { model, ptr, mj_steps: 0, mj_forwards: 0 }),
             _ => Err(Error::Mujoco(last_error())),
         }
     }
@@ -85,6 +86,11 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// Number of `mj_step` calls made on this data since it was made.
     pub fn mj_steps(&self) -> u64 {
         self.mj_steps
+    }
+    /// Number of `mj_forward` calls made on this data since it was made: each
+    /// [`Data::forward`] and [`Data::restore`] (the ones inside `mj_step` are its own).
+    pub fn mj_forwards(&self) -> u64 {
+        self.mj_forwards
     }
 
     /// Positions, length `nq`.
@@ -179,6 +185,7 @@ impl<M: Deref<Target = Model>> Data<M> {
     pub fn forward(&mut self) -> Result<()> {
         // SAFETY: as in step.
         let rc = unsafe { sys::mjshim_forward(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
+        self.mj_forwards += 1;
         if rc == 0 {
             Ok(())
         } else {
