@@ -118,7 +118,7 @@ proptest! {
         let interp = if linear { Interp::Linear } else { Interp::Zero };
         let config = PlannerConfig {
             method, horizon, samples, iters, init_std, elite_frac, temperature,
-            noise, beta, keep_elites, nominal, knots, interp, gradient_iters,
+            noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency: false,
         };
         let model = cartpole();
         let task = Cartpole::new(&model).unwrap();

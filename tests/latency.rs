@@ -74,8 +74,11 @@ fn a_bad_latency_is_one_clear_error_before_any_work() {
         (&["--latency-from-work", "NaN"], 1, "must be finite and > 0"),
         (&["--latency-steps", "1", "--latency-from-work", "1"], 2, "cannot be used with"),
         (&["--latency-steps", "-1"], 2, "unexpected argument"),
+        (&["--compensate-latency"], 1, "--compensate-latency needs --latency-steps, --latency-from-work or --realtime"),
     ];
     assert_each_fails(dir.path(), cases, &["--steps", "3", "--samples", "4", "--no-rrd"]);
+    let serve = [(&["serve", "--compensate-latency", "--latency-steps", "1"][..], 1, "is for an episode")];
+    assert_each_fails(dir.path(), &serve, &["--listen", "127.0.0.1:0"]);
     let out = run_mpc_in(dir.path(), &["--latency-steps", "2", "--steps", "6", "--samples", "4", "--no-rrd", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(v["latency"]["fixed_steps"], 2);
@@ -83,4 +86,58 @@ fn a_bad_latency_is_one_clear_error_before_any_work() {
     let out = run_mpc_in(dir.path(), &["--steps", "2", "--samples", "4", "--no-rrd", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["latency"].is_null(), "no latency model unless asked for");
+}
+
+/// With compensation, a plan started at k is planned from the state predicted for k + L
+/// (the world's actions meanwhile rolled through the model) and its first action is
+/// the one for k + L: it is read at ages 0 to L - 1, never older.
+#[test]
+fn a_compensated_plan_starts_where_the_world_will_be_and_is_read_from_its_first_action() {
+    let config = PlannerConfig { samples: 16, compensate_latency: true, ..PlannerConfig::default() };
+    let (one, stats) = delayed(&config, 30, Latency::Steps(3), 1);
+    assert!(one.steps[..3].iter().all(|s| s.action == [0.0]), "nothing finished yet: zeros");
+    assert_eq!(stats.plan_age[..6], [0, 1, 2, 0, 1, 2]);
+    // the first plan starts from 3 steps of zeros rolled through the model: the world's own state at step 3
+    struct FirstStart(Option<mpc_core::State>);
+    impl mpc_core::Observer for FirstStart {
+        fn on_plan(&mut self, step: usize, start: &mpc_core::State, _plan: &mpc_core::Plan) {
+            if self.0.is_none() {
+                assert_eq!(step, 3, "the plan is for the step it will be used at");
+                self.0 = Some(start.clone());
+            }
+        }
+    }
+    let (model, task) = cartpole();
+    let (mut env, mut sim) = (Data::new(&model).unwrap(), Sim::new(&model, 1).unwrap());
+    let mut first = FirstStart(None);
+    let noise = config.noise.seeded(0, config.beta);
+    run_mpc_with_latency(&mut env, &mut sim, &task, &config, 4, noise, Latency::Steps(3), &mut first).unwrap();
+    let predicted = first.0.expect("a plan was made");
+    let world_at_3 = &one.steps[2]; // recorded after step 2: the state step 3 starts from
+    assert_eq!((predicted.qpos.as_slice(), predicted.qvel.as_slice()), (&world_at_3.qpos[..], &world_at_3.qvel[..]));
+    for threads in [2, 3] {
+        assert_eq!(delayed(&config, 30, Latency::Steps(3), threads), (one.clone(), stats.clone()), "{threads} threads");
+    }
+    // L = 0 needs no look-ahead: the chapter's loop, bit for bit
+    let lock_step = delayed(&PlannerConfig { compensate_latency: false, ..config.clone() }, 30, Latency::Steps(0), 1);
+    assert_eq!(delayed(&config, 30, Latency::Steps(0), 1), lock_step);
+    let uncompensated = delayed(&PlannerConfig { compensate_latency: false, ..config }, 30, Latency::Steps(3), 1);
+    assert_ne!(uncompensated.0, one);
+}
+
+/// The acrobot's balance has no margin for a plan one step old; planned for the step it
+/// is used at, it holds.
+#[test]
+fn the_acrobot_holds_under_a_one_step_latency_only_with_compensation() {
+    let model = Model::from_xml(asset("acrobot.xml")).unwrap();
+    let task = mpc_core::Acrobot::new(&model).unwrap();
+    let defaults = PlannerConfig { method: mpc_core::Method::Ps, ..mpc_core::TaskName::Acrobot.defaults().config };
+    let run = |config: &PlannerConfig| {
+        let (mut env, mut sim) = (Data::new(&model).unwrap(), Sim::new(&model, 2).unwrap());
+        let noise = config.noise.seeded(0, config.beta);
+        run_mpc_with_latency(&mut env, &mut sim, &task, config, 400, noise, Latency::Steps(1), &mut ()).unwrap().0
+    };
+    let held = |e: &Episode| e.progress()[300..].iter().all(|&p| p >= -0.2);
+    assert!(held(&run(&PlannerConfig { compensate_latency: true, ..defaults.clone() })), "compensated, it fell");
+    assert!(!held(&run(&defaults)), "a one-step-old plan held the top");
 }

@@ -83,3 +83,38 @@ fn a_poster_of_a_realtime_run_is_refused_before_any_work() {
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not record"));
 }
+
+/// With compensation the agent plans for the next tick: from the measured state rolled
+/// one control step forward with the action the world read for this tick (zeros here,
+/// there being no plan yet), stamped one tick later, so it is read at age 0.
+#[test]
+fn a_compensating_agent_plans_for_the_next_tick_from_where_this_ticks_action_lands() {
+    use mpc_core::{with_agent, Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
+    let model = Model::from_xml(mpc_swingup::asset("cartpole.xml")).unwrap();
+    let task = Cartpole::new(&model).unwrap();
+    let config = PlannerConfig { samples: 8, compensate_latency: true, ..PlannerConfig::default() };
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let state = world.snapshot();
+    mpc_core::step_task(&mut world, &task, &[0.0]).unwrap();
+    let mut lock_sim = Sim::new(&model, 1).unwrap();
+    let planned_for_next = Controller::new(&mut lock_sim, &task, config.clone(), SeededNoise::new(0))
+        .unwrap()
+        .act(&world.snapshot(), &mut ())
+        .unwrap();
+    let mut sim = Sim::new(&model, 2).unwrap();
+    let ((tick, now, next), _) = with_agent(&mut sim, &task, &config, SeededNoise::new(0), |agent| {
+        assert_eq!(agent.action_at(0), None);
+        agent.observe(0, state.clone());
+        let t0 = Instant::now();
+        while agent.newest_plan_tick().is_none() {
+            assert!(t0.elapsed() < Duration::from_secs(20) && !agent.failed(), "the agent never planned");
+            std::thread::sleep(Duration::from_millis(1));
+        }
+        (agent.newest_plan_tick(), agent.action_at(0), agent.action_at(1))
+    })
+    .unwrap();
+    assert_eq!(tick, Some(1), "the plan is for the next tick");
+    assert_eq!(now, None, "nor is it read for the tick it was measured at");
+    assert_eq!(next, Some((planned_for_next, 0)), "read at its tick, age 0: the plan from the predicted state");
+}

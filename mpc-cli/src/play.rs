@@ -174,6 +174,9 @@ pub fn validated_config(run: &RunArgs, method: Method) -> Result<PlannerConfig, 
     if let Some(latency) = run.latency() {
         latency.validate(&config).map_err(|e| e.to_string())?;
     }
+    if config.compensate_latency && run.latency().is_none() && !run.realtime {
+        return Err("--compensate-latency needs --latency-steps, --latency-from-work or --realtime".into());
+    }
     Ok(config)
 }
 

@@ -70,6 +70,11 @@ struct Request {
 pub fn run(args: &ServeArgs) -> Result<(), String> {
     let method: Method = args.method.into();
     let config = validated_config(&args.run, method)?;
+    if config.compensate_latency {
+        return Err(
+            "mpc serve answers with plans for the state it is sent: --compensate-latency is for an episode".into()
+        );
+    }
     if args.max_clients == 0 {
         return Err("invalid configuration: max_clients must be at least 1".into());
     }

@@ -91,6 +91,11 @@ pub struct PlannerConfig {
     /// iLQR iterations on the sampled plan after the sampling ones ([`crate::ilqr`]);
     /// 0 samples only, the chapter's.
     pub gradient_iters: usize,
+    /// When plans take time ([`crate::latency`], [`crate::realtime`]): plan from the
+    /// state the world will be in when the plan is first used, predicted through the
+    /// model with the actions the world applies meanwhile, instead of from the measured
+    /// state. No effect in a lock-step run.
+    pub compensate_latency: bool,
 }
 
 impl Default for PlannerConfig {
@@ -110,6 +115,7 @@ impl Default for PlannerConfig {
             knots: 0,
             interp: Interp::Linear,
             gradient_iters: 0,
+            compensate_latency: false,
         }
     }
 }

@@ -7,6 +7,12 @@
 //! own model work at a stated cost per `mj_step`, never from a clock: the same seed
 //! gives the same bits on any machine and thread count. With `L = 0` this is exactly
 //! [`crate::run_mpc`].
+//!
+//! A plan made from the state at `k` is used from `k + L`, after `L` actions it did not
+//! choose. With [`PlannerConfig::compensate_latency`] the planner looks ahead instead:
+//! it rolls the measured state forward through its model with the actions the world
+//! will apply until `k + L` ([`predict`]), plans from there, and the plan's first action
+//! is the one for step `k + L`.
 
 use std::ops::Deref;
 
@@ -16,12 +22,12 @@ use crate::config::PlannerConfig;
 use crate::controller::clipped;
 use crate::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::error::{Error, Result};
-use crate::mujoco::Model;
+use crate::mujoco::{Model, State};
 use crate::noise::NoiseSource;
 use crate::observer::Observer;
 use crate::planner::plan;
 use crate::sim::Sim;
-use crate::task::Task;
+use crate::task::{step_task, Task};
 use crate::warm::WarmStart;
 use crate::Data;
 
@@ -88,7 +94,22 @@ pub struct LatencyStats {
     pub plan_age: Vec<usize>,
 }
 
-/// A finished plan: the step its state was measured at, and what it planned.
+/// Where the world will be after `actions`, one control step each from `state`, as
+/// `data` (the planner's model) predicts it: the delay compensation's look-ahead.
+pub fn predict<M, T>(data: &mut Data<M>, task: &T, state: &State, actions: &[Vec<f64>]) -> Result<State>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    data.restore(state)?;
+    for action in actions {
+        step_task(data, task, action)?;
+    }
+    Ok(data.snapshot())
+}
+
+/// A finished plan: the step its first action is for (the step its state was measured
+/// at, or with compensation the step it was predicted for), and what it planned.
 struct Finished {
     started: usize,
     mean: Array2<f64>,
@@ -126,38 +147,47 @@ where
     let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut diverged_rollouts = 0;
     for step in 0..steps {
-        if in_flight.as_ref().is_some_and(|(ready, _)| *ready <= step) {
+        if in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
             newest = in_flight.take().map(|(_, plan)| plan);
         }
         if in_flight.is_none() {
-            let start = env.snapshot();
-            let warm = warm_start(newest.as_ref(), step, config.horizon, nu);
+            let measured = env.snapshot();
+            // with compensation, plan for the step the plan will be ready at: the last
+            // plan's latency ahead (a fixed L is known), with the actions used until then
+            let ahead = if config.compensate_latency {
+                stats.latency_steps.last().map_or(expected(latency), |&l| l)
+            } else {
+                0
+            };
+            let start = if ahead == 0 {
+                measured
+            } else {
+                let meanwhile: Vec<Vec<f64>> =
+                    (step..step + ahead).map(|k| action_of(newest.as_ref(), k, &ranges, nu)).collect();
+                predict(sim.data_mut(), task, &measured, &meanwhile)?
+            };
+            let started = step + ahead;
+            let warm = warm_start(newest.as_ref(), started, config.horizon, nu);
             let work_before = sim.mj_steps();
             let planned = plan(sim, task, &start, &warm, config, &mut noise, observer)?;
-            observer.on_plan(step, &start, &planned);
+            observer.on_plan(started, &start, &planned); // the step its first action is for
             diverged_rollouts += planned.diverged;
             let l = latency.steps(sim.mj_steps() - work_before, period_s);
             covered(l, config.horizon)?;
             stats.plans += 1;
             stats.latency_steps.push(l);
-            let finished = Finished { started: step, mean: planned.mean, elites: planned.elites };
-            if l == 0 {
+            let finished = Finished { started, mean: planned.mean, elites: planned.elites };
+            if l == 0 && ahead == 0 {
                 newest = Some(finished);
             } else {
                 in_flight = Some((step + l, finished));
             }
         }
-        let action: Vec<f64> = match &newest {
-            Some(p) => {
-                let age = step - p.started;
-                stats.plan_age.push(age);
-                clipped(p.mean.row(age), &ranges)
-            }
-            None => {
-                stats.steps_without_plan += 1;
-                vec![0.0; nu]
-            }
-        };
+        match &newest {
+            Some(p) => stats.plan_age.push(step - p.started),
+            None => stats.steps_without_plan += 1,
+        }
+        let action = action_of(newest.as_ref(), step, &ranges, nu);
         let record = advance_world(env, task, &action, step)?;
         observer.on_step(step, &record);
         records.push(record);
@@ -165,6 +195,20 @@ where
     let sim_mj_steps = sim.mj_steps() - sim_start;
     let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
     Ok((episode, stats))
+}
+
+/// The action for `step`: the newest finished plan's at its age (zeros before the first).
+fn action_of(newest: Option<&Finished>, step: usize, ranges: &[(f64, f64)], nu: usize) -> Vec<f64> {
+    newest.map_or_else(|| vec![0.0; nu], |p| clipped(p.mean.row(step - p.started), ranges))
+}
+
+/// The latency a compensated plan is first predicted for, before any plan has been
+/// timed: a fixed L, or one control step.
+fn expected(latency: Latency) -> usize {
+    match latency {
+        Latency::Steps(l) => l,
+        Latency::FromWork { .. } => 1,
+    }
 }
 
 /// The warm start of a plan started at `step`: the newest finished plan (and its kept

@@ -6,6 +6,13 @@
 //! side: a world stepping at its control rate in real time, measuring its state at each
 //! tick. Your own loop (a robot's, a simulator's) uses [`with_agent`] the same way. A run
 //! is as fast as the machine: unlike [`crate::latency`], it does not repeat bit for bit.
+//!
+//! Every plan is at least a tick old when used, after an action it did not choose. With
+//! [`PlannerConfig::compensate_latency`] the agent plans for the next tick instead: it
+//! rolls the state measured at `k` one control step forward through its model, with the
+//! action the world read for `k` ([`Agent::action_at`] before [`Agent::observe`], zeros
+//! if there was none), and stamps the plan `k + 1`, so a plan finished within the period
+//! is used at age 0.
 
 use std::ops::Deref;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -39,6 +46,9 @@ struct Shared {
     state: Option<(usize, State)>,
     /// The newest finished plan.
     plan: Option<Arc<Stamped>>,
+    /// The plan the last [`Agent::action_at`] read, and its tick: what the world
+    /// applies from the state it measures at that tick (the look-ahead's first action).
+    served: Option<(usize, Arc<Stamped>)>,
     /// Set when the control side is done: the planner stops.
     done: bool,
 }
@@ -74,8 +84,13 @@ impl Agent<'_> {
     /// plan, with that plan's age in ticks; `None` before the first plan is done, or
     /// once `tick` is past the newest plan's horizon.
     pub fn action_at(&self, tick: usize) -> Option<(Vec<f64>, usize)> {
-        let newest = lock(self.shared).plan.clone()?;
-        let age = tick.checked_sub(newest.tick)?;
+        let (newest, age) = {
+            let mut shared = lock(self.shared);
+            let newest = shared.plan.clone()?;
+            let age = tick.checked_sub(newest.tick)?;
+            shared.served = Some((tick, newest.clone()));
+            (newest, age)
+        };
         let row = (age < newest.mean.nrows()).then(|| newest.mean.row(age))?;
         Some((clipped(row, &self.ranges), age))
     }
@@ -109,24 +124,45 @@ where
     let nu = sim.model().nu();
     config.validate_for(nu, sim.model().nq())?;
     let ranges = sim.model().ctrl_ranges().to_vec();
-    let shared = Mutex::new(Shared { state: None, plan: None, done: false });
+    let shared = Mutex::new(Shared { state: None, plan: None, served: None, done: false });
     let (wake, failed) = (Condvar::new(), AtomicBool::new(false));
+    let planner_ranges = ranges.clone();
     std::thread::scope(|scope| {
         let planner = scope.spawn(|| -> Result<usize> {
             let mut plans = 0;
             let mut last: Option<Arc<Stamped>> = None;
+            let mut last_measured: Option<usize> = None;
             loop {
-                let (tick, state) = {
+                let (measured_tick, measured, served) = {
                     let mut s = lock(&shared);
                     let newer =
-                        |s: &Shared| s.state.as_ref().is_some_and(|(t, _)| last.as_ref().is_none_or(|p| p.tick < *t));
+                        |s: &Shared| s.state.as_ref().is_some_and(|(t, _)| last_measured.is_none_or(|m| m < *t));
                     while !s.done && !newer(&s) {
                         s = wake.wait(s).unwrap_or_else(|p| p.into_inner());
                     }
                     if s.done {
                         return Ok(plans);
                     }
-                    s.state.clone().expect("a newer state is there")
+                    let (tick, state) = s.state.clone().expect("a newer state is there");
+                    (tick, state, s.served.clone().filter(|(t, _)| *t == tick).map(|(_, p)| p))
+                };
+                last_measured = Some(measured_tick);
+                // with compensation: plan for the next tick, from where this tick's action takes the state
+                let (tick, state) = if config.compensate_latency {
+                    let applied = served.and_then(|p| {
+                        let row = measured_tick.checked_sub(p.tick)?;
+                        (row < p.mean.nrows()).then(|| clipped(p.mean.row(row), &planner_ranges))
+                    });
+                    let applied = applied.unwrap_or_else(|| vec![0.0; nu]);
+                    match crate::latency::predict(sim.data_mut(), task, &measured, &[applied]) {
+                        Ok(predicted) => (measured_tick + 1, predicted),
+                        Err(e) => {
+                            failed.store(true, Ordering::SeqCst);
+                            return Err(e);
+                        }
+                    }
+                } else {
+                    (measured_tick, measured)
                 };
                 let warm = last.as_ref().map_or_else(
                     || WarmStart::zeros(config.horizon, nu),

@@ -163,6 +163,9 @@ pub struct RunArgs {
     /// Each plan takes its own model work at this many microseconds per mj_step, in whole control steps.
     #[arg(long, value_name = "US_PER_STEP", allow_negative_numbers = true)]
     pub latency_from_work: Option<f64>,
+    /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured.
+    #[arg(long)]
+    pub compensate_latency: bool,
     /// The flags given on the command line (filled in by [`parse`]); a preset yields to them.
     #[arg(skip)]
     pub given: Vec<String>,
@@ -266,6 +269,7 @@ impl RunArgs {
             knots: self.knots,
             interp: self.interp.into(),
             gradient_iters: self.gradient_iters,
+            compensate_latency: self.compensate_latency,
         };
         let base = PlannerConfig { method, ..self.task_name().unwrap_or_default().defaults().config };
         let mut config = preset.map_or(base.clone(), |p| p.apply(base));
@@ -277,7 +281,7 @@ impl RunArgs {
             )*};
         }
         given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
-        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters);
+        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

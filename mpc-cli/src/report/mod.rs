@@ -36,6 +36,8 @@ pub struct Report {
     pub interp: &'static str,
     /// iLQR iterations after the sampling ones, per control step (0: sampling only).
     pub gradient_iters: usize,
+    /// Whether plans that take time start from the state predicted for their use.
+    pub compensate_latency: bool,
     pub steps: usize,
     pub model: String,
     /// The MuJoCo release that ran it, e.g. "2.2.2".
@@ -95,6 +97,7 @@ impl Report {
             knots: config.knots,
             interp: config.interp.name(),
             gradient_iters: config.gradient_iters,
+            compensate_latency: config.compensate_latency,
             steps: run.steps,
             model: model.to_string(),
             mujoco: mpc_core::mujoco::loaded_version(),

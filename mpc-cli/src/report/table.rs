@@ -51,6 +51,9 @@ impl Report {
         if self.gradient_iters > 0 {
             let _ = write!(s, " gradient_iters={}", self.gradient_iters);
         }
+        if self.compensate_latency {
+            s += " compensate_latency";
+        }
         s
     }
 
