@@ -226,3 +226,23 @@ fn a_mujoco_error_at_run_time_is_reported_with_mujocos_message() {
         stack_overflow_words(),
     );
 }
+
+/// A reader that goes away (`mpc sweep | head`) ends the run as it ends any shell tool:
+/// exit status 141, no panic, no backtrace.
+#[test]
+fn a_closed_pipe_on_stdout_ends_the_run_quietly() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = ["sweep", "--seeds", "0..=3", "--steps", "5", "--samples", "4", "--no-rrd"];
+    let mut child = Command::new(mpc_binary())
+        .args(sweep)
+        .current_dir(dir.path())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // the reader is gone before the first line is written
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(141), "{err}");
+    assert!(!err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
+}

@@ -177,22 +177,22 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let (h, nu) = (config.horizon, model.nu());
 
     // The loaded release is the built one: the first model load checked it.
-    println!("MuJoCo {}", mpc_core::mujoco::loaded_version());
+    outln!("MuJoCo {}", mpc_core::mujoco::loaded_version());
     let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
     let floor = median(&mut floor.clone());
-    println!("floor: mj_step in a C loop                {floor:8.3} us per step");
+    outln!("floor: mj_step in a C loop                {floor:8.3} us per step");
     let path = {
         let (mut env, mut sim) = (Data::new(&model).map_err(err)?, Sim::new(&model, 1).map_err(err)?);
         run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?
     };
     let path_floors = (0..3).map(|_| episode_floor_us(&model, &task, &path, 200_000));
     let path_floor = median(&mut path_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
-    println!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
+    outln!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
 
     let start = mid_swing(&model, &task).map_err(err)?;
     let forward_floors = (0..3).map(|_| forward_floor_us(&model, &start, 200_000));
     let forward_floor = median(&mut forward_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
-    println!("floor: mj_forward at a mid-swing state    {forward_floor:8.3} us per call");
+    outln!("floor: mj_forward at a mid-swing state    {forward_floor:8.3} us per call");
     let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
     let mut data = Data::new(&model).map_err(err)?;
     let reps = 2000;
@@ -202,7 +202,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     }
     let rollout_s = t0.elapsed().as_secs_f64() / reps as f64;
     let rollout_steps = (h * task.frame_skip()) as f64;
-    println!(
+    outln!(
         "one rollout (H {h} = {rollout_steps} mj_steps)       {:8.1} us  = {:.3} us per mj_step, {:.2}x floor",
         1e6 * rollout_s,
         1e6 * rollout_s / rollout_steps,
@@ -220,7 +220,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             lat.push(1e3 * t0.elapsed().as_secs_f64());
         }
         lat.sort_by(f64::total_cmp);
-        println!(
+        outln!(
             "plan() call, {threads} thread(s), {} rollouts: p50 {:.2} ms  p99 {:.2} ms  (control period {:.0} ms)",
             config.samples * config.iters,
             percentile(&lat, 0.5),
@@ -252,7 +252,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             let speedup = one_thread_s.map(|one: f64| format!("  {:.2}x one thread", one / s)).unwrap_or_default();
             one_thread_s.get_or_insert(s);
             last_s = s;
-            println!(
+            outln!(
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path, {:.2}x with its {forwards} mj_forwards{speedup}",
                 s / (mj_steps as f64 * floor * 1e-6),
                 s / (mj_steps as f64 * path_floor * 1e-6),
@@ -269,7 +269,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             let mj_steps = 120 * 2 * 64 * 25 * 2 + 240;
             let one = one_thread_s.unwrap_or(f64::NAN);
             let last = args.threads.last().copied().unwrap_or(1);
-            println!(
+            outln!(
                 "episode {method:4} python reference: {s:.3} s  -> Rust is {:.1}x faster on one thread, {:.1}x on {last}",
                 s / one,
                 s / last_s
@@ -281,7 +281,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
 
     if !chapter {
         csv.commit_bytes(rows.as_bytes())?;
-        println!("wrote {}", csv_path.display());
+        outln!("wrote {}", csv_path.display());
         return Ok(());
     }
     // Fewer rollouts: the icem preset's episode on one thread, beside the reference's
@@ -299,7 +299,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     }
     let s = median(&mut times);
     let default_model_steps = 120 * 2 * 64 * 25 * 2;
-    println!(
+    outln!(
         "episode icem preset (N {}, iters {}) 1 thread: {:.1} ms  {mj_steps} mj_steps (model {model_steps} = {:.1}% of the default's)  {:.2}x (mj_steps x floor)",
         icem.samples,
         icem.iters,
@@ -308,10 +308,10 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         s / (mj_steps as f64 * floor * 1e-6)
     );
     for (method, python) in python_s {
-        println!("  -> {:.0}x faster than the Python reference's default {method} episode ({python:.3} s)", python / s);
+        outln!("  -> {:.0}x faster than the Python reference's default {method} episode ({python:.3} s)", python / s);
     }
     rows += &format!("{},rust,icem,1,{s:.6},{mj_steps},{:.4}\n", args.tier, 1e6 * s / mj_steps as f64);
     csv.commit_bytes(rows.as_bytes())?;
-    println!("wrote {}", csv_path.display());
+    outln!("wrote {}", csv_path.display());
     Ok(())
 }

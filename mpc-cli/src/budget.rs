@@ -164,9 +164,17 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
 
     let bar = progress_bar(searches.len());
     if !args.json {
-        println!(
+        outln!(
             "{:<10}{:<9}{:>6}{:>6}{:>17}{:>9}{:>11}{:>15}{:>12}",
-            "method", "preset", "iters", "N", "model mj_steps", "share", "mean cost", "first upright", "wall ms"
+            "method",
+            "preset",
+            "iters",
+            "N",
+            "model mj_steps",
+            "share",
+            "mean cost",
+            "first upright",
+            "wall ms"
         );
     }
     for search in searches {
@@ -183,9 +191,9 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
         }
         let row = row(&search, found, default_steps, args.seeds.len());
         if args.json {
-            bar.suspend(|| println!("{}", serde_json::to_string(&row).expect("plain numbers serialise")));
+            bar.suspend(|| outln!("{}", serde_json::to_string(&row).expect("plain numbers serialise")));
         } else {
-            bar.suspend(|| println!("{}", table_line(&row, search.grid.iter().max().copied().unwrap_or(0))));
+            bar.suspend(|| outln!("{}", table_line(&row, search.grid.iter().max().copied().unwrap_or(0))));
         }
         bar.inc(1);
     }

@@ -1,5 +1,16 @@
 //! `mpc`: the chapter's receding-horizon loop on the cartpole, from the command line.
 
+/// `print!` for the command's own output on stdout: a reader that has gone away
+/// (`mpc sweep | head`) ends the process quietly ([`output::print_out`]), no panic.
+macro_rules! out {
+    ($($arg:tt)*) => { $crate::output::print_out(format_args!($($arg)*)) };
+}
+
+/// [`out!`] with a newline, as `println!` is to `print!`.
+macro_rules! outln {
+    ($($arg:tt)*) => { $crate::output::print_out(format_args!("{}\n", format_args!($($arg)*))) };
+}
+
 mod args;
 mod bench;
 #[cfg(feature = "rerun")]
@@ -158,9 +169,9 @@ fn run(args: &Args) -> Result<(), String> {
     #[cfg(not(feature = "rerun"))]
     let _ = recording;
     if args.json {
-        println!("{}", report.json());
+        outln!("{}", report.json());
     } else {
-        print!("{}", report.table());
+        out!("{}", report.table());
     }
     Ok(())
 }
@@ -174,7 +185,7 @@ fn list_tasks() {
         let gradient =
             if d.config.gradient_iters > 0 { format!(" iLQR {}", d.config.gradient_iters) } else { String::new() };
         let (steps, h) = (d.steps, d.config.horizon);
-        println!("{:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {}", task.name(), task.summary());
+        outln!("{:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {}", task.name(), task.summary());
     }
 }
 

@@ -51,6 +51,24 @@ pub fn clean_up_on_interrupt() -> Result<(), String> {
     .map_err(|e| format!("cannot install the interrupt handler: {e}"))
 }
 
+/// Writes `text` to stdout and flushes it. When the reader has gone (a closed pipe:
+/// `mpc sweep | head`) the process ends as a shell tool does on SIGPIPE: pending
+/// temporary files removed, exit status 141 (128 + SIGPIPE), no panic and no message.
+/// Any other write error is one line on stderr and exit status 1.
+pub fn print_out(text: std::fmt::Arguments<'_>) {
+    let mut stdout = io::stdout().lock();
+    if let Err(e) = stdout.write_fmt(text).and_then(|()| stdout.flush()) {
+        for path in pending().drain(..) {
+            let _ = fs::remove_file(path);
+        }
+        if e.kind() == io::ErrorKind::BrokenPipe {
+            std::process::exit(141);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(1);
+    }
+}
+
 /// An output file reserved before the episode runs, so a bad path fails early.
 #[derive(Debug)]
 pub struct PendingFile {

@@ -82,7 +82,7 @@ pub fn run(args: &ServeArgs) -> Result<(), String> {
     let listener = TcpListener::bind(&args.listen).map_err(|e| format!("cannot listen on {}: {e}", args.listen))?;
     let address = listener.local_addr().map_err(|e| e.to_string())?;
     listener.set_nonblocking(true).map_err(|e| e.to_string())?;
-    println!("listening on {address}");
+    outln!("listening on {address}");
     let _ = std::io::stdout().flush();
     let clients = AtomicUsize::new(0);
     std::thread::scope(|scope| {

@@ -68,9 +68,14 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     let bar = progress_bar(runs.len());
     let brk = args.run.break_.map(|b| format!(" --break {}", b.name())).unwrap_or_default();
     if !args.json {
-        println!(
+        outln!(
             "{:<22}{:>6}{:>11}{:>14}{:>15}{:>15}",
-            "method", "seed", "mean cost", "upright frac", "first upright", "random cost"
+            "method",
+            "seed",
+            "mean cost",
+            "upright frac",
+            "first upright",
+            "random cost"
         );
     }
     for (method, seed) in runs {
@@ -78,14 +83,16 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
         let played = play(&setup, &args.run, method.into(), seed, &mut ())?;
         let report = Report::new(&args.run, seed, &setup.source, &played, &setup.task);
         if args.json {
-            bar.suspend(|| println!("{}", report.json()));
+            bar.suspend(|| outln!("{}", report.json()));
         } else {
             let first = report.mpc.first_upright_step.map_or("never".into(), |t| t.to_string());
             let name = format!("{}{brk}", report.method.to_uppercase());
             bar.suspend(|| {
-                println!(
+                outln!(
                     "{name:<22}{seed:>6}{:>11.3}{:>14.2}{first:>15}{:>15.3}",
-                    report.mpc.mean_cost, report.mpc.upright_frac, report.random.mean_cost
+                    report.mpc.mean_cost,
+                    report.mpc.upright_frac,
+                    report.random.mean_cost
                 )
             });
         }
