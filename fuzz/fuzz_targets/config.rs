@@ -9,10 +9,9 @@ use std::sync::{Mutex, OnceLock};
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
 use mpc_core::config::MAX_SAMPLED_ACTIONS;
-use mpc_core::episode::planner_rng;
-use mpc_core::{plan, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
+use mpc_core::{plan, Cartpole, Data, Error, Method, Model, PlannerConfig, SeededNoise, Sim, Task, WarmStart};
 use mpc_fuzz::{bucket, mark};
-use ndarray::Array2;
+use ndarray::{Array2, Array3};
 
 /// A count: mostly small (the region where plans run), sometimes any `usize`.
 #[derive(Debug, Arbitrary)]
@@ -90,6 +89,7 @@ fuzz_target!(|input: Input| {
         init_std: input.init_std,
         elite_frac: input.elite_frac,
         temperature: input.temperature,
+        ..PlannerConfig::default()
     };
     let valid = config.validate();
     assert_eq!(valid.is_ok(), should_be_valid(&config), "validate() said {valid:?} for {config:?}");
@@ -119,9 +119,10 @@ fuzz_target!(|input: Input| {
     env.qvel_mut()[task.hinge_dof] = thetadot;
     let start = env.snapshot();
     let mean = Array2::from_elem((config.horizon, 1), input.warm_start);
-    let mut rng = planner_rng(input.seed);
+    let warm = WarmStart { mean, elites: Array3::zeros((0, config.horizon, 1)) };
+    let mut noise = SeededNoise::new(input.seed);
     let finite_start = input.start.iter().all(|v| v.is_finite());
-    match plan(sim, task, &start, mean.view(), &config, &mut rng, &mut ()) {
+    match plan(sim, task, &start, &warm, &config, &mut noise, &mut ()) {
         Ok(p) => {
             assert_eq!(p.mean.dim(), (config.horizon, 1));
             assert_eq!(p.first_samples.dim(), (config.samples, config.horizon, 1));
