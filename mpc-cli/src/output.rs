@@ -18,6 +18,14 @@ fn pending() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
     PENDING.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
+/// Removes every temporary file not yet renamed into place, before an early exit: each
+/// target keeps its previous file.
+fn remove_pending() {
+    for path in pending().drain(..) {
+        let _ = fs::remove_file(path);
+    }
+}
+
 /// Set by [`stop_gracefully`]: an interrupt asks the command to stop instead of exiting.
 static GRACEFUL: AtomicBool = AtomicBool::new(false);
 /// Set by an interrupt in graceful mode.
@@ -42,9 +50,7 @@ pub fn clean_up_on_interrupt() -> Result<(), String> {
             SHUTDOWN.store(true, Ordering::SeqCst);
             return;
         }
-        for path in pending().drain(..) {
-            let _ = fs::remove_file(path);
-        }
+        remove_pending();
         eprintln!("error: interrupted; outputs left as they were");
         std::process::exit(130);
     })
@@ -58,9 +64,7 @@ pub fn clean_up_on_interrupt() -> Result<(), String> {
 pub fn print_out(text: std::fmt::Arguments<'_>) {
     let mut stdout = io::stdout().lock();
     if let Err(e) = stdout.write_fmt(text).and_then(|()| stdout.flush()) {
-        for path in pending().drain(..) {
-            let _ = fs::remove_file(path);
-        }
+        remove_pending();
         if e.kind() == io::ErrorKind::BrokenPipe {
             std::process::exit(141);
         }

@@ -22,6 +22,7 @@ use std::ops::Deref;
 use nalgebra::{DMatrix, DVector};
 use ndarray::{Array2, ArrayView2};
 
+use crate::controller::clipped;
 use crate::error::Result;
 use crate::mujoco::{Data, Model, State};
 use crate::task::{step_task, Task};
@@ -119,10 +120,8 @@ where
                 *u += du;
             }
         }
-        for (u, &(lo, hi)) in applied.row_mut(t).iter_mut().zip(&ranges) {
-            *u = u.clamp(lo, hi);
-        }
-        let action = applied.row(t).to_vec();
+        let action = clipped(applied.row(t), &ranges);
+        applied.row_mut(t).assign(&ndarray::ArrayView1::from(&action));
         step_task(data, task, &action)?;
         cost += task.state_cost(data, &action);
         states.push(data.snapshot());
@@ -203,6 +202,8 @@ where
 {
     let (nx, nu) = (state_len(data.model()), action.len());
     let ranges = data.model().ctrl_ranges().to_vec();
+    // the unperturbed step, taken as every perturbed one is (from a restore), so each
+    // column differs from it by the perturbation alone
     data.restore(state)?;
     step_task(data, task, action)?;
     let next = data.snapshot();

@@ -177,7 +177,8 @@ where
             stats.plans += 1;
             stats.latency_steps.push(l);
             let finished = Finished { started, mean: planned.mean, elites: planned.elites };
-            if l == 0 && ahead == 0 {
+            if l == 0 {
+                // only a fixed L of 0, which looks no step ahead: usable now
                 newest = Some(finished);
             } else {
                 in_flight = Some((step + l, finished));
