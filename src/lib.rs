@@ -18,7 +18,7 @@ pub fn asset(name: &str) -> PathBuf {
 /// the MuJoCo these tests were built against: 2.x sizes the stack in mjtNums (`nstack`),
 /// 3.x and 4.x size the whole arena in bytes (`memory`).
 pub fn small_stack() -> &'static str {
-    if mpc_core::mujoco::built_version().starts_with("2.") {
+    if mpc_core::engine::built_version().starts_with("2.") {
         r#"<size nstack="500"/>"#
     } else {
         r#"<size memory="20K"/>"#
@@ -28,7 +28,7 @@ pub fn small_stack() -> &'static str {
 /// The words MuJoCo uses for that overflow: "Stack overflow" in 2.x, "stack overflow"
 /// from 3.0 on.
 pub fn stack_overflow_words() -> &'static str {
-    if mpc_core::mujoco::built_version().starts_with("2.") {
+    if mpc_core::engine::built_version().starts_with("2.") {
         "Stack overflow"
     } else {
         "stack overflow"
@@ -38,7 +38,7 @@ pub fn stack_overflow_words() -> &'static str {
 /// The words MuJoCo uses for an empty MJCF file: `XML_ERROR_EMPTY_DOCUMENT` in 2.x,
 /// "empty file" from 3.0 on.
 pub fn empty_file_words() -> &'static str {
-    if mpc_core::mujoco::built_version().starts_with("2.") {
+    if mpc_core::engine::built_version().starts_with("2.") {
         "XML_ERROR_EMPTY_DOCUMENT"
     } else {
         "empty file"

@@ -130,7 +130,7 @@ proptest! {
                 prop_assert!(valid);
                 prop_assert!(episode.steps.iter().all(|s| s.cost.is_finite()));
             }
-            Err(Error::InvalidConfig(_)) => prop_assert!(!valid || samples.checked_mul(horizon).is_none_or(|a| a > mpc_core::config::MAX_SAMPLED_ACTIONS)),
+            Err(Error::InvalidConfig(_)) => prop_assert!(!valid || samples.checked_mul(horizon).is_none_or(|a| a > mpc_core::planner::config::MAX_SAMPLED_ACTIONS)),
             Err(e) => prop_assert!(false, "unexpected error {e}"),
         }
     }

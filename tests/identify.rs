@@ -2,7 +2,7 @@
 //! the engine, the planner then plans through the estimate, the runs repeat bit for bit
 //! on any thread count, and bad flags are one clear error.
 
-use mpc_core::identify::{estimate_factor, prediction_error, scaled, Transition};
+use mpc_core::control::identify::{estimate_factor, prediction_error, scaled, Transition};
 use mpc_core::{run_mpc_identifying, Cartpole, Data, Identify, Model, Parameter, PlannerConfig, Task};
 use mpc_swingup::{assert_each_fails, asset, run_json, run_mpc_in};
 
@@ -98,9 +98,9 @@ fn two_parameters_are_found_together() {
     let transitions = recorded(&world, &task);
     let pole = Parameter::BodyLength(world.body_index("pole").unwrap());
     let parameters = [pole, Parameter::Gear];
-    let believed = mpc_core::identify::scaled_all(&world, &parameters, &[2.0, 0.5]).unwrap();
+    let believed = mpc_core::control::identify::scaled_all(&world, &parameters, &[2.0, 0.5]).unwrap();
     let (found, evaluations) =
-        mpc_core::identify::estimate_factors(&believed, &task, &parameters, (0.1, 10.0), &[1.0, 1.0], &transitions)
+        mpc_core::control::identify::estimate_factors(&believed, &task, &parameters, (0.1, 10.0), &[1.0, 1.0], &transitions)
             .unwrap();
     assert!(evaluations > 3, "{evaluations} evaluations");
     assert!((found[0] * 2.0 - 1.0).abs() < 1e-3 && (found[1] * 0.5 - 1.0).abs() < 1e-3, "found {found:?}");

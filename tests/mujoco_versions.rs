@@ -12,7 +12,7 @@ use std::fs;
 use std::path::Path;
 use std::process::Command;
 
-use mpc_core::mujoco::built_version;
+use mpc_core::engine::built_version;
 use mpc_swingup::{mpc_binary, run_mpc_in};
 
 /// A trajectory file: its header and its rows of numbers.
@@ -44,7 +44,7 @@ fn every_report_names_the_mujoco_that_ran_it() {
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
     let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(report["mujoco"].as_str(), Some(built_version()), "{report}");
-    assert_eq!(mpc_core::mujoco::loaded_version(), built_version());
+    assert_eq!(mpc_core::engine::loaded_version(), built_version());
 }
 
 #[test]

@@ -8,7 +8,7 @@ use std::sync::{Mutex, OnceLock};
 
 use arbitrary::Arbitrary;
 use libfuzzer_sys::fuzz_target;
-use mpc_core::config::MAX_SAMPLED_ACTIONS;
+use mpc_core::planner::config::MAX_SAMPLED_ACTIONS;
 use mpc_core::{plan, Cartpole, Data, Error, Method, Model, PlannerConfig, SeededNoise, Sim, Task, WarmStart};
 use mpc_fuzz::{bucket, mark};
 use ndarray::{Array2, Array3};

@@ -177,7 +177,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let (h, nu) = (config.horizon, model.nu());
 
     // The loaded release is the built one: the first model load checked it.
-    outln!("MuJoCo {}", mpc_core::mujoco::loaded_version());
+    outln!("MuJoCo {}", mpc_core::engine::loaded_version());
     let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
     let floor = median(&mut floor.clone());
     outln!("floor: mj_step in a C loop                {floor:8.3} us per step");

@@ -5,7 +5,7 @@ use std::fmt;
 use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
-use mpc_core::ensemble::member_factors;
+use mpc_core::planner::ensemble::member_factors;
 use mpc_core::{
     run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode,
     Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, RealtimeStats, Sim, Task,

@@ -47,6 +47,29 @@ pub enum Error {
     /// The model has no actuator with this name.
     #[error("the model has no actuator named `{0}`")]
     MissingActuator(String),
+    /// The model has no body, joint, site, sensor, actuator or keyframe of this name;
+    /// `have` lists the names of that kind it does have.
+    #[error("the model has no {kind} named `{name}` (its {kind} names: {have})")]
+    UnknownName {
+        /// What kind of thing was asked for ("body", "joint", ...).
+        kind: &'static str,
+        /// The name asked for.
+        name: String,
+        /// The names of that kind the model has, comma-separated.
+        have: String,
+    },
+    /// A task file is wrong: where, and what.
+    #[error("{}:{line}: {key}: {message}", file.display())]
+    TaskFile {
+        /// The task file.
+        file: PathBuf,
+        /// The 1-based line of the offending key or value.
+        line: usize,
+        /// The key, as a dotted path (`cost[2].residual.body`).
+        key: String,
+        /// What is wrong with it.
+        message: String,
+    },
     /// The model has no actuator at all: there is nothing to plan.
     #[error("the model has no actuator: there is nothing to plan")]
     NoActuator,

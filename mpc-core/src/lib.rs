@@ -10,18 +10,25 @@
 //!    CEM refits a Gaussian to the elites ([`cem_update`]), MPPI takes a softmax-weighted
 //!    mean ([`mppi_update`]), predictive sampling keeps the best ([`ps_update`]). That is
 //!    the only place they differ: see [`plan`]. Opt-in, a few gradient steps can follow
-//!    (iLQR through the same model, [`ilqr`]): what catches a balance sampling cannot aim at.
+//!    (iLQR through the same model, [`planner::ilqr`]): what catches a balance sampling cannot aim at.
 //! 4. **Execute** only the first action on the world, and re-plan from where it lands
 //!    ([`Controller`] in your own loop, or [`run_mpc`] for a whole episode).
 //!
-//! The pieces: [`mujoco`] (safe [`Model`] and [`Data`] handles, the only `unsafe` of the
-//! crate), [`planner`], [`sim`], [`controller`], [`episode`], [`noise`], [`observer`]
-//! (see every iteration), [`ilqr`] (the gradient step), [`task`] (the trait a task
-//! implements), [`cost`] (a cost as a short table of terms), [`latency`] (planning that
-//! takes time: a plan used L steps after its state, reproducibly), [`ensemble`]
-//! (planning over what the model does not know), [`identify`] (learning it while
-//! acting) and [`tasks`]: the chapter's [`cartpole`] and the others, one file each. To
-//! write your own task, start from any file in `tasks/`.
+//! The crate is built in four floors, each a folder, every import pointing down:
+//!
+//! - [`engine`]: the safe MuJoCo handles, [`Model`] and [`Data`] (the only `unsafe` of
+//!   the crate);
+//! - [`task`]: what is asked ([`Task`], the record of a step it is judged on, costs as
+//!   tables, and the built-in tasks in `task/builtin/`: the chapter's [`Cartpole`] and
+//!   the others, one file each; to write your own, start from any of them);
+//! - [`planner`]: [`plan`] and what it is made of: its config and presets, the [`Sim`]
+//!   it rolls through, noise, splines, warm starts, the gradient step ([`planner::ilqr`]),
+//!   ensembles, and the [`Observer`] that sees every iteration;
+//! - [`control`]: the loop around it: the [`Controller`], whole episodes, latency
+//!   ([`run_mpc_with_latency`]), real time ([`run_mpc_realtime`]) and identification
+//!   ([`run_mpc_identifying`]), which learns the model from the loop's transitions.
+//!
+//! [`error`] sits under all four.
 //!
 //! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, PlannerConfig, Sim, Task, TaskName};
@@ -36,46 +43,36 @@
 //! ```
 #![warn(missing_docs, missing_debug_implementations)]
 
-pub mod colored;
-pub mod config;
-pub mod controller;
-pub mod cost;
-pub mod ensemble;
-pub mod episode;
+pub mod control;
+pub mod engine;
 pub mod error;
-pub mod identify;
-pub mod ilqr;
-pub mod latency;
-pub mod mujoco;
-pub mod noise;
-pub mod observer;
 pub mod planner;
-pub mod preset;
-pub mod realtime;
-pub mod sim;
-pub mod spline;
 pub mod task;
-pub mod tasks;
-pub mod warm;
 
-pub use tasks::cartpole;
+pub use task::builtin::cartpole;
+pub use task::cost;
 
 pub use cartpole::{wrap_angle, Cartpole};
-pub use config::{Method, PlannerConfig};
-pub use controller::Controller;
-pub use ensemble::Risk;
-pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode, Metrics, StepRecord};
+pub use control::controller::Controller;
+pub use control::episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode};
+pub use control::identify::{run_mpc_identifying, Identified, Identify};
+pub use control::latency::{run_mpc_with_latency, Latency, LatencyStats};
+pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
+pub use engine::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
 pub use error::{Error, Result};
-pub use identify::{run_mpc_identifying, Identified, Identify};
-pub use latency::{run_mpc_with_latency, Latency, LatencyStats};
-pub use mujoco::{Data, Geom, GeomShape, Mocap, Model, Parameter, Sensor, State};
-pub use noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
-pub use observer::{Both, Iteration, Observer};
-pub use planner::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, Plan};
-pub use preset::Preset;
-pub use realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
-pub use sim::{rollout_cost, Sim};
-pub use spline::{Interp, Spline};
-pub use task::{step_model, step_task, Task};
-pub use tasks::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName, Walker};
-pub use warm::WarmStart;
+pub use planner::config::{Method, PlannerConfig};
+pub use planner::ensemble::Risk;
+pub use planner::noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
+pub use planner::observer::{Both, Iteration, Observer};
+pub use planner::plan::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update};
+pub use planner::preset::Preset;
+pub use planner::sim::{rollout_cost, Sim};
+pub use planner::spline::{Interp, Spline};
+pub use planner::task_defaults::TaskDefaults;
+pub use planner::warm::{Plan, WarmStart};
+pub use task::any::AnyTask;
+pub use task::builtin::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName, Walker};
+pub use task::file::{FileTask, TaskFile};
+pub use task::record::{Metrics, StepRecord};
+pub use task::step::{step_model, step_task};
+pub use task::task_trait::Task;

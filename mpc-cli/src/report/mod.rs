@@ -100,7 +100,7 @@ impl Report {
             compensate_latency: config.compensate_latency,
             steps: run.steps,
             model: model.to_string(),
-            mujoco: mpc_core::mujoco::loaded_version(),
+            mujoco: mpc_core::engine::loaded_version(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
             model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
             ensemble: run.ensemble.iter().map(|(e, lo, hi)| format!("{}={lo}..{hi}", e.name())).collect(),

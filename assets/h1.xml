@@ -1,0 +1,1 @@
+../mpc-core/models/h1.xml

@@ -1,0 +1,183 @@
+//! The receding-horizon loop, the no-plan baseline, and the numbers they are judged by.
+
+use std::ops::Deref;
+
+use rand::{Rng, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+
+use crate::planner::config::PlannerConfig;
+use crate::control::controller::Controller;
+use crate::error::{Error, Result};
+use crate::engine::data::{Data, State};
+use crate::engine::model::Model;
+use crate::planner::noise::source::NoiseSource;
+use crate::planner::observer::Observer;
+use crate::planner::sim::Sim;
+use crate::task::record::{Metrics, StepRecord};
+use crate::task::step::step_task;
+use crate::task::task_trait::Task;
+
+/// Steps of room reserved up front: a longer episode grows its record as it goes, so a
+/// huge `steps` costs time, not an allocation failure at the start.
+pub(crate) const PREALLOCATED_STEPS: usize = 1 << 12;
+
+/// A realised episode.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Episode {
+    /// One record per control step.
+    pub steps: Vec<StepRecord>,
+    /// `mj_step` calls on the model (`sim`).
+    pub sim_mj_steps: u64,
+    /// `mj_step` calls on the world (`env`).
+    pub env_mj_steps: u64,
+    /// Rollouts that diverged (NaN/inf) and were scored as infinitely bad.
+    pub diverged_rollouts: usize,
+}
+
+impl Episode {
+    /// Costs of the realised steps.
+    pub fn costs(&self) -> Vec<f64> {
+        self.steps.iter().map(|s| s.cost).collect()
+    }
+    /// Progress readouts of the realised steps.
+    pub fn progress(&self) -> Vec<f64> {
+        self.steps.iter().map(|s| s.progress).collect()
+    }
+    /// Summary numbers against a success threshold on the progress readout.
+    pub fn metrics(&self, threshold: f64) -> Metrics {
+        Metrics::of(&self.costs(), &self.progress(), threshold)
+    }
+}
+
+/// The baseline's generator: same seed, its own stream, so the baseline does not depend
+/// on how many draws the planner consumed.
+pub fn baseline_rng(seed: u64) -> ChaCha8Rng {
+    let mut rng = ChaCha8Rng::seed_from_u64(seed);
+    rng.set_stream(1);
+    rng
+}
+
+// region: control
+/// Advances the world one control step with `action` and records the realised step
+/// (`step` only names it in an error): your own loop around a [`Controller`] uses this
+/// to score what happened.
+pub fn advance_world<M, T>(env: &mut Data<M>, task: &T, action: &[f64], step: usize) -> Result<StepRecord>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    task.disturb(env);
+    step_task(env, task, action)?;
+    if env.diverged() {
+        return Err(Error::WorldDiverged { step, message: "NaN, inf or a huge value in the world's state".into() });
+    }
+    let applied = env.ctrl().to_vec();
+    Ok(StepRecord {
+        cost: task.state_cost(env, &applied),
+        progress: task.progress(env),
+        action: applied,
+        qpos: env.qpos().to_vec(),
+        qvel: env.qvel().to_vec(),
+    })
+}
+
+/// One tick of the receding-horizon loop: plan from the true state of `env`, show the
+/// plan to `observer`, apply its first action to `env`, score the realised step and show
+/// that too. Returns the state planned from, the step, and how many rollouts diverged.
+pub(crate) fn control_step<M, W, T, N>(
+    controller: &mut Controller<'_, M, T, N>,
+    env: &mut Data<W>,
+    task: &T,
+    step: usize,
+    observer: &mut dyn Observer,
+) -> Result<(State, StepRecord, usize)>
+where
+    M: Deref<Target = Model> + Send,
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let start = env.snapshot();
+    let action = controller.act(&start, observer)?;
+    let planned = controller.last_plan().expect("act just planned");
+    observer.on_plan(step, &start, planned);
+    let diverged = planned.diverged;
+    let record = advance_world(env, task, &action, step)?;
+    observer.on_step(step, &record);
+    Ok((start, record, diverged))
+}
+
+/// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
+/// first action on `env`, score the realised step with the same `state_cost`, shift the
+/// plan one tick, repeat. The planner only touches `sim`; `env` only advances here.
+/// The noise is `config.noise` for `seed` ([`crate::SeededNoise`], white, by default);
+/// [`run_mpc_with`] takes any source.
+pub fn run_mpc<M, T>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    seed: u64,
+    observer: &mut dyn Observer,
+) -> Result<Episode>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+{
+    run_mpc_with(env, sim, task, config, steps, config.noise.seeded(seed, config.beta), observer)
+}
+
+/// [`run_mpc`] with the planner's draws from `noise`.
+pub fn run_mpc_with<M, T, N>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    noise: N,
+    observer: &mut dyn Observer,
+) -> Result<Episode>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    task.reset(env)?;
+    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let mut controller = Controller::new(sim, task, config.clone(), noise)?;
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
+    let mut diverged_rollouts = 0;
+    for step in 0..steps {
+        let (_, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
+        diverged_rollouts += diverged;
+        records.push(record);
+    }
+    let sim_mj_steps = controller.mj_steps() - sim_start;
+    Ok(Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts })
+}
+
+/// The no-plan baseline: uniform-random actions from the same start, for the same number
+/// of steps, from its own seeded generator. Each action is uniform over its actuator's
+/// `ctrlrange`, or [-1, 1] where the actuator is unlimited.
+pub fn run_random<M, T>(env: &mut Data<M>, task: &T, steps: usize, seed: u64) -> Result<Episode>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let mut rng = baseline_rng(seed);
+    task.reset(env)?;
+    let env_start = env.mj_steps();
+    let nu = env.model().nu();
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
+    let mut action = vec![0.0; nu];
+    for step in 0..steps {
+        for (a, &(lo, hi)) in action.iter_mut().zip(env.model().ctrl_ranges()) {
+            let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-1.0, 1.0) };
+            *a = rng.random_range(lo..=hi);
+        }
+        records.push(advance_world(env, task, &action, step)?);
+    }
+    Ok(Episode { steps: records, sim_mj_steps: 0, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 })
+}
+// endregion: control

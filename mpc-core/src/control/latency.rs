@@ -1,0 +1,221 @@
+//! Planning that takes time, made reproducible. A robot does not wait while the planner
+//! thinks: a plan started from the state measured at control step `k` is finished, and
+//! usable, only at step `k + L`. Until then the world runs on the newest finished plan,
+//! read at the time it is now (a plan made at `k0` and read at `k` gives its action
+//! `k - k0`), and the planner starts its next plan as soon as the last is done, from
+//! the newest state. `L` is a number of control steps, fixed or derived from the plan's
+//! own model work at a stated cost per `mj_step`, never from a clock: the same seed
+//! gives the same bits on any machine and thread count. With `L = 0` this is exactly
+//! [`crate::run_mpc`].
+//!
+//! A plan made from the state at `k` is used from `k + L`, after `L` actions it did not
+//! choose. With [`PlannerConfig::compensate_latency`] the planner looks ahead instead:
+//! it rolls the measured state forward through its model with the actions the world
+//! will apply until `k + L` ([`predict`]), plans from there, and the plan's first action
+//! is the one for step `k + L`.
+
+use std::ops::Deref;
+
+use ndarray::{Array2, Array3};
+
+use crate::planner::config::PlannerConfig;
+use crate::task::step::clipped;
+use crate::control::episode::{Episode, PREALLOCATED_STEPS, advance_world};
+use crate::error::{Error, Result};
+use crate::engine::data::State;
+use crate::engine::model::Model;
+use crate::planner::noise::source::NoiseSource;
+use crate::planner::observer::Observer;
+use crate::planner::plan::plan;
+use crate::planner::sim::Sim;
+use crate::task::step::step_task;
+use crate::task::task_trait::Task;
+use crate::planner::warm::WarmStart;
+use crate::engine::data::Data;
+
+/// How long a plan takes, in control steps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Latency {
+    /// Every plan takes this many control steps (0: the lock-step chapter loop).
+    Steps(usize),
+    /// A plan takes its own model work (`mj_step`s) at this many microseconds each,
+    /// rounded up to whole control steps (at least one).
+    FromWork {
+        /// Microseconds per model `mj_step`.
+        us_per_mj_step: f64,
+    },
+}
+
+impl Latency {
+    /// `Err` unless the latency is usable with `config`: a finite positive cost per step,
+    /// and for a fixed `L` a horizon that covers the plan's whole use (`2 L <= H`: a plan
+    /// is read from action `L` to action `2 L - 1`).
+    pub fn validate(&self, config: &PlannerConfig) -> Result<()> {
+        match *self {
+            Latency::Steps(l) => covered(l, config.horizon),
+            Latency::FromWork { us_per_mj_step } if us_per_mj_step.is_finite() && us_per_mj_step > 0.0 => Ok(()),
+            Latency::FromWork { us_per_mj_step } => Err(Error::InvalidConfig(format!(
+                "the cost per mj_step must be finite and > 0 us, got {us_per_mj_step}"
+            ))),
+        }
+    }
+
+    /// The control steps a plan of `work` model `mj_step`s takes, at `period_s` seconds a step.
+    pub fn steps(&self, work: u64, period_s: f64) -> usize {
+        match *self {
+            Latency::Steps(l) => l,
+            Latency::FromWork { us_per_mj_step } => {
+                ((work as f64 * us_per_mj_step * 1e-6 / period_s).ceil() as usize).max(1)
+            }
+        }
+    }
+}
+
+fn covered(latency: usize, horizon: usize) -> Result<()> {
+    if 2 * latency > horizon {
+        return Err(Error::InvalidConfig(format!(
+            "a latency of {latency} control steps needs a horizon of at least {} (a plan is used from its action {latency} to {}), got {horizon}",
+            2 * latency,
+            2 * latency - 1
+        )));
+    }
+    Ok(())
+}
+
+/// What the latency did over an episode.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct LatencyStats {
+    /// Plans started.
+    pub plans: usize,
+    /// Each plan's latency, control steps, in order.
+    pub latency_steps: Vec<usize>,
+    /// Control steps at the start that ran with no finished plan (zero action).
+    pub steps_without_plan: usize,
+    /// The age of the plan each step's action came from, control steps (none for the
+    /// steps without a plan).
+    pub plan_age: Vec<usize>,
+}
+
+/// Where the world will be after `actions`, one control step each from `state`, as
+/// `data` (the planner's model) predicts it: the delay compensation's look-ahead.
+pub fn predict<M, T>(data: &mut Data<M>, task: &T, state: &State, actions: &[Vec<f64>]) -> Result<State>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    data.restore(state)?;
+    for action in actions {
+        step_task(data, task, action)?;
+    }
+    Ok(data.snapshot())
+}
+
+/// A finished plan: the step its first action is for (the step its state was measured
+/// at, or with compensation the step it was predicted for), and what it planned.
+struct Finished {
+    started: usize,
+    mean: Array2<f64>,
+    elites: Array3<f64>,
+}
+
+/// [`crate::run_mpc_with`] with each plan taking `latency`: the planner plans back to
+/// back from the newest measured state, the world takes each step's action from the
+/// newest finished plan at that plan's age.
+#[allow(clippy::too_many_arguments)]
+pub fn run_mpc_with_latency<M, T, N>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    mut noise: N,
+    latency: Latency,
+    observer: &mut dyn Observer,
+) -> Result<(Episode, LatencyStats)>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let nu = sim.model().nu();
+    config.validate_for(nu, sim.model().nq())?;
+    latency.validate(config)?;
+    task.reset(env)?;
+    let period_s = sim.model().timestep() * task.frame_skip() as f64;
+    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let ranges = sim.model().ctrl_ranges().to_vec();
+    let mut stats = LatencyStats::default();
+    let (mut newest, mut in_flight): (Option<Finished>, Option<(usize, Finished)>) = (None, None);
+    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
+    let mut diverged_rollouts = 0;
+    for step in 0..steps {
+        if in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
+            newest = in_flight.take().map(|(_, plan)| plan);
+        }
+        if in_flight.is_none() {
+            let measured = env.snapshot();
+            // with compensation, plan for the step the plan will be ready at: the last
+            // plan's latency ahead (a fixed L is known), with the actions used until then
+            let ahead = if config.compensate_latency {
+                stats.latency_steps.last().map_or(expected(latency), |&l| l)
+            } else {
+                0
+            };
+            let start = if ahead == 0 {
+                measured
+            } else {
+                let meanwhile: Vec<Vec<f64>> =
+                    (step..step + ahead).map(|k| action_of(newest.as_ref(), k, &ranges, nu)).collect();
+                predict(sim.data_mut(), task, &measured, &meanwhile)?
+            };
+            let started = step + ahead;
+            let warm = warm_start(newest.as_ref(), started, config.horizon, nu);
+            let work_before = sim.mj_steps();
+            let planned = plan(sim, task, &start, &warm, config, &mut noise, observer)?;
+            observer.on_plan(started, &start, &planned); // the step its first action is for
+            diverged_rollouts += planned.diverged;
+            let l = latency.steps(sim.mj_steps() - work_before, period_s);
+            covered(l, config.horizon)?;
+            stats.plans += 1;
+            stats.latency_steps.push(l);
+            let finished = Finished { started, mean: planned.mean, elites: planned.elites };
+            if l == 0 {
+                // only a fixed L of 0, which looks no step ahead: usable now
+                newest = Some(finished);
+            } else {
+                in_flight = Some((step + l, finished));
+            }
+        }
+        match &newest {
+            Some(p) => stats.plan_age.push(step - p.started),
+            None => stats.steps_without_plan += 1,
+        }
+        let action = action_of(newest.as_ref(), step, &ranges, nu);
+        let record = advance_world(env, task, &action, step)?;
+        observer.on_step(step, &record);
+        records.push(record);
+    }
+    let sim_mj_steps = sim.mj_steps() - sim_start;
+    let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
+    Ok((episode, stats))
+}
+
+/// The action for `step`: the newest finished plan's at its age (zeros before the first).
+fn action_of(newest: Option<&Finished>, step: usize, ranges: &[(f64, f64)], nu: usize) -> Vec<f64> {
+    newest.map_or_else(|| vec![0.0; nu], |p| clipped(p.mean.row(step - p.started), ranges))
+}
+
+/// The latency a compensated plan is first predicted for, before any plan has been
+/// timed: a fixed L, or one control step.
+fn expected(latency: Latency) -> usize {
+    match latency {
+        Latency::Steps(l) => l,
+        Latency::FromWork { .. } => 1,
+    }
+}
+
+/// The warm start of a plan started at `step`: the newest finished plan (and its kept
+/// elites) moved to `step`'s time, a tick per step since its state was measured.
+fn warm_start(newest: Option<&Finished>, step: usize, horizon: usize, nu: usize) -> WarmStart {
+    newest.map_or_else(|| WarmStart::zeros(horizon, nu), |p| WarmStart::aged(&p.mean, &p.elites, step - p.started))
+}

@@ -1,0 +1,101 @@
+//! The model's geoms as pictures need them: each one's shape, size, colour and body, and
+//! its pose in a state. A recording draws any model from these without knowing it.
+
+use std::ops::Deref;
+
+use mujoco_sys as sys;
+
+use super::data::Data;
+use super::ffi::slice_or_empty;
+use super::model::Model;
+
+/// A geom's shape, as MuJoCo names it (`size` means what MuJoCo says it means for each).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum GeomShape {
+    /// A plane: `size[0..2]` half-extents (0 means infinite), normal along local z.
+    Plane,
+    /// A sphere: `size[0]` radius.
+    Sphere,
+    /// A capsule along local z: `size[0]` radius, `size[1]` half-length of the cylinder part.
+    Capsule,
+    /// An ellipsoid: `size` the three semi-axes.
+    Ellipsoid,
+    /// A cylinder along local z: `size[0]` radius, `size[1]` half-length.
+    Cylinder,
+    /// A box: `size` the three half-sizes.
+    Box,
+    /// A height field, a mesh or anything else (not drawn from its size).
+    Other,
+}
+
+/// One geom of the model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Geom {
+    /// Its name, if it has one.
+    pub name: Option<String>,
+    /// Its shape.
+    pub shape: GeomShape,
+    /// Its size parameters (see [`GeomShape`]).
+    pub size: [f64; 3],
+    /// Its colour, red, green, blue and alpha in [0, 1].
+    pub rgba: [f32; 4],
+    /// The body it is fixed to; 0 is the world (the geom never moves).
+    pub body: usize,
+}
+
+impl Model {
+    /// Number of geoms.
+    pub fn ngeom(&self) -> usize {
+        self.raw().ngeom as usize
+    }
+
+    /// Every geom, in the model's order (the index is the one [`Data::geom_pose`] takes).
+    pub fn geoms(&self) -> Vec<Geom> {
+        let n = self.raw().ngeom;
+        let kinds = self.int_slice(self.raw().geom_type, n);
+        let bodies = self.int_slice(self.raw().geom_bodyid, n);
+        let sizes = self.num_slice(self.raw().geom_size, 3 * n);
+        // SAFETY: geom_rgba holds 4 x ngeom floats, allocated with the model.
+        let rgba = unsafe { slice_or_empty(self.raw().geom_rgba, 4 * n as usize) };
+        (0..n as usize)
+            .map(|i| Geom {
+                name: self.id_to_name(sys::mjOBJ_GEOM, i),
+                shape: shape_of(kinds[i]),
+                size: std::array::from_fn(|k| sizes[3 * i + k]),
+                rgba: std::array::from_fn(|k| rgba[4 * i + k]),
+                body: bodies[i] as usize,
+            })
+            .collect()
+    }
+}
+
+fn shape_of(kind: i32) -> GeomShape {
+    match kind as sys::mjtGeom {
+        sys::mjGEOM_PLANE => GeomShape::Plane,
+        sys::mjGEOM_SPHERE => GeomShape::Sphere,
+        sys::mjGEOM_CAPSULE => GeomShape::Capsule,
+        sys::mjGEOM_ELLIPSOID => GeomShape::Ellipsoid,
+        sys::mjGEOM_CYLINDER => GeomShape::Cylinder,
+        sys::mjGEOM_BOX => GeomShape::Box,
+        _ => GeomShape::Other,
+    }
+}
+
+impl<M: Deref<Target = Model>> Data<M> {
+    /// Geom `i`'s world position and orientation (a unit quaternion w, x, y, z), as of
+    /// the last step or forward.
+    ///
+    /// # Panics
+    /// If `i` is not a geom of the model.
+    pub fn geom_pose(&self, i: usize) -> ([f64; 3], [f64; 4]) {
+        let n = self.model().ngeom();
+        assert!(i < n, "geom {i} out of range ({n} of them)");
+        // SAFETY: geom_xpos and geom_xmat hold 3 and 9 x ngeom numbers, allocated with the data.
+        let (pos, mat) =
+            unsafe { (slice_or_empty(self.raw().geom_xpos, 3 * n), slice_or_empty(self.raw().geom_xmat, 9 * n)) };
+        let mut quat = [0.0; 4];
+        // SAFETY: quat has room for 4 numbers and mat[9 i..] for the 9 MuJoCo reads.
+        unsafe { sys::mju_mat2Quat(quat.as_mut_ptr(), mat[9 * i..9 * i + 9].as_ptr()) };
+        (std::array::from_fn(|k| pos[3 * i + k]), quat)
+    }
+}

@@ -1,0 +1,415 @@
+//! The gradient step: iLQR on the plan the sampler found (MJPC's "sample gradient").
+//!
+//! Sampling finds where to go, but it cannot aim finely enough to stay balanced where
+//! the motor barely outweighs gravity (the acrobot at its top: README, "Beyond the
+//! cartpole"). A gradient step can. Around the plan it
+//!
+//! 1. **linearises** each control step of the model, `dx' = A dx + B du`, by finite
+//!    differences through `mj_step` (positions in the tangent space, so any joint works);
+//! 2. **fits a quadratic** to the task's cost after each step, its Hessian made convex;
+//! 3. **solves backward** (the Riccati recursion) for a change of every action and a
+//!    feedback gain on the state, clamped where an action would leave its range;
+//! 4. **keeps** the change only if the plan rolled out with that feedback costs less,
+//!    trying shorter steps (a line search) when it does not.
+//!
+//! The result is the applied actions of the accepted rollout: a plan like any other,
+//! executed and shifted as the sampler's is. It runs on one data, in order, so its bits
+//! do not depend on the thread count. Opt-in: [`crate::PlannerConfig::gradient_iters`]
+//! is 0 by default, and [`crate::plan`] then never calls it.
+
+use std::ops::Deref;
+
+use nalgebra::{DMatrix, DVector};
+use ndarray::{Array2, ArrayView2};
+
+use crate::task::step::clipped;
+use crate::error::Result;
+use crate::engine::data::{Data, State};
+use crate::engine::model::Model;
+use crate::task::step::step_task;
+use crate::task::task_trait::Task;
+
+/// Step of the forward differences through the dynamics.
+const DYNAMICS_EPS: f64 = 1e-6;
+/// Step of the finite differences of the cost (its Hessian is a second difference).
+const COST_EPS: f64 = 1e-4;
+/// Added to the actions' Hessian before it is inverted; grown tenfold while that fails.
+const REGULARISATION: f64 = 1e-2;
+/// Past this regularisation the step is given up: the plan stays as it is.
+const MAX_REGULARISATION: f64 = 1e8;
+/// The line search's step lengths, longest first.
+const STEP_LENGTHS: [f64; 6] = [1.0, 0.5, 0.25, 0.1, 0.03, 0.01];
+
+/// `iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `data` (the
+/// planner's model) for `task`. Returns the improved plan, within the actuators'
+/// ranges; an iteration that finds no cheaper plan ends the refinement early, and a
+/// plan whose rollout diverges is returned clipped but otherwise unchanged.
+pub fn refine<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    start: &State,
+    plan: ArrayView2<f64>,
+    iters: usize,
+) -> Result<Array2<f64>>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let mut nominal = rollout(data, task, start, plan, None)?;
+    for _ in 0..iters {
+        if !nominal.cost.is_finite() {
+            break;
+        }
+        let Some(policy) = backward(data, task, &nominal)? else { break };
+        let mut better = None;
+        for alpha in STEP_LENGTHS {
+            let candidate = rollout(data, task, start, nominal.actions.view(), Some((&nominal, &policy, alpha)))?;
+            if candidate.cost < nominal.cost {
+                better = Some(candidate);
+                break;
+            }
+        }
+        match better {
+            Some(candidate) => nominal = candidate,
+            None => break,
+        }
+    }
+    Ok(nominal.actions)
+}
+
+/// A plan rolled out through the model.
+struct Rollout {
+    /// The state before every step, and after the last: H + 1, `start` first.
+    states: Vec<State>,
+    /// The actions applied, `(H, nu)`.
+    actions: Array2<f64>,
+    /// Their total cost, as the sampler scores a rollout; `+inf` if it diverged.
+    cost: f64,
+}
+
+/// The backward pass's result: action t is `u_t + alpha offsets[t] + gains[t] dx_t`,
+/// `dx_t` the state's deviation from the nominal rollout's.
+struct Policy {
+    offsets: Vec<DVector<f64>>,
+    gains: Vec<DMatrix<f64>>,
+}
+
+/// Rolls `actions` out from `start`, each clipped to its range. With `feedback`
+/// (nominal, policy, step length) every action is first moved by the policy.
+fn rollout<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    start: &State,
+    actions: ArrayView2<f64>,
+    feedback: Option<(&Rollout, &Policy, f64)>,
+) -> Result<Rollout>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let ranges = data.model().ctrl_ranges().to_vec();
+    let mut applied = actions.to_owned();
+    let mut states = Vec::with_capacity(applied.nrows() + 1);
+    let mut deviation = vec![0.0; state_len(data.model())];
+    let mut cost = 0.0;
+    data.restore(start)?;
+    states.push(start.clone());
+    for t in 0..applied.nrows() {
+        if let Some((nominal, policy, alpha)) = feedback {
+            difference(data.model(), &nominal.states[t], &states[t], &mut deviation)?;
+            let change = &policy.offsets[t] * alpha + &policy.gains[t] * DVector::from_column_slice(&deviation);
+            for (u, du) in applied.row_mut(t).iter_mut().zip(change.iter()) {
+                *u += du;
+            }
+        }
+        let action = clipped(applied.row(t), &ranges);
+        applied.row_mut(t).assign(&ndarray::ArrayView1::from(&action));
+        step_task(data, task, &action)?;
+        cost += task.state_cost(data, &action);
+        states.push(data.snapshot());
+    }
+    if data.diverged() || cost.is_nan() {
+        cost = f64::INFINITY;
+    }
+    Ok(Rollout { states, actions: applied, cost })
+}
+
+/// The Riccati recursion over the nominal rollout's linearisation and cost fit, or
+/// `None` if the actions' Hessian stays singular however it is regularised.
+fn backward<M, T>(data: &mut Data<M>, task: &T, nominal: &Rollout) -> Result<Option<Policy>>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let (h, nu) = nominal.actions.dim();
+    let nx = state_len(data.model());
+    let ranges = data.model().ctrl_ranges().to_vec();
+    let mut steps = Vec::with_capacity(h);
+    for t in 0..h {
+        let (a, b) = linearise(data, task, &nominal.states[t], &nominal.actions.row(t).to_vec())?;
+        let (gradient, hessian) = fit_cost(data, task, &nominal.states[t + 1], &nominal.actions.row(t).to_vec())?;
+        steps.push((a, b, gradient, hessian));
+    }
+    let mut mu = REGULARISATION;
+    'regularise: while mu <= MAX_REGULARISATION {
+        let (mut vx, mut vxx) = (DVector::zeros(nx), DMatrix::zeros(nx, nx));
+        let mut offsets = vec![DVector::zeros(nu); h];
+        let mut gains = vec![DMatrix::zeros(nu, nx); h];
+        for t in (0..h).rev() {
+            let (a, b, c, cc) = &steps[t];
+            // the cost after the step, c(y, u), and the value beyond it, V(y), y = A dx + B du
+            let g = c.rows(0, nx) + &vx;
+            let gg = cc.view((0, 0), (nx, nx)) + &vxx;
+            let (cu, cuu, cyu) = (c.rows(nx, nu), cc.view((nx, nx), (nu, nu)), cc.view((0, nx), (nx, nu)));
+            let qx = a.transpose() * &g;
+            let qu = cu + b.transpose() * &g;
+            let qxx = a.transpose() * &gg * a;
+            let quu = cuu
+                + b.transpose() * &gg * b
+                + b.transpose() * cyu
+                + cyu.transpose() * b
+                + DMatrix::identity(nu, nu) * mu;
+            let qux = b.transpose() * &gg * a + cyu.transpose() * a;
+            let Some(cholesky) = quu.clone().cholesky() else {
+                mu *= 10.0;
+                continue 'regularise;
+            };
+            let mut k = -cholesky.solve(&qu);
+            let mut gain = -cholesky.solve(&qux);
+            // an action the step would push out of its range is held at the bound, without feedback
+            for (j, &(lo, hi)) in ranges.iter().enumerate() {
+                let u = nominal.actions[[t, j]];
+                if !(lo..=hi).contains(&(u + k[j])) {
+                    k[j] = (u + k[j]).clamp(lo, hi) - u;
+                    gain.row_mut(j).fill(0.0);
+                }
+            }
+            vx = &qx + gain.transpose() * &quu * &k + gain.transpose() * &qu + qux.transpose() * &k;
+            let v = &qxx + gain.transpose() * &quu * &gain + gain.transpose() * &qux + qux.transpose() * &gain;
+            vxx = (&v + v.transpose()) * 0.5;
+            offsets[t] = k;
+            gains[t] = gain;
+        }
+        return Ok(Some(Policy { offsets, gains }));
+    }
+    Ok(None)
+}
+
+/// `A` `(nx, nx)` and `B` `(nx, nu)` of one control step from `state` under `action`,
+/// by forward differences through the task's step.
+fn linearise<M, T>(data: &mut Data<M>, task: &T, state: &State, action: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let (nx, nu) = (state_len(data.model()), action.len());
+    let ranges = data.model().ctrl_ranges().to_vec();
+    // the unperturbed step, taken as every perturbed one is (from a restore), so each
+    // column differs from it by the perturbation alone
+    data.restore(state)?;
+    step_task(data, task, action)?;
+    let next = data.snapshot();
+    let mut column = vec![0.0; nx];
+    let mut a = DMatrix::zeros(nx, nx);
+    let mut tangent = vec![0.0; nx];
+    for j in 0..nx {
+        tangent.fill(0.0);
+        tangent[j] = DYNAMICS_EPS;
+        data.restore(&perturbed(data.model(), state, &tangent)?)?;
+        step_task(data, task, action)?;
+        difference(data.model(), &next, &data.snapshot(), &mut column)?;
+        a.column_mut(j).copy_from_slice(&column);
+    }
+    a /= DYNAMICS_EPS;
+    let mut b = DMatrix::zeros(nx, nu);
+    for (j, &(_, hi)) in ranges.iter().enumerate().take(nu) {
+        // step inward from a bound, so the difference sees the motor, not the clip
+        let eps = if action[j] + DYNAMICS_EPS > hi { -DYNAMICS_EPS } else { DYNAMICS_EPS };
+        let mut pushed = action.to_vec();
+        pushed[j] += eps;
+        data.restore(state)?;
+        step_task(data, task, &pushed)?;
+        difference(data.model(), &next, &data.snapshot(), &mut column)?;
+        b.column_mut(j).copy_from_slice(&column);
+        b.column_mut(j).unscale_mut(eps);
+    }
+    Ok((a, b))
+}
+
+/// Gradient and convex Hessian of the cost after a step, `state_cost(y, u)`, in
+/// `z = (dy, du)` around the state `after` and `action`: central differences for the
+/// gradient and the Hessian's diagonal, forward ones across it (1 + 2 nz + nz(nz - 1)/2
+/// evaluations, each a restore of a moved state). A restore recomputes what the cost
+/// reads (`mj_forward`) at the moved state itself, where a rollout scores the data as
+/// `mj_step` leaves it, its derived quantities (site positions, energy) one physics step
+/// old: the fit is of the cost at the state, and the line search judges by the rollout's.
+fn fit_cost<M, T>(data: &mut Data<M>, task: &T, after: &State, action: &[f64]) -> Result<(DVector<f64>, DMatrix<f64>)>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let nx = state_len(data.model());
+    let nz = nx + action.len();
+    let mut z = vec![0.0; nz];
+    let mut cost_at = |z: &[f64]| -> Result<f64> {
+        data.restore(&perturbed(data.model(), after, &z[..nx])?)?;
+        let pushed: Vec<f64> = action.iter().zip(&z[nx..]).map(|(u, du)| u + du).collect();
+        Ok(task.state_cost(data, &pushed))
+    };
+    let h = COST_EPS;
+    let centre = cost_at(&z)?;
+    let (mut up, mut down) = (vec![0.0; nz], vec![0.0; nz]);
+    for i in 0..nz {
+        z[i] = h;
+        up[i] = cost_at(&z)?;
+        z[i] = -h;
+        down[i] = cost_at(&z)?;
+        z[i] = 0.0;
+    }
+    let gradient = DVector::from_fn(nz, |i, _| (up[i] - down[i]) / (2.0 * h));
+    let mut hessian =
+        DMatrix::from_fn(nz, nz, |i, j| if i == j { (up[i] - 2.0 * centre + down[i]) / (h * h) } else { 0.0 });
+    for i in 0..nz {
+        for j in i + 1..nz {
+            (z[i], z[j]) = (h, h);
+            let value = (cost_at(&z)? - up[i] - up[j] + centre) / (h * h);
+            (z[i], z[j]) = (0.0, 0.0);
+            hessian[(i, j)] = value;
+            hessian[(j, i)] = value;
+        }
+    }
+    Ok((gradient, convex(hessian)))
+}
+
+/// The nearest positive semi-definite matrix: negative eigenvalues set to 0.
+fn convex(hessian: DMatrix<f64>) -> DMatrix<f64> {
+    let eigen = hessian.symmetric_eigen();
+    let clipped = eigen.eigenvalues.map(|l| l.max(0.0));
+    &eigen.eigenvectors * DMatrix::from_diagonal(&clipped) * eigen.eigenvectors.transpose()
+}
+
+/// Length of a state deviation: nv positions (tangent), nv velocities, na activations.
+fn state_len(model: &Model) -> usize {
+    2 * model.nv() + model.na()
+}
+
+/// `to - from` in the tangent space, into `out` (length [`state_len`]).
+fn difference(model: &Model, from: &State, to: &State, out: &mut [f64]) -> Result<()> {
+    let nv = model.nv();
+    model.differentiate_pos(&mut out[..nv], 1.0, &from.qpos, &to.qpos)?;
+    for (o, (a, b)) in out[nv..2 * nv].iter_mut().zip(from.qvel.iter().zip(&to.qvel)) {
+        *o = b - a;
+    }
+    for (o, (a, b)) in out[2 * nv..].iter_mut().zip(from.act.iter().zip(&to.act)) {
+        *o = b - a;
+    }
+    Ok(())
+}
+
+/// `state` moved by `tangent` (length [`state_len`]).
+fn perturbed(model: &Model, state: &State, tangent: &[f64]) -> Result<State> {
+    let nv = model.nv();
+    let mut moved = state.clone();
+    model.integrate_pos(&mut moved.qpos, &tangent[..nv], 1.0)?;
+    for (v, d) in moved.qvel.iter_mut().zip(&tangent[nv..2 * nv]) {
+        *v += d;
+    }
+    for (a, d) in moved.act.iter_mut().zip(&tangent[2 * nv..]) {
+        *a += d;
+    }
+    Ok(moved)
+}
+
+#[cfg(test)]
+mod tests {
+    use ndarray::Array2;
+
+    use super::*;
+    use crate::{rollout_cost, Acrobot, TaskName};
+
+    /// The acrobot at rest `shoulder` rad off its top.
+    fn acrobot_at(model: &Model, shoulder: f64) -> (Acrobot, State) {
+        let task = Acrobot::new(model).unwrap();
+        let mut data = Data::new(model).unwrap();
+        task.reset(&mut data).unwrap();
+        data.qpos_mut()[0] = shoulder;
+        data.forward().unwrap();
+        (task, data.snapshot())
+    }
+
+    #[test]
+    fn a_gradient_step_lowers_the_plans_cost_within_the_motors_range() {
+        let model = TaskName::Acrobot.model().unwrap();
+        let (task, start) = acrobot_at(&model, 0.3);
+        let mut data = Data::new(&model).unwrap();
+        let zero = Array2::zeros((50, 1));
+        let before = rollout_cost(&mut data, &task, &start, zero.view()).unwrap();
+        let once = refine(&mut data, &task, &start, zero.view(), 1).unwrap();
+        let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
+        assert!(after < 0.99 * before, "one step: {before} -> {after}");
+        assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
+        assert_eq!(refine(&mut data, &task, &start, zero.view(), 1).unwrap(), once, "the same bits again");
+        let thrice = refine(&mut data, &task, &start, zero.view(), 3).unwrap();
+        assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after);
+    }
+
+    #[test]
+    fn the_linearisation_predicts_where_a_small_change_lands() {
+        for task_name in [TaskName::Acrobot, TaskName::DoubleCartpole] {
+            let model = task_name.model().unwrap();
+            let task = task_name.build(&model).unwrap();
+            let mut data = Data::new(&model).unwrap();
+            task.reset(&mut data).unwrap();
+            data.qpos_mut().iter_mut().enumerate().for_each(|(i, q)| *q += 0.4 + 0.3 * i as f64);
+            data.qvel_mut().iter_mut().enumerate().for_each(|(i, v)| *v = 0.5 - 0.4 * i as f64);
+            data.forward().unwrap();
+            let (state, action) = (data.snapshot(), vec![0.3; model.nu()]);
+            let (a, b) = linearise(&mut data, &task, &state, &action).unwrap();
+            let nx = state_len(&model);
+            data.restore(&state).unwrap();
+            step_task(&mut data, &task, &action).unwrap();
+            let next = data.snapshot();
+            let dx: Vec<f64> = (0..nx).map(|i| 1e-4 * (1.0 + i as f64).sin()).collect();
+            let du: Vec<f64> = (0..model.nu()).map(|j| 1e-4 * (2.0 + j as f64).cos()).collect();
+            data.restore(&perturbed(&model, &state, &dx).unwrap()).unwrap();
+            let pushed: Vec<f64> = action.iter().zip(&du).map(|(u, d)| u + d).collect();
+            step_task(&mut data, &task, &pushed).unwrap();
+            let mut moved = vec![0.0; nx];
+            difference(&model, &next, &data.snapshot(), &mut moved).unwrap();
+            let predicted = &a * DVector::from_column_slice(&dx) + &b * DVector::from_column_slice(&du);
+            let moved = DVector::from_column_slice(&moved);
+            assert!((&moved - &predicted).norm() < 1e-3 * moved.norm(), "{task_name}: {moved} vs {predicted}");
+            // a wrong column would show: the prediction without B misses by far more
+            assert!((&moved - &a * DVector::from_column_slice(&dx)).norm() > 1e-2 * moved.norm(), "{task_name}");
+        }
+    }
+
+    /// The README's count: per horizon step, nx + nu + 1 restores for the dynamics and
+    /// 1 + 2 nz + nz (nz - 1) / 2 for the cost (acrobot: 6 + 21), one for the nominal
+    /// rollout and one per line-search try; a sampling rollout restores once.
+    #[test]
+    fn the_planners_forwards_are_counted_as_the_readme_counts_them() {
+        let model = TaskName::Acrobot.model().unwrap();
+        let (task, start) = acrobot_at(&model, 0.3);
+        let mut sim = crate::Sim::new(&model, 2).unwrap();
+        let config = crate::PlannerConfig { samples: 8, iters: 2, horizon: 20, ..Default::default() };
+        let warm = crate::WarmStart::zeros(20, 1);
+        let mut noise = crate::SeededNoise::new(0);
+        crate::plan(&mut sim, &task, &start, &warm, &config, &mut noise, &mut ()).unwrap();
+        assert_eq!(sim.mj_forwards(), 16, "one restore a rollout");
+        let with_gradient = crate::PlannerConfig { gradient_iters: 1, ..config };
+        crate::plan(&mut sim, &task, &start, &warm, &with_gradient, &mut noise, &mut ()).unwrap();
+        let spent = sim.mj_forwards() - 16 - 16;
+        let tries = spent - 1 - 20 * (6 + 21);
+        assert!((1..=STEP_LENGTHS.len() as u64).contains(&tries), "{spent} forwards: {tries} line-search tries");
+    }
+
+    #[test]
+    fn the_cost_fit_is_made_convex_and_left_alone_when_it_is() {
+        let saddle = DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, -2.0]);
+        let fixed = convex(saddle);
+        assert!((fixed - DMatrix::from_row_slice(2, 2, &[1.0, 0.0, 0.0, 0.0])).norm() < 1e-12);
+        let bowl = DMatrix::from_row_slice(2, 2, &[2.0, 0.5, 0.5, 1.0]);
+        assert!((convex(bowl.clone()) - bowl).norm() < 1e-12);
+    }
+}

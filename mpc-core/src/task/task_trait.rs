@@ -1,0 +1,55 @@
+//! What the planner is asked to do: a cost you write down, a start state and a control
+//! period. Implement [`Task`] to write your own; the built-in ones are in `builtin/`.
+
+use std::ops::Deref;
+
+use crate::task::record::{Metrics, StepRecord};
+use crate::error::Result;
+use crate::engine::data::Data;
+use crate::engine::model::Model;
+
+/// A control task over some MuJoCo model.
+///
+/// The cost is the task: there is no learned objective anywhere. One function scores
+/// both the imagined rollouts (the planner) and the realised steps (the episode).
+pub trait Task {
+    /// Physics steps per control step: an action is held this long (the chapter's FRAME_SKIP).
+    fn frame_skip(&self) -> usize;
+
+    /// Puts `data` into the episode's start state.
+    fn reset<M: Deref<Target = Model>>(&self, data: &mut Data<M>) -> Result<()>;
+
+    /// Cost of the state `data` is in after applying `action` for one control step.
+    fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64;
+
+    /// A scalar that says how well the task is going, recorded every realised step
+    /// (the cartpole's upright cos). Success means `progress >= success_threshold()`.
+    fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64;
+
+    /// The `progress` value at and above which the task counts as achieved.
+    fn success_threshold(&self) -> f64;
+
+    /// Moves what the task itself moves (a mocap goal, say) to where it is for the
+    /// control step that starts at `data.time()`. Called before every control step, in
+    /// the planner's rollouts and in the world alike, so both see the same goal. The
+    /// default moves nothing.
+    fn before_step<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
+        let _ = data;
+    }
+
+    /// What happens to the world and never to the planner's model (a push, say): called
+    /// before every control step of the world only, never in a rollout. The default
+    /// does nothing.
+    fn disturb<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
+        let _ = data;
+    }
+
+    /// Whether an episode whose realised steps were `steps` did the task. The default:
+    /// progress at or above the threshold for the whole settle window, the last quarter
+    /// of the episode (the chapter's "upright frac 1.00").
+    fn succeeded(&self, steps: &[StepRecord]) -> bool {
+        let progress: Vec<f64> = steps.iter().map(|s| s.progress).collect();
+        let threshold = self.success_threshold();
+        !progress.is_empty() && Metrics::of(&[], &progress, threshold).upright_frac >= 1.0
+    }
+}

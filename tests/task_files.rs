@@ -1,0 +1,151 @@
+//! Task files: the shipped ones load over their models and read the state the built-in
+//! tasks read; a rollout and the world score a step from the same state alike; the
+//! robots plan a few steps with the same bits on any thread count; and every kind of
+//! bad file gets one error that names the file, the line and the key.
+
+use std::path::{Path, PathBuf};
+
+use mpc_core::{
+    advance_world, rollout_cost, run_mpc, Data, Error, FileTask, Method, Model, PlannerConfig, Sim, Task, TaskFile,
+    TaskName,
+};
+use ndarray::Array2;
+
+fn task_file(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks").join(name)
+}
+
+fn load(name: &str) -> (Model, FileTask) {
+    let file = TaskFile::read(task_file(name)).unwrap();
+    let model = Model::from_xml(file.model_path()).unwrap();
+    let task = file.build(&model).unwrap();
+    (model, task)
+}
+
+/// The error a task file's text gives over the walker's model.
+fn error_of(text: &str) -> String {
+    let path = task_file("bad.toml");
+    let model = TaskName::Walker.model().unwrap();
+    match TaskFile::parse(&path, text.to_string()).and_then(|f| f.build(&model)) {
+        Ok(_) => panic!("the file was accepted:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+const GOOD: &str = r#"model = "../models/walker.xml"
+frame_skip = 4
+steps = 10
+[[cost]]
+residual = { body = "torso", quantity = "position", index = 2 }
+target = 1.2
+weight = 1
+[progress]
+residual = { body = "torso", index = 2 }
+threshold = 0.8
+"#;
+
+#[test]
+fn the_walker_file_costs_what_the_built_in_walker_costs() {
+    let (model, file) = load("walker.toml");
+    let walker = TaskName::Walker.build(&model).unwrap();
+    assert_eq!((file.frame_skip(), file.success_threshold()), (walker.frame_skip(), walker.success_threshold()));
+    assert_eq!(file.defaults().unwrap().steps, 500);
+    assert_eq!(file.defaults().unwrap().config, PlannerConfig { method: Method::Cem, ..TaskName::Walker.defaults().config });
+    // the same states, reached by the same actions, cost the same (to rounding: the
+    // built-in reads the torso's quaternion, the file its rotation matrix)
+    let (mut a, mut b) = (Data::new(&model).unwrap(), Data::new(&model).unwrap());
+    walker.reset(&mut a).unwrap();
+    file.reset(&mut b).unwrap();
+    assert_eq!(a.qpos(), b.qpos());
+    for k in 0..40 {
+        let action: Vec<f64> = (0..model.nu()).map(|u| ((k * 7 + u * 3) % 11) as f64 / 5.0 - 1.0).collect();
+        let (ra, rb) = (advance_world(&mut a, &walker, &action, k).unwrap(), advance_world(&mut b, &file, &action, k).unwrap());
+        assert_eq!(ra.qpos, rb.qpos, "step {k}");
+        assert!((ra.cost - rb.cost).abs() < 1e-9 * ra.cost.abs().max(1.0), "step {k}: {} vs {}", ra.cost, rb.cost);
+        assert_eq!(ra.progress, rb.progress, "step {k}");
+    }
+}
+
+#[test]
+fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
+    for name in ["go1-stand.toml", "go1-walk.toml", "walker.toml"] {
+        let (model, task) = load(name);
+        let mut world = Data::new(&model).unwrap();
+        let mut rollout = Data::new(&model).unwrap();
+        task.reset(&mut world).unwrap();
+        let start = world.snapshot();
+        // The world restarts from the snapshot, as the planner does: on the Go1 (elliptic
+        // cones, impratio 100) a world reset to its keyframe and one restored from that
+        // reset's snapshot already part after one step, so this checks what the costs
+        // read, from one state.
+        world.restore(&start).unwrap();
+        let action: Vec<f64> = model.ctrl_ranges().iter().map(|&(lo, hi)| if lo.is_finite() { 0.3 * lo + 0.7 * hi } else { 0.2 }).collect();
+        let record = advance_world(&mut world, &task, &action, 0).unwrap();
+        let seq = Array2::from_shape_vec((1, model.nu()), action.clone()).unwrap();
+        let cost = rollout_cost(&mut rollout, &task, &start, seq.view()).unwrap();
+        assert_eq!(cost.to_bits(), record.cost.to_bits(), "{name}: rollout {cost} vs world {}", record.cost);
+    }
+}
+
+#[test]
+fn the_robots_load_with_menageries_sizes() {
+    for (file, nq, nv, nu) in [("go1.xml", 19, 18, 12), ("h1.xml", 26, 25, 19)] {
+        let model = Model::from_xml(mpc_swingup::asset(file)).unwrap();
+        assert_eq!((model.nq(), model.nv(), model.nu(), model.timestep()), (nq, nv, nu, 0.002), "{file}");
+    }
+}
+
+#[test]
+fn a_robot_plans_a_few_steps_with_the_same_bits_on_any_thread_count() {
+    for name in ["go1-stand.toml", "go1-walk.toml"] {
+        let (model, task) = load(name);
+        let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 6, ..task.defaults().unwrap().config };
+        let runs: Vec<_> = [1, 2, 3]
+            .into_iter()
+            .map(|threads| {
+                let mut env = Data::new(&model).unwrap();
+                let mut sim = Sim::new(&model, threads).unwrap();
+                run_mpc(&mut env, &mut sim, &task, &config, 4, 7, &mut ()).unwrap()
+            })
+            .collect();
+        assert!(runs[0].steps.iter().all(|s| s.cost.is_finite()));
+        assert_ne!(runs[0].steps[0].qpos, runs[0].steps[3].qpos, "{name}: the robot did not move");
+        assert_eq!(runs[0], runs[1], "{name}: 1 and 2 threads");
+        assert_eq!(runs[0], runs[2], "{name}: 1 and 3 threads");
+    }
+}
+
+#[test]
+fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
+    assert!(error_of("").contains("missing field"), "an empty file is refused");
+    let model = TaskName::Walker.model().unwrap();
+    TaskFile::parse(task_file("good.toml"), GOOD.to_string()).unwrap().build(&model).unwrap();
+    let cases: [(&str, &str, &[&str]); 10] = [
+        (GOOD.replace("weight = 1", "wieght = 1").leak(), "bad.toml:7: wieght", &["unknown field", "weight"]),
+        (GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity").leak(), "bad.toml:5: cost[0].residual.body", &["trso", "torso", "thigh"]),
+        (GOOD.replace("target = 1.2", "target = [1.2, 0]").leak(), "bad.toml:6: cost[0].target", &["2 values", "residual of 1"]),
+        (GOOD.replace("weight = 1", "weight = 1\nnorm = \"cubic\"").leak(), "bad.toml:8: cost[0].norm", &["cubic", "quadratic, smooth-abs, l2"]),
+        (GOOD.replace("weight = 1", "weight = -1").leak(), "bad.toml:7: cost[0].weight", &["-1", ">= 0"]),
+        (GOOD.replace("body = \"torso\", quantity", "sensor = \"imu\", quantity").leak(), "bad.toml:5: cost[0].residual.sensor", &["imu", "its sensor names: none"]),
+        (GOOD.replace("index = 2 }\ntarget", "index = 5 }\ntarget").leak(), "bad.toml:5: cost[0].residual.index", &["index 5", "3 values"]),
+        (GOOD.replace("quantity = \"position\"", "quantity = \"spin\"").leak(), "bad.toml:5: cost[0].residual.quantity", &["spin", "zaxis"]),
+        (GOOD.replace("threshold = 0.8", "threshold = 0.8\n[planner]\nhorizn = 3").leak(), "", &[]),
+        (GOOD.replace("steps = 10", "steps = 10\nstart = { keyframe = \"home\" }").leak(), "bad.toml:4: start.keyframe", &["home", "its keyframe names: none"]),
+    ];
+    for (text, place, words) in cases {
+        if place.is_empty() {
+            // planner keys are read when the defaults are asked for
+            let task = TaskFile::parse(task_file("bad.toml"), text.to_string()).unwrap().build(&model).unwrap();
+            let e = task.defaults().unwrap_err().to_string();
+            assert!(e.contains("bad.toml:12: planner.horizn") && e.contains("horizon, samples"), "{e}");
+            continue;
+        }
+        let e = error_of(text);
+        assert!(e.contains(place), "expected `{place}` in: {e}");
+        for w in words {
+            assert!(e.contains(w), "expected `{w}` in: {e}");
+        }
+    }
+    let missing = TaskFile::read(task_file("no-such.toml")).unwrap_err();
+    assert!(matches!(missing, Error::TaskFile { .. }) && missing.to_string().contains("no-such.toml"), "{missing}");
+}
