@@ -12,7 +12,7 @@ use mpc_core::{
     TaskName,
 };
 
-use crate::args::{ModelError, RunArgs};
+use crate::episode_args::{EpisodeArgs, ModelError};
 
 /// Where the world's model comes from: the task's own, built into the binary, unless
 /// `--model` names a file (the only way to take another one).
@@ -78,7 +78,7 @@ fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
 
 impl Setup {
     /// Loads the model of `run` (`--model`, or the task's own) and builds its task.
-    pub fn load(run: &RunArgs) -> Result<Setup, String> {
+    pub fn load(run: &EpisodeArgs) -> Result<Setup, String> {
         Setup::load_task(run.model.as_deref(), run.task_name()?)
     }
 
@@ -93,7 +93,7 @@ impl Setup {
     /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
     /// the chapter's honest ceiling, a plan dreamed through a model the world does not follow.
     /// With `--ensemble`, the planner's model is that model scaled, member by member.
-    pub fn with_plan_model(mut self, run: &RunArgs) -> Result<Setup, String> {
+    pub fn with_plan_model(mut self, run: &EpisodeArgs) -> Result<Setup, String> {
         if run.plan_model.is_none() && run.model_error.is_empty() && run.ensemble.is_empty() {
             return Ok(self);
         }
@@ -116,7 +116,7 @@ impl Setup {
     }
 
     /// The model the planner believes: `--plan-model` (or the world's) with `--model-error` applied.
-    fn believed_model(&self, run: &RunArgs) -> Result<Model, String> {
+    fn believed_model(&self, run: &EpisodeArgs) -> Result<Model, String> {
         let source = run.plan_model.as_ref().map_or(self.source.clone(), |path| ModelSource::File(path.clone()));
         let mut plan_model = source.load()?;
         let same_shape =
@@ -132,7 +132,7 @@ impl Setup {
 
     /// The planner's rollouts: through the ensemble's members when there are any, else
     /// through the planner's one model.
-    pub fn sim(&self, run: &RunArgs) -> Result<Sim<&Model>, String> {
+    pub fn sim(&self, run: &EpisodeArgs) -> Result<Sim<&Model>, String> {
         let err = |e: mpc_core::Error| e.to_string();
         if self.members.is_empty() {
             Sim::new(self.planner_model(), run.threads()).map_err(err)
@@ -164,7 +164,7 @@ pub struct Played {
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
-pub fn validated_config(run: &RunArgs, method: Method) -> Result<PlannerConfig, String> {
+pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConfig, String> {
     run.task_name()?; // an unknown task is named before anything else
     let config = run.planner_config(method);
     config.validate().map_err(|e| e.to_string())?;
@@ -183,7 +183,7 @@ pub fn validated_config(run: &RunArgs, method: Method) -> Result<PlannerConfig, 
 /// Plays the MPC episode and the random baseline for `seed`.
 pub fn play(
     setup: &Setup,
-    run: &RunArgs,
+    run: &EpisodeArgs,
     method: Method,
     seed: u64,
     observer: &mut dyn Observer,

@@ -4,7 +4,7 @@
 use mpc_core::{LatencyStats, Metrics, RealtimeStats};
 use serde::Serialize;
 
-use crate::args::RunArgs;
+use crate::episode_args::EpisodeArgs;
 
 #[derive(Debug, Serialize)]
 pub struct MetricsJson {
@@ -82,7 +82,7 @@ pub struct LatencyJson {
 }
 
 impl LatencyJson {
-    pub(super) fn new(run: &RunArgs, stats: &LatencyStats) -> LatencyJson {
+    pub(super) fn new(run: &EpisodeArgs, stats: &LatencyStats) -> LatencyJson {
         let mut ages = stats.plan_age.clone();
         ages.sort_unstable();
         LatencyJson {

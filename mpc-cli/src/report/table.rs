@@ -5,7 +5,7 @@ use std::fmt::Write;
 
 use mpc_core::TaskName;
 
-use super::Report;
+use super::fields::Report;
 
 impl Report {
     /// The opt-in settings that are on, for the table's header line; empty for the chapter's.

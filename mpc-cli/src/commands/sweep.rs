@@ -1,42 +1,12 @@
 //! `mpc sweep`: the chapter's claims as a grid, "seeds 0, 1, 2 all swing up, for both
 //! CEM and MPPI", and its break experiments, one row per run.
 
-use std::io::IsTerminal;
-
 use clap::Args as ClapArgs;
-use indicatif::{ProgressBar, ProgressStyle};
 
-use crate::args::{MethodArg, RunArgs};
+use crate::batch::{parse_seeds, progress_bar};
+use crate::episode_args::{EpisodeArgs, MethodArg};
 use crate::play::{play, validated_config, Setup};
 use crate::report::Report;
-
-/// Seeds as `A..=B`, `A..B` or a comma list.
-pub fn parse_seeds(s: &str) -> Result<Vec<u64>, String> {
-    let num = |t: &str| t.trim().parse::<u64>().map_err(|e| format!("`{t}` is not a seed: {e}"));
-    let seeds: Vec<u64> = if let Some((a, b)) = s.split_once("..=") {
-        (num(a)?..=num(b)?).collect()
-    } else if let Some((a, b)) = s.split_once("..") {
-        (num(a)?..num(b)?).collect()
-    } else {
-        s.split(',').map(num).collect::<Result<_, _>>()?
-    };
-    match seeds.len() {
-        0 => Err(format!("`{s}` names no seed")),
-        n if n > 100_000 => Err(format!("`{s}` names {n} seeds; at most 100000")),
-        _ => Ok(seeds),
-    }
-}
-
-/// A bar on stderr for `len` runs when stderr is a terminal; a hidden one otherwise, so
-/// logs and pipes get no control characters.
-pub fn progress_bar(len: usize) -> ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(len as u64);
-    bar.set_style(ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").expect("a valid template"));
-    bar
-}
 
 /// Run a grid of seeds x methods.
 #[derive(Debug, ClapArgs)]
@@ -48,7 +18,7 @@ pub struct SweepArgs {
     #[arg(long, value_enum, value_delimiter = ',', default_value = "cem,mppi")]
     pub methods: Vec<MethodArg>,
     #[command(flatten)]
-    pub run: RunArgs,
+    pub episode: EpisodeArgs,
     /// Print one JSON object per run, one per line, instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -60,13 +30,13 @@ pub struct SweepArgs {
 
 pub fn run(args: &SweepArgs) -> Result<(), String> {
     for &m in &args.methods {
-        validated_config(&args.run, m.into())?;
+        validated_config(&args.episode, m.into())?;
     }
-    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
+    let setup = Setup::load(&args.episode)?.with_plan_model(&args.episode)?;
     let runs: Vec<(MethodArg, u64)> =
         args.methods.iter().flat_map(|&m| args.seeds.iter().map(move |&s| (m, s))).collect();
     let bar = progress_bar(runs.len());
-    let brk = args.run.break_.map(|b| format!(" --break {}", b.name())).unwrap_or_default();
+    let brk = args.episode.break_.map(|b| format!(" --break {}", b.name())).unwrap_or_default();
     if !args.json {
         outln!(
             "{:<22}{:>6}{:>11}{:>14}{:>15}{:>15}",
@@ -80,8 +50,8 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     }
     for (method, seed) in runs {
         bar.set_message(format!("{:?} seed {seed}", method));
-        let played = play(&setup, &args.run, method.into(), seed, &mut ())?;
-        let report = Report::new(&args.run, seed, &setup.source, &played, &setup.task);
+        let played = play(&setup, &args.episode, method.into(), seed, &mut ())?;
+        let report = Report::new(&args.episode, seed, &setup.source, &played, &setup.task);
         if args.json {
             bar.suspend(|| outln!("{}", report.json()));
         } else {

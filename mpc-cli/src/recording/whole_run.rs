@@ -1,19 +1,19 @@
-//! The Rerun recording of a run: plots, the fan-out of sampled plans, the scene and the
-//! summary, on the timeline `step` (no wall-clock timeline, so two runs of one seed
-//! record the same data), with the layout of [`crate::blueprint`]. Written to a
-//! temporary file and renamed into place complete.
+//! The whole Rerun recording of a run: plots, the fan-out of sampled plans, the scene and
+//! the summary, on the timeline `step` (no wall-clock timeline, so two runs of one seed
+//! record the same data), with the layout of [`super::blueprint`]. Written to a
+//! temporary file and renamed into place complete, or sent to a viewer after what a
+//! live view sent already.
 
-use mpc_core::{Episode, StepRecord, TaskName};
 use std::time::Duration;
 
-use rerun::{
-    Boxes2D, Boxes3D, Color, LineStrips2D, LineStrips3D, RecordingStream, RecordingStreamBuilder, Scalars, SeriesLines,
-    TextDocument, ViewCoordinates,
-};
+use mpc_core::{Episode, TaskName};
+use rerun::{LineStrips2D, RecordingStream, RecordingStreamBuilder, Scalars, TextDocument, ViewCoordinates};
 
-use crate::blueprint::Panels;
+use super::blueprint::{self, Panels};
+use super::geom_drawing::log_geoms;
+use super::live::Sent;
+use super::series::{err, flat, log_cartpole_statics, log_series_styles, log_step, progress_path, GREY, RED};
 use crate::capture::StepFan;
-use crate::geom_drawing::log_geoms;
 use crate::model_scene::{ModelScene, Pose};
 use crate::output::PendingFile;
 use crate::scene::Scene;
@@ -36,44 +36,6 @@ pub struct RunData<'a> {
     pub estimates: Option<(Vec<&'static str>, Vec<Vec<f64>>)>,
 }
 
-// Colours as 0xRRGGBBAA, as rerun's `Color` stores them.
-const GREY: Color = Color(rerun::datatypes::Rgba32(0x969696a0));
-const ORANGE: Color = Color(rerun::datatypes::Rgba32(0xeb781eff));
-const BLUE: Color = Color(rerun::datatypes::Rgba32(0x3264c8ff));
-const RED: Color = Color(rerun::datatypes::Rgba32(0xc83c3cff));
-const FAINT: Color = Color(rerun::datatypes::Rgba32(0x96969630));
-
-/// Half the width of the 2-D scene's frame, m.
-const FRAME_HALF_WIDTH: f32 = 4.5;
-
-pub(crate) fn err(e: impl std::fmt::Display) -> String {
-    format!("cannot write the recording: {e}")
-}
-
-/// Rerun's 2-D views put y down: flip z so that up is up.
-fn flat(p: [f64; 2]) -> [f32; 2] {
-    [p[0] as f32, -p[1] as f32]
-}
-
-/// Where the progress readout goes: the cartpole's `plots/upright_cos` (the chapter's
-/// name), every other task's `plots/progress`.
-pub(crate) fn progress_path(task: TaskName) -> &'static str {
-    if task == TaskName::Cartpole {
-        "plots/upright_cos"
-    } else {
-        "plots/progress"
-    }
-}
-
-/// The action's plot: `plots/action` for one actuator, `plots/action/I` for several.
-pub(crate) fn action_paths(nu: usize) -> Vec<String> {
-    if nu == 1 {
-        vec!["plots/action".into()]
-    } else {
-        (0..nu).map(|i| format!("plots/action/{i}")).collect()
-    }
-}
-
 fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
     let nu = data.mpc.steps.first().map_or(1, |s| s.action.len());
     log_series_styles(rec, data.task, data.threshold, nu)?;
@@ -84,67 +46,6 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     if data.scene.is_some() {
         log_cartpole_statics(rec)?;
     }
-    Ok(())
-}
-
-/// The plots' names and colours.
-pub(crate) fn log_series_styles(
-    rec: &RecordingStream,
-    task: TaskName,
-    threshold: f64,
-    nu: usize,
-) -> Result<(), String> {
-    let progress = progress_path(task);
-    let threshold_name =
-        if task == TaskName::Cartpole { "upright (cos 0.9)".into() } else { format!("threshold ({threshold})") };
-    let series = [
-        (format!("{progress}/mpc"), "MPC".to_string(), ORANGE),
-        (format!("{progress}/random"), "random (no plan)".into(), GREY),
-        (format!("{progress}/threshold"), threshold_name, RED),
-        ("plots/cost".into(), "realised cost".into(), ORANGE),
-    ];
-    for (path, name, color) in series {
-        rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([color])).map_err(err)?;
-    }
-    for (i, path) in action_paths(nu).into_iter().enumerate() {
-        let name = if nu == 1 { "action".to_string() } else { format!("action {i}") };
-        rec.log_static(path, &SeriesLines::new().with_names([name]).with_colors([BLUE])).map_err(err)?;
-    }
-    Ok(())
-}
-
-/// The cartpole scene's fixed parts: the rail in 2-D and 3-D, and the 2-D frame.
-pub(crate) fn log_cartpole_statics(rec: &RecordingStream) -> Result<(), String> {
-    rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
-    rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
-        .map_err(err)?;
-    // The 2-D view frames what it is given: a faint outline of where the cart and the
-    // plans go (the cart roams about +-2.5 m, a plan's tip up to a pole beyond it) keeps
-    // all of it in view at every step.
-    rec.log_static(
-        "scene/frame",
-        &Boxes2D::from_centers_and_half_sizes([(0.0, -0.1)], [(FRAME_HALF_WIDTH, 1.4)]).with_colors([FAINT]),
-    )
-    .map_err(err)?;
-    rec.log_static("scene3d/rail", &LineStrips3D::new([[[-4.0f32, 0.0, 0.0], [4.0, 0.0, 0.0]]]).with_colors([GREY]))
-        .map_err(err)?;
-    Ok(())
-}
-
-pub(crate) fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> Result<(), String> {
-    let (x, tip) = (scene.cart_x(qpos), scene.tip(qpos));
-    rec.log("scene/cart", &Boxes2D::from_centers_and_half_sizes([(x as f32, 0.0)], [(0.2, 0.1)]).with_colors([BLUE]))
-        .map_err(err)?;
-    rec.log("scene/pole", &LineStrips2D::new([[flat([x, 0.0]), flat(tip)]]).with_colors([ORANGE]).with_radii([0.045]))
-        .map_err(err)?;
-    let (x, tip) = (x as f32, [tip[0] as f32, tip[1] as f32]);
-    rec.log(
-        "scene3d/cart",
-        &Boxes3D::from_centers_and_half_sizes([(x, 0.0, 0.0)], [(0.2, 0.15, 0.1)]).with_colors([BLUE]),
-    )
-    .map_err(err)?;
-    rec.log("scene3d/pole", &LineStrips3D::new([[[x, 0.0, 0.0], [tip[0], 0.0, tip[1]]]]).with_colors([ORANGE]))
-        .map_err(err)?;
     Ok(())
 }
 
@@ -161,27 +62,6 @@ fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), St
     rec.log("scene/plans/best", &LineStrips2D::new([strip(&fan.best)]).with_colors([RED]).with_radii([0.02]))
         .map_err(err)?;
     Ok(())
-}
-
-/// One realised step's plots (and the cartpole's scene, when there is one) at the current time.
-pub(crate) fn log_step(
-    rec: &RecordingStream,
-    task: TaskName,
-    threshold: f64,
-    scene: Option<&Scene>,
-    r: &StepRecord,
-) -> Result<(), String> {
-    let progress = progress_path(task);
-    rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
-    rec.log(format!("{progress}/threshold"), &Scalars::single(threshold)).map_err(err)?;
-    rec.log("plots/cost", &Scalars::single(r.cost)).map_err(err)?;
-    for (path, &a) in action_paths(r.action.len()).into_iter().zip(&r.action) {
-        rec.log(path, &Scalars::single(a)).map_err(err)?;
-    }
-    match scene {
-        Some(scene) => log_scene(rec, scene, &r.qpos),
-        None => Ok(()),
-    }
 }
 
 fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) -> Result<(), String> {
@@ -218,12 +98,7 @@ pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Resul
 /// Logs the whole recording to a viewer's stream, less what a live view on that stream
 /// already `sent` (its layout, if it is the same, and its steps), and waits (at most ten
 /// seconds) until the viewer has it.
-pub fn send(
-    rec: RecordingStream,
-    data: &RunData<'_>,
-    sent: Option<&crate::live::Sent>,
-    to: &str,
-) -> Result<(), String> {
+pub fn send(rec: RecordingStream, data: &RunData<'_>, sent: Option<&Sent>, to: &str) -> Result<(), String> {
     log_all(&rec, data, sent)?;
     match rec.flush_with_timeout(VIEWER_TIMEOUT) {
         Ok(()) => Ok(()),
@@ -238,7 +113,7 @@ pub fn send(
 }
 
 /// The views `data`'s recording opens to.
-pub(crate) fn panels(data: &RunData<'_>) -> Panels {
+fn panels(data: &RunData<'_>) -> Panels {
     Panels {
         progress: progress_path(data.task),
         cartpole_scene: data.scene.is_some(),
@@ -249,11 +124,11 @@ pub(crate) fn panels(data: &RunData<'_>) -> Panels {
 
 /// Everything a recording holds: the layout, the styles, the summary and every step;
 /// after a live view, less what that view has `sent` already.
-fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&crate::live::Sent>) -> Result<(), String> {
+fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&Sent>) -> Result<(), String> {
     rec.set_log_time_enabled(false);
     let panels = panels(data);
     if sent.map(|s| s.panels) != Some(panels) {
-        crate::blueprint::send(rec, &crate::blueprint::layout(panels))?;
+        blueprint::send(rec, &blueprint::layout(panels))?;
     }
     let steps_sent = sent.map_or(0, |s| s.steps);
     log_static_styles(rec, data)?;
@@ -282,4 +157,78 @@ fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&crate::live:
         rec.log(format!("{}/random", progress_path(data.task)), &Scalars::single(r.progress)).map_err(err)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use mpc_core::{run_mpc, run_random, Data, PlannerConfig, Sim, Task};
+    use rerun::log::{Chunk, LogMsg};
+    use rerun::RecordingStreamBuilder;
+
+    use super::*;
+    use crate::recording::live::LiveView;
+
+    /// Blueprint messages, and rows of `plots/cost` on the step timeline.
+    fn count(messages: &[LogMsg]) -> (usize, usize) {
+        let (mut blueprint, mut cost_rows) = (0, 0);
+        for msg in messages {
+            let LogMsg::ArrowMsg(store, arrow) = msg else { continue };
+            if store.is_blueprint() {
+                blueprint += 1;
+                continue;
+            }
+            let chunk = Chunk::from_arrow_msg(arrow).unwrap();
+            if chunk.entity_path().to_string() == "/plots/cost" && !chunk.is_static() {
+                cost_rows += chunk.num_rows();
+            }
+        }
+        (blueprint, cost_rows)
+    }
+
+    #[test]
+    fn the_recording_after_a_live_view_sends_neither_its_layout_nor_its_steps_again() {
+        let model = TaskName::Cartpole.model().unwrap();
+        let task = TaskName::Cartpole.build(&model).unwrap();
+        let scene = Scene::of(&model, &task).unwrap();
+        let config = PlannerConfig { samples: 4, ..Default::default() };
+        let steps = 5;
+
+        let (rec, storage) = RecordingStreamBuilder::new("live-test").memory().unwrap();
+        let mut live = LiveView::start(&rec, task.name(), task.success_threshold(), 1, scene).unwrap();
+        let mpc = run_mpc(
+            &mut Data::new(&model).unwrap(),
+            &mut Sim::new(&model, 1).unwrap(),
+            &task,
+            &config,
+            steps,
+            0,
+            &mut live,
+        )
+        .unwrap();
+        let (sent, error) = live.finish();
+        assert_eq!((sent.steps, error), (steps, None));
+        let random = run_random(&mut Data::new(&model).unwrap(), &task, steps, 0).unwrap();
+        let data = RunData {
+            task: task.name(),
+            scene,
+            model_scene: None,
+            mpc: &mpc,
+            random: &random,
+            fans: &[],
+            threshold: task.success_threshold(),
+            summary: String::new(),
+            estimates: None,
+        };
+        send(rec, &data, Some(&sent), "memory").unwrap();
+        let (blueprint, cost_rows) = count(&storage.take());
+
+        // The layout alone, once, on a stream of its own: what one sending takes.
+        let (once, once_storage) = RecordingStreamBuilder::new("live-test").memory().unwrap();
+        blueprint::send(&once, &blueprint::layout(sent.panels)).unwrap();
+        once.flush_blocking().unwrap();
+        let (one_layout, _) = count(&once_storage.take());
+        assert!(one_layout > 0);
+        assert_eq!(blueprint, one_layout, "the layout went to the viewer once");
+        assert_eq!(cost_rows, steps, "each step's cost went to the viewer once");
+    }
 }

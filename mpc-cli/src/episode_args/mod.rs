@@ -1,69 +1,20 @@
-//! The command line: the chapter's flags, with its defaults.
+//! The episode flags every command that plays an episode takes (`mpc`, `sweep`, `budget`,
+//! `serve`): the task, the planner's settings, the models, latency, ensembles and
+//! identification, and how a task's own defaults and a preset yield to the flags given.
 
 use std::path::PathBuf;
 
 use clap::parser::ValueSource;
-use clap::{ArgMatches, CommandFactory, FromArgMatches, Parser};
+use clap::ArgMatches;
 use mpc_core::{Method, PlannerConfig, Preset, TaskName};
 
 mod values;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
 pub use values::{Break, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
 
-/// Where every run writes its recording unless told otherwise, as the chapter does.
-pub const DEFAULT_RRD: &str = "outputs/ch3.9-mpc/mpc.rrd";
-
-/// The address `--connect` streams to when it names none: a viewer started with `rerun`.
-pub const DEFAULT_VIEWER: &str = "rerun+http://127.0.0.1:9876/proxy";
-
-/// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
-/// with zero learning. Prints the chapter's table: the planner against a no-plan
-/// random baseline from the same start.
-#[derive(Debug, Parser)]
-#[command(name = "mpc", version, about, args_conflicts_with_subcommands = true)]
-pub struct Args {
-    #[command(subcommand)]
-    pub command: Option<Subcommand>,
-    /// Seed of the planner's noise (the baseline uses its own stream of the same seed).
-    #[arg(long, default_value_t = 0)]
-    pub seed: u64,
-    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean, PS keeps the best.
-    #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
-    pub method: MethodArg,
-    #[command(flatten)]
-    pub run: RunArgs,
-    /// Print one JSON object instead of the table.
-    #[arg(long)]
-    pub json: bool,
-    /// Where the Rerun recording goes (open it with `rerun FILE`).
-    #[arg(long, value_name = "FILE.rrd", default_value = DEFAULT_RRD, conflicts_with = "no_rrd")]
-    pub rrd: PathBuf,
-    /// Write no recording.
-    #[arg(long)]
-    pub no_rrd: bool,
-    /// Also send the recording to a running Rerun viewer (default address: one started with `rerun`), when the episode ends.
-    #[arg(long, value_name = "URL", num_args = 0..=1, default_missing_value = DEFAULT_VIEWER)]
-    pub connect: Option<String>,
-    /// Also start a Rerun viewer (`rerun` on PATH) and send it the recording when the episode ends.
-    #[arg(long, conflicts_with = "connect")]
-    pub spawn: bool,
-    /// Sampled plans shown per control step in the recording and the poster.
-    #[arg(long, default_value_t = 18)]
-    pub fan_out: usize,
-    /// Draw the chapter's "see it work" poster as SVG: the fan-out at one plan step and the realised swing-up.
-    #[arg(long, value_name = "FILE.svg")]
-    pub plot: Option<PathBuf>,
-    /// The control step whose fan-out the poster shows.
-    #[arg(long, default_value_t = 0)]
-    pub plot_step: usize,
-    /// Write the realised MPC episode as CSV (step,action,x,theta,xdot,thetadot,cost,upright_cos).
-    #[arg(long, value_name = "FILE.csv")]
-    pub trajectory: Option<PathBuf>,
-}
-
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
-pub struct RunArgs {
+pub struct EpisodeArgs {
     /// The task (`mpc tasks` lists them); its own defaults (steps, look-ahead, ...) apply unless flags say otherwise.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
@@ -166,12 +117,12 @@ pub struct RunArgs {
     /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured.
     #[arg(long)]
     pub compensate_latency: bool,
-    /// The flags given on the command line (filled in by [`parse`]); a preset yields to them.
+    /// The flags given on the command line (filled in by [`EpisodeArgs::note_given`]); a preset yields to them.
     #[arg(skip)]
     pub given: Vec<String>,
 }
 
-impl RunArgs {
+impl EpisodeArgs {
     /// The latency model `--latency-steps` or `--latency-from-work` asks for, if any.
     pub fn latency(&self) -> Option<mpc_core::Latency> {
         match (self.latency_steps, self.latency_from_work) {
@@ -180,44 +131,7 @@ impl RunArgs {
             (None, None) => None,
         }
     }
-}
 
-/// The task named `name` (`--task`); an unknown name is an error that lists the known
-/// ones. Checked when the command runs, so it exits 1 with the other bad-input errors.
-pub fn parse_task(name: &str) -> Result<TaskName, String> {
-    name.parse().map_err(|e: mpc_core::Error| e.to_string())
-}
-
-/// Parses the command line, noting which episode flags were given explicitly so that a
-/// `--preset` yields to them.
-pub fn parse() -> Args {
-    let matches = Args::command().get_matches();
-    let mut args = Args::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
-    args.run.note_given(&matches);
-    match (&mut args.command, matches.subcommand()) {
-        (Some(Subcommand::Sweep(sweep)), Some((_, m))) => sweep.run.note_given(m),
-        (Some(Subcommand::Budget(budget)), Some((_, m))) => budget.run.note_given(m),
-        (Some(Subcommand::Serve(serve)), Some((_, m))) => serve.run.note_given(m),
-        _ => {}
-    }
-    args
-}
-
-#[derive(Debug, clap::Subcommand)]
-pub enum Subcommand {
-    /// Time the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
-    Bench(crate::bench::BenchArgs),
-    /// Run a grid of seeds x methods and print one table (or one JSON object per run).
-    Sweep(crate::sweep::SweepArgs),
-    /// Find the fewest samples N that still swing up and hold on every seed, per method and preset.
-    Budget(crate::budget::BudgetArgs),
-    /// List the tasks `--task` takes, one line each.
-    Tasks,
-    /// Serve the planner to an outside world over TCP: state in, action out, one JSON line each.
-    Serve(crate::serve::ServeArgs),
-}
-
-impl RunArgs {
     /// The rollout thread count: `--threads`, or the machine's available parallelism.
     pub fn threads(&self) -> usize {
         match self.threads {
@@ -250,7 +164,7 @@ impl RunArgs {
         self.planner_config_with(method, self.preset.map(Preset::from))
     }
 
-    /// [`RunArgs::planner_config`] starting from `preset` instead of `--preset`: the
+    /// [`EpisodeArgs::planner_config`] starting from `preset` instead of `--preset`: the
     /// task's defaults, changed by the preset, then every flag given explicitly. The
     /// cartpole's defaults are the chapter's, which are also the flags' own defaults.
     pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
@@ -289,4 +203,10 @@ impl RunArgs {
         }
         config
     }
+}
+
+/// The task named `name` (`--task`); an unknown name is an error that lists the known
+/// ones. Checked when the command runs, so it exits 1 with the other bad-input errors.
+pub fn parse_task(name: &str) -> Result<TaskName, String> {
+    name.parse().map_err(|e: mpc_core::Error| e.to_string())
 }

@@ -163,7 +163,7 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    let task_name = crate::args::parse_task(&args.task)?;
+    let task_name = crate::episode_args::parse_task(&args.task)?;
     let chapter = task_name == TaskName::Cartpole;
     let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
     let csv_path = args.csv.clone().unwrap_or_else(|| {

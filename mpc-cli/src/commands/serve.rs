@@ -22,7 +22,7 @@ use mpc_core::{with_agent, Agent, Controller, Method, Sim, State, Task};
 use serde::Deserialize;
 use serde_json::json;
 
-use crate::args::{MethodArg, RunArgs};
+use crate::episode_args::{EpisodeArgs, MethodArg};
 use crate::output::shutting_down;
 use crate::play::{validated_config, Setup};
 
@@ -47,7 +47,7 @@ pub struct ServeArgs {
     #[arg(long = "async")]
     pub asynchronous: bool,
     #[command(flatten)]
-    pub run: RunArgs,
+    pub episode: EpisodeArgs,
 }
 
 /// Longest request line, bytes.
@@ -69,7 +69,7 @@ struct Request {
 
 pub fn run(args: &ServeArgs) -> Result<(), String> {
     let method: Method = args.method.into();
-    let config = validated_config(&args.run, method)?;
+    let config = validated_config(&args.episode, method)?;
     if config.compensate_latency {
         return Err(
             "mpc serve answers with plans for the state it is sent: --compensate-latency is for an episode".into()
@@ -78,7 +78,7 @@ pub fn run(args: &ServeArgs) -> Result<(), String> {
     if args.max_clients == 0 {
         return Err("invalid configuration: max_clients must be at least 1".into());
     }
-    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
+    let setup = Setup::load(&args.episode)?.with_plan_model(&args.episode)?;
     let listener = TcpListener::bind(&args.listen).map_err(|e| format!("cannot listen on {}: {e}", args.listen))?;
     let address = listener.local_addr().map_err(|e| e.to_string())?;
     listener.set_nonblocking(true).map_err(|e| e.to_string())?;
@@ -137,7 +137,7 @@ fn serve_client(
     let reader = BufReader::new(stream);
     let model = setup.planner_model();
     let dims = (model.nq(), model.nv(), model.na());
-    let mut sim = Sim::new(model, args.run.threads()).map_err(|e| e.to_string())?;
+    let mut sim = Sim::new(model, args.episode.threads()).map_err(|e| e.to_string())?;
     let noise = config.noise.seeded(args.seed, config.beta);
     if !args.asynchronous {
         let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;

@@ -7,9 +7,9 @@ use indicatif::ProgressBar;
 use mpc_core::{Method, Preset, Task};
 use serde::Serialize;
 
-use crate::args::{MethodArg, PresetArg, RunArgs};
+use crate::batch::{parse_seeds, progress_bar};
+use crate::episode_args::{EpisodeArgs, MethodArg, PresetArg};
 use crate::play::{play, validated_config, Setup};
-use crate::sweep::{parse_seeds, progress_bar};
 
 /// Find the fewest samples N that still swing up and hold on every seed.
 #[derive(Debug, ClapArgs)]
@@ -34,7 +34,7 @@ pub struct BudgetArgs {
     #[arg(long)]
     pub no_default: bool,
     #[command(flatten)]
-    pub run: RunArgs,
+    pub episode: EpisodeArgs,
     /// Print one JSON object per row, one per line, instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -85,15 +85,15 @@ struct Search {
 }
 
 /// The episode flags of one try: `preset` with N and iters as given on the command line.
-fn run_for(args: &BudgetArgs, preset: PresetArg, samples: usize, iters: usize) -> RunArgs {
-    let mut run = args.run.clone();
+fn run_for(args: &BudgetArgs, preset: PresetArg, samples: usize, iters: usize) -> EpisodeArgs {
+    let mut run = args.episode.clone();
     (run.preset, run.samples, run.iters) = (Some(preset), samples, iters);
     run.given.extend(["samples".to_string(), "iters".to_string()]);
     run
 }
 
 fn try_samples(
-    run: &RunArgs,
+    run: &EpisodeArgs,
     method: MethodArg,
     seeds: &[u64],
     setup: &Setup,
@@ -121,13 +121,13 @@ fn try_samples(
 }
 
 pub fn run(args: &BudgetArgs) -> Result<(), String> {
-    if let Some(flag) = args.run.given.iter().find(|g| *g == "samples" || *g == "iters" || *g == "preset") {
+    if let Some(flag) = args.episode.given.iter().find(|g| *g == "samples" || *g == "iters" || *g == "preset") {
         return Err(format!("budget sets --{flag} itself: use --sample-grid, --iter-grid and --presets"));
     }
     if args.sample_grid.is_empty() || args.iter_grid.is_empty() {
         return Err("--sample-grid and --iter-grid need at least one value each".into());
     }
-    let default = args.run.task_name()?.defaults().config;
+    let default = args.episode.task_name()?.defaults().config;
     let defaults = (!args.no_default).then(|| args.methods.iter()).into_iter().flatten().map(|&method| Search {
         label: "default",
         preset: PresetArg::Chapter,
@@ -154,12 +154,12 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
             validated_config(&run_for(args, search.preset, samples, search.iters), search.method.into())?;
         }
     }
-    let setup = Setup::load(&args.run)?.with_plan_model(&args.run)?;
+    let setup = Setup::load(&args.episode)?.with_plan_model(&args.episode)?;
     // The shares' reference: the default's model work, N x H rollouts of every control
     // step's iterations; the first default row that passes replaces it with what it
     // measured, which is the same number unless a gradient step adds its own.
     let mut default_steps =
-        (args.run.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
+        (args.episode.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
     let mut measured_default = false;
 
     let bar = progress_bar(searches.len());

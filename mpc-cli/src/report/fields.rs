@@ -1,0 +1,139 @@
+//! Every parameter and result of a run ([`Report`]): the JSON object as it is printed,
+//! and what the table is drawn from.
+
+use mpc_core::{BuiltinTask, Task};
+use serde::Serialize;
+
+use super::sections::{IdentifyJson, LatencyJson, MetricsJson, RealtimeJson};
+use crate::episode_args::EpisodeArgs;
+use crate::play::{ModelSource, Played};
+
+/// Every parameter of the run and its results.
+#[derive(Debug, Serialize)]
+pub struct Report {
+    pub task: &'static str,
+    pub seed: u64,
+    pub method: String,
+    #[serde(rename = "break")]
+    pub break_: Option<&'static str>,
+    pub horizon: usize,
+    pub samples: usize,
+    pub iters: usize,
+    pub init_std: f64,
+    pub elite_frac: f64,
+    pub temperature: f64,
+    /// The preset the settings started from, if any (`--preset`).
+    pub preset: Option<&'static str>,
+    pub noise: &'static str,
+    pub beta: f64,
+    pub keep_elites: f64,
+    pub nominal: bool,
+    pub knots: usize,
+    pub interp: &'static str,
+    /// iLQR iterations after the sampling ones, per control step (0: sampling only).
+    pub gradient_iters: usize,
+    /// Whether plans that take time start from the state predicted for their use.
+    pub compensate_latency: bool,
+    pub steps: usize,
+    pub model: String,
+    /// The MuJoCo release that ran it, e.g. "2.2.2".
+    pub mujoco: String,
+    /// The planner's own model, when it differs from the world's.
+    pub plan_model: Option<String>,
+    /// Parameters scaled in the planner's model only, as NAME=FACTOR.
+    pub model_error: Vec<String>,
+    /// The ensemble's ranges as NAME=LO..HI (empty without one), its members and risk measure.
+    pub ensemble: Vec<String>,
+    pub members: Option<usize>,
+    pub risk: Option<String>,
+    pub device: &'static str,
+    pub mpc: MetricsJson,
+    pub random: MetricsJson,
+    /// Whether the MPC episode did the task, as the task defines it (`Task::succeeded`).
+    pub success: bool,
+    /// The same for the no-plan baseline.
+    pub random_success: bool,
+    /// `mj_step` calls of the MPC episode: the model's and the world's.
+    pub mj_steps: u64,
+    pub sim_mj_steps: u64,
+    pub env_mj_steps: u64,
+    pub diverged_rollouts: usize,
+    /// Rollout threads. Not a result: any count gives the same bits.
+    pub threads: usize,
+    /// Wall-clock seconds of the MPC episode (the only field that differs between runs).
+    pub wall_s: f64,
+    /// The latency model and what it did (`--latency-steps`, `--latency-from-work`); null without one.
+    pub latency: Option<LatencyJson>,
+    /// What `--identify` estimated; null without it.
+    pub identify: Option<IdentifyJson>,
+    /// What the wall clock saw (`--realtime`); null without it.
+    pub realtime: Option<RealtimeJson>,
+}
+
+impl Report {
+    pub fn new(run: &EpisodeArgs, seed: u64, model: &ModelSource, played: &Played, task: &BuiltinTask) -> Report {
+        let (config, mpc, random) = (&played.config, &played.mpc, &played.random);
+        let threshold = task.success_threshold();
+        Report {
+            task: task.name().name(),
+            seed,
+            method: config.method.to_string(),
+            break_: run.break_.map(|b| b.name()),
+            horizon: config.horizon,
+            samples: config.samples,
+            iters: config.iters,
+            init_std: config.init_std,
+            elite_frac: config.elite_frac,
+            temperature: config.temperature,
+            preset: run.preset.map(|p| mpc_core::Preset::from(p).name()),
+            noise: config.noise.name(),
+            beta: config.beta,
+            keep_elites: config.keep_elites,
+            nominal: config.nominal,
+            knots: config.knots,
+            interp: config.interp.name(),
+            gradient_iters: config.gradient_iters,
+            compensate_latency: config.compensate_latency,
+            steps: run.steps,
+            model: model.to_string(),
+            mujoco: mpc_core::mujoco::loaded_version(),
+            plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
+            model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
+            ensemble: run.ensemble.iter().map(|(e, lo, hi)| format!("{}={lo}..{hi}", e.name())).collect(),
+            members: (!run.ensemble.is_empty()).then_some(run.members),
+            risk: (!run.ensemble.is_empty()).then(|| run.risk.to_string()),
+            device: "cpu",
+            mpc: mpc.metrics(threshold).into(),
+            random: random.metrics(threshold).into(),
+            success: task.succeeded(&mpc.steps),
+            random_success: task.succeeded(&random.steps),
+            mj_steps: mpc.sim_mj_steps + mpc.env_mj_steps,
+            sim_mj_steps: mpc.sim_mj_steps,
+            env_mj_steps: mpc.env_mj_steps,
+            diverged_rollouts: mpc.diverged_rollouts,
+            threads: run.threads(),
+            wall_s: played.wall_s,
+            latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
+            realtime: played.realtime.as_ref().map(RealtimeJson::new),
+            identify: played.identified.as_ref().map(|id| {
+                let (estimates, work) = (&id.estimates, &id.mj_steps);
+                let belief: Vec<f64> = (run.identify.iter())
+                    .map(|&name| run.model_error.iter().filter(|(e, _)| *e == name).map(|(_, f)| f).product())
+                    .collect();
+                let of_truth = (estimates.iter())
+                    .map(|(step, f)| (*step, f.iter().zip(&belief).map(|(f, b)| f * b).collect()))
+                    .collect();
+                IdentifyJson {
+                    parameters: run.identify.iter().map(|e| e.name()).collect(),
+                    estimates: estimates.clone(),
+                    estimates_of_truth: of_truth,
+                    mj_steps: *work,
+                }
+            }),
+        }
+    }
+
+    pub fn json(&self) -> String {
+        serde_json::to_string(self).expect("a report of plain numbers and strings serialises")
+    }
+}
