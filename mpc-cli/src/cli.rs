@@ -10,11 +10,17 @@ use crate::commands::serve::ServeArgs;
 use crate::commands::sweep::SweepArgs;
 use crate::commands::tasks::TasksArgs;
 
-/// Sampling-based MPC (CEM / MPPI) swings a cartpole up by planning through MuJoCo,
-/// with zero learning. Prints the chapter's table: the planner against a no-plan
-/// random baseline from the same start.
+/// Sampling-based MPC (CEM, MPPI, predictive sampling) over real MuJoCo, for a suite of
+/// tasks: the cartpole swing-up by default, plus acrobot, double-cartpole, particle and
+/// walker (`mpc tasks` lists them).
+///
+/// Every control step the planner samples action sequences, rolls them through the
+/// task's MuJoCo model and acts on the best, with zero learning. A run prints a table
+/// (or one JSON object): the planner against a no-plan random baseline from the same
+/// start, and writes a Rerun recording. A task brings its own defaults; a flag given
+/// explicitly wins.
 #[derive(Debug, Parser)]
-#[command(name = "mpc", version, about, args_conflicts_with_subcommands = true)]
+#[command(name = "mpc", version, args_conflicts_with_subcommands = true)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
@@ -29,7 +35,7 @@ pub enum Command {
     Bench(BenchArgs),
     /// Run a grid of seeds x methods and print one table (or one JSON object per run).
     Sweep(SweepArgs),
-    /// Find the fewest samples N that still swing up and hold on every seed, per method and preset.
+    /// Find the fewest samples N that still do the task on every seed, per method and preset.
     Budget(BudgetArgs),
     /// List the tasks `--task` takes, one line each.
     Tasks(TasksArgs),
@@ -50,4 +56,28 @@ pub fn parse() -> Cli {
         _ => {}
     }
     cli
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+    use mpc_core::TaskName;
+
+    use super::Cli;
+
+    #[test]
+    fn the_command_line_is_well_formed() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn the_help_names_every_task_and_the_three_methods() {
+        let about = Cli::command().get_about().unwrap().to_string();
+        for task in TaskName::ALL {
+            assert!(about.contains(task.name()), "{task} is missing from: {about}");
+        }
+        for method in ["CEM", "MPPI", "predictive sampling", "MuJoCo"] {
+            assert!(about.contains(method), "{method} is missing from: {about}");
+        }
+    }
 }

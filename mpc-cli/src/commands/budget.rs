@@ -11,7 +11,7 @@ use crate::batch::{parse_seeds, progress_bar};
 use crate::episode_args::{EpisodeArgs, MethodArg, PresetArg};
 use crate::play::{play, validated_config, Setup};
 
-/// Find the fewest samples N that still swing up and hold on every seed.
+/// Find the fewest samples N that still do the task on every seed.
 #[derive(Debug, ClapArgs)]
 pub struct BudgetArgs {
     /// Seeds every N must pass: `0..=9`, `0..10` or `0,1,2`.

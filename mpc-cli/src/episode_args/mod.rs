@@ -8,6 +8,8 @@ use clap::parser::ValueSource;
 use clap::ArgMatches;
 use mpc_core::{Method, PlannerConfig, Preset, TaskName};
 
+#[cfg(test)]
+mod tests;
 mod values;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
 pub use values::{Break, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
@@ -15,20 +17,20 @@ pub use values::{Break, Device, InterpArg, MethodArg, ModelError, NoiseArg, Pres
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
 pub struct EpisodeArgs {
-    /// The task (`mpc tasks` lists them); its own defaults (steps, look-ahead, ...) apply unless flags say otherwise.
+    /// The task (`mpc tasks` lists them); its own defaults (steps, horizon, samples, ...) apply unless flags say otherwise.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
-    /// Look-ahead H, control steps.
-    #[arg(long, default_value_t = 25)]
+    /// Look-ahead H, control steps [default: the task's; the cartpole's is 25].
+    #[arg(long, default_value_t = 25, hide_default_value = true)]
     pub horizon: usize,
-    /// Sampled sequences N per iteration.
-    #[arg(long, default_value_t = 64)]
+    /// Sampled sequences N per iteration [default: the task's; the cartpole's is 64].
+    #[arg(long, default_value_t = 64, hide_default_value = true)]
     pub samples: usize,
-    /// Refinement iterations per control step.
-    #[arg(long, default_value_t = 2)]
+    /// Refinement iterations per control step [default: the task's; the cartpole's is 2].
+    #[arg(long, default_value_t = 2, hide_default_value = true)]
     pub iters: usize,
-    /// Sampling std at the start of every plan call.
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
+    /// Sampling std at the start of every plan call [default: the task's; the cartpole's is 1].
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, hide_default_value = true)]
     pub init_std: f64,
     /// CEM elite fraction, in (0, 1].
     #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
@@ -36,8 +38,8 @@ pub struct EpisodeArgs {
     /// MPPI softmax temperature, > 0.
     #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
     pub temperature: f64,
-    /// Episode length, control steps (50 Hz) [default: the task's; 120 for the cartpole].
-    #[arg(long, default_value_t = 120)]
+    /// Episode length, control steps [default: the task's; the cartpole's is 120, at 50 Hz].
+    #[arg(long, default_value_t = 120, hide_default_value = true)]
     pub steps: usize,
     /// Cripple the planner: `horizon` sets H = 3, `samples` sets N = 3.
     #[arg(long = "break", value_enum)]
@@ -73,14 +75,14 @@ pub struct EpisodeArgs {
     /// Always evaluate the warm-started mean as one of the N candidates (`--nominal false` turns a preset's off).
     #[arg(long, num_args = 0..=1, default_missing_value = "true", default_value_t = false, action = clap::ArgAction::Set)]
     pub nominal: bool,
-    /// Knots per sampled sequence over the horizon; 0 is one value per step.
-    #[arg(long, default_value_t = 0)]
+    /// Knots per sampled sequence over the horizon; 0 is one value per step [default: the task's; the cartpole's is 0].
+    #[arg(long, default_value_t = 0, hide_default_value = true)]
     pub knots: usize,
     /// How the actions between knots are filled in: held (zero) or straight lines (linear).
     #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
     pub interp: InterpArg,
-    /// iLQR iterations on the sampled plan at every control step (finite differences through the model); 0 samples only.
-    #[arg(long, default_value_t = 0)]
+    /// iLQR iterations on the sampled plan at every control step (finite differences through the model); 0 samples only [default: the task's; the cartpole's is 0].
+    #[arg(long, default_value_t = 0, hide_default_value = true)]
     pub gradient_iters: usize,
     /// Plan over an ensemble: a parameter of the planner's model and the range of factors
     /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
@@ -166,7 +168,8 @@ impl EpisodeArgs {
 
     /// [`EpisodeArgs::planner_config`] starting from `preset` instead of `--preset`: the
     /// task's defaults, changed by the preset, then every flag given explicitly. The
-    /// cartpole's defaults are the chapter's, which are also the flags' own defaults.
+    /// cartpole's defaults are the chapter's, which are also the flags' own defaults
+    /// (the flags whose default differs between tasks say so in their help).
     pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
         let flags = PlannerConfig {
             method,
