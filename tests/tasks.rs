@@ -258,3 +258,21 @@ fn every_task_draws_the_poster_of_its_own_progress_readout() {
         }
     }
 }
+
+#[test]
+fn the_table_is_headed_by_the_task_and_its_model() {
+    let dir = tempfile::tempdir().unwrap();
+    for task in TaskName::ALL {
+        let out = run_mpc_in(dir.path(), &["--task", task.name(), "--steps", "2", "--samples", "4", "--no-rrd"]);
+        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        let text = String::from_utf8_lossy(&out.stdout);
+        let heading = format!("# mpc {task} (built-in {})  seed=0 method=cem ", task.asset());
+        assert!(text.starts_with(&heading), "{task}: {text}");
+    }
+    // the chapter's run, recognisable as it was, and a user's model named by its path
+    let model = asset("cartpole.xml");
+    let out = run_mpc_in(dir.path(), &["--model", model.to_str().unwrap(), "--steps", "2", "--no-rrd"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    let heading = format!("# mpc cartpole ({})  seed=0 method=cem H=25 N=64 iters=2 init_std=1 ", model.display());
+    assert!(text.starts_with(&heading), "{text}");
+}

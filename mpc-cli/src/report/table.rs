@@ -1,5 +1,6 @@
-//! The chapter's table: the run's settings on one line, mean cost and upright fraction
-//! of MPC and random, then the first upright step, the wall time and the work done.
+//! The run's table: a heading naming the task, its model and the settings, mean cost and
+//! upright fraction of MPC and random, then the first upright step, the wall time and
+//! the work done. The recording's summary is the same table.
 
 use std::fmt::Write;
 
@@ -8,12 +9,9 @@ use mpc_core::TaskName;
 use super::fields::Report;
 
 impl Report {
-    /// The opt-in settings that are on, for the table's header line; empty for the chapter's.
+    /// The opt-in settings that are on, for the table's heading; empty for the chapter's.
     fn options(&self) -> String {
         let mut s = String::new();
-        if self.task != TaskName::Cartpole.name() {
-            let _ = write!(s, " task={}", self.task);
-        }
         if let Some(l) = &self.latency {
             match (l.fixed_steps, l.us_per_mj_step) {
                 (Some(steps), _) => _ = write!(s, " latency={steps}"),
@@ -57,13 +55,16 @@ impl Report {
         s
     }
 
-    /// The chapter's table, then the first upright step, the wall time and the work done.
+    /// The table: `# mpc TASK (MODEL)  seed=...`, the costs, then the first upright step,
+    /// the wall time and the work done.
     pub fn table(&self) -> String {
         let mut s = String::new();
         let brk = self.break_.map(|b| format!("  --break {b}")).unwrap_or_default();
         let _ = writeln!(
             s,
-            "# ch3.9 mpc  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{}{brk}",
+            "# mpc {} ({})  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{}{brk}",
+            self.task,
+            self.model,
             self.seed,
             self.method,
             self.horizon,
