@@ -31,7 +31,7 @@ pub struct Cli {
 
 #[derive(Debug, clap::Subcommand)]
 pub enum Command {
-    /// Time the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
+    /// Time the floor, a rollout, a plan call and whole episodes; write outputs/bench/TASK.csv.
     Bench(BenchArgs),
     /// Run a grid of seeds x methods and print one table (or one JSON object per run).
     Sweep(SweepArgs),

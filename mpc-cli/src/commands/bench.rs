@@ -16,7 +16,7 @@ use ndarray::Array2;
 use crate::output::PendingFile;
 use crate::play::{ModelSource, Setup};
 
-/// Measure the floor, a rollout, a plan call and whole episodes; write wallclock.csv.
+/// Measure the floor, a rollout, a plan call and whole episodes; write the wall-clock table.
 #[derive(Debug, ClapArgs)]
 pub struct BenchArgs {
     /// The task to time at its own defaults; the Python reference and the icem episode are the cartpole's only.
@@ -43,9 +43,18 @@ pub struct BenchArgs {
     /// Machine tier named in the CSV's rows.
     #[arg(long, default_value = "cpu-2core")]
     pub tier: String,
-    /// Where to write the wall-clock table [default: wallclock.csv; wallclock-TASK.csv for another task].
+    /// Where to write the wall-clock table [default: outputs/bench/TASK.csv, beside the other outputs].
     #[arg(long)]
     pub csv: Option<PathBuf>,
+}
+
+/// Where the wall-clock tables go unless `--csv` says otherwise, as the recording goes
+/// under `outputs/` too: one file per task.
+pub const DEFAULT_CSV_DIR: &str = "outputs/bench";
+
+/// `outputs/bench/TASK.csv`.
+fn default_csv(task: TaskName) -> PathBuf {
+    Path::new(DEFAULT_CSV_DIR).join(format!("{task}.csv"))
 }
 
 fn median(xs: &mut [f64]) -> f64 {
@@ -166,9 +175,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let task_name = crate::episode_args::parse_task(&args.task)?;
     let chapter = task_name == TaskName::Cartpole;
     let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
-    let csv_path = args.csv.clone().unwrap_or_else(|| {
-        PathBuf::from(if chapter { "wallclock.csv".into() } else { format!("wallclock-{task_name}.csv") })
-    });
+    let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(task_name));
     let csv = PendingFile::reserve(&csv_path)?;
     let Setup { source, model, task, .. } = Setup::load_task(args.model.as_deref(), task_name)?;
     let err = |e: mpc_core::Error| e.to_string();
