@@ -1,0 +1,83 @@
+//! The command line as clap parses it: the plain run's flags and the subcommands, each
+//! subcommand's flags owned by its module in [`crate::commands`].
+
+use clap::{CommandFactory, FromArgMatches, Parser};
+
+use crate::commands::bench::BenchArgs;
+use crate::commands::budget::BudgetArgs;
+use crate::commands::run::RunArgs;
+use crate::commands::serve::ServeArgs;
+use crate::commands::sweep::SweepArgs;
+use crate::commands::tasks::TasksArgs;
+
+/// Sampling-based MPC (CEM, MPPI, predictive sampling) over real MuJoCo, for a suite of
+/// tasks: the cartpole swing-up by default, plus acrobot, double-cartpole, particle and
+/// walker (`mpc tasks` lists them).
+///
+/// Every control step the planner samples action sequences, rolls them through the
+/// task's MuJoCo model and acts on the best, with zero learning. A run prints a table
+/// (or one JSON object): the planner against a no-plan random baseline from the same
+/// start, and writes a Rerun recording. A task brings its own defaults; a flag given
+/// explicitly wins.
+#[derive(Debug, Parser)]
+#[command(name = "mpc", version, args_conflicts_with_subcommands = true)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    // The plain run's flags, when no subcommand is given.
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+#[derive(Debug, clap::Subcommand)]
+pub enum Command {
+    /// Time the floor, a rollout, a plan call and whole episodes; write outputs/bench/TASK.csv.
+    Bench(BenchArgs),
+    /// Run a grid of seeds x methods and print one table (or one JSON object per run).
+    Sweep(SweepArgs),
+    /// Find the fewest samples N that still do the task on every seed, per method and preset.
+    Budget(BudgetArgs),
+    /// List the tasks `--task` takes, one line each.
+    Tasks(TasksArgs),
+    /// Serve the planner to an outside world over TCP: state in, action out, one JSON line each.
+    Serve(ServeArgs),
+}
+
+/// Parses the command line, noting which episode flags were given explicitly so that a
+/// `--preset` (and the task's own defaults) yield to them.
+pub fn parse() -> Cli {
+    let matches = Cli::command().get_matches();
+    let mut cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
+    cli.run.episode.note_given(&matches);
+    match (&mut cli.command, matches.subcommand()) {
+        (Some(Command::Sweep(sweep)), Some((_, m))) => sweep.episode.note_given(m),
+        (Some(Command::Budget(budget)), Some((_, m))) => budget.episode.note_given(m),
+        (Some(Command::Serve(serve)), Some((_, m))) => serve.episode.note_given(m),
+        _ => {}
+    }
+    cli
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+    use mpc_core::TaskName;
+
+    use super::Cli;
+
+    #[test]
+    fn the_command_line_is_well_formed() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn the_help_names_every_task_and_the_three_methods() {
+        let about = Cli::command().get_about().unwrap().to_string();
+        for task in TaskName::ALL {
+            assert!(about.contains(task.name()), "{task} is missing from: {about}");
+        }
+        for method in ["CEM", "MPPI", "predictive sampling", "MuJoCo"] {
+            assert!(about.contains(method), "{method} is missing from: {about}");
+        }
+    }
+}
