@@ -1,5 +1,6 @@
-//! Docs that cannot drift from the code: the source regions the README shows, their
-//! sha256 fingerprints, and the README's code panels rendered from them.
+//! Docs that cannot drift from the code: the source regions the docs show, their
+//! sha256 fingerprints, and the code panels rendered from them into the README and the
+//! book in `docs/`; and the docs' relative links, which must resolve.
 //!
 //! A region is the run of lines between two comment lines of one `.rs` file:
 //!
@@ -10,7 +11,8 @@
 //! ```
 //!
 //! Its text is those lines exactly (each with its newline, markers excluded), and its
-//! fingerprint is the sha256 of that text. A README panel is the block
+//! fingerprint is the sha256 of that text. A panel, in `README.md` or any `docs/*.md`
+//! (one panel per region across all of them), is the block
 //!
 //! ````text
 //! <!-- region: planner sha256:<64 hex> src:mpc-core/src/planner.rs -->
@@ -21,8 +23,9 @@
 //! <!-- endregion: planner -->
 //! ````
 //!
-//! [`render_readme`] rewrites every such block from the source; [`check_readme`] lists
-//! every block that differs from what rendering would write, naming its region.
+//! [`render_docs`] rewrites every such block from the source; [`check_docs`] lists
+//! every block that differs from what rendering would write, naming its file, line and
+//! region, and every region with no panel in any file.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -30,11 +33,18 @@ use std::path::Path;
 
 use sha2::{Digest, Sha256};
 
-/// The command that re-renders the README's panels, quoted in every drift message.
+/// The command that re-renders the docs' panels, quoted in every drift message.
 pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";
 
-/// The README the panels live in, relative to the workspace root.
+/// The front door, relative to the workspace root: one of the files panels may live in.
 pub const README: &str = "README.md";
+
+/// The book's folder, relative to the workspace root: its `*.md` files (not those of
+/// subfolders) may hold panels too.
+pub const DOCS_DIR: &str = "docs";
+
+/// The chapter where a new region's panel goes by default.
+pub const CODE_CHAPTER: &str = "docs/code.md";
 
 /// Directories never searched for regions: build output, and this tool (its tests hold
 /// sample markers).
@@ -173,7 +183,7 @@ pub fn find_regions(root: &Path) -> Result<Vec<Region>, String> {
     Ok(regions)
 }
 
-/// The README block for `region`, markers included, each line ending in a newline.
+/// The panel block for `region`, markers included, each line ending in a newline.
 pub fn render_panel(region: &Region) -> String {
     let sha = region.sha256();
     let longest_backtick_run = region.text.split(|c| c != '`').map(str::len).max().unwrap_or(0);
@@ -190,8 +200,52 @@ pub fn render_panel(region: &Region) -> String {
     )
 }
 
-/// One panel block found in the README: its region's name, its lines (0-based,
-/// inclusive, markers included), and its text.
+/// One markdown file of the docs: its path relative to the workspace root (with `/`
+/// separators), and its text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Doc {
+    pub path: String,
+    pub text: String,
+}
+
+impl Doc {
+    pub fn new(path: impl Into<String>, text: impl Into<String>) -> Self {
+        Doc { path: path.into(), text: text.into() }
+    }
+}
+
+/// The docs' files, relative to `root`: `README.md`, then every `docs/*.md` by name.
+pub fn doc_paths(root: &Path) -> Result<Vec<String>, String> {
+    let mut paths = vec![README.to_string()];
+    let dir = root.join(DOCS_DIR);
+    let entries = fs::read_dir(&dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let mut chapters = Vec::new();
+    for entry in entries {
+        let entry = entry.map_err(|e| format!("{}: {e}", dir.display()))?;
+        let name = entry.file_name().to_string_lossy().into_owned();
+        let is_file = entry.file_type().map_err(|e| format!("{}: {e}", entry.path().display()))?.is_file();
+        if is_file && name.ends_with(".md") {
+            chapters.push(format!("{DOCS_DIR}/{name}"));
+        }
+    }
+    chapters.sort();
+    paths.extend(chapters);
+    Ok(paths)
+}
+
+/// Every file of [`doc_paths`], read.
+pub fn read_docs(root: &Path) -> Result<Vec<Doc>, String> {
+    doc_paths(root)?
+        .into_iter()
+        .map(|path| {
+            let text = fs::read_to_string(root.join(&path)).map_err(|e| format!("{path}: {e}"))?;
+            Ok(Doc { path, text })
+        })
+        .collect()
+}
+
+/// One panel block found in a doc: its region's name, its lines (0-based, inclusive,
+/// markers included), and its text.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Panel {
     pub name: String,
@@ -203,18 +257,18 @@ pub struct Panel {
     pub src: Option<String>,
 }
 
-/// The panel blocks of `readme`: from `<!-- region: NAME ... -->` to
-/// `<!-- endregion: NAME -->`. The opening marker may carry nothing but the name (a
-/// panel not rendered yet).
-pub fn parse_panels(readme: &str) -> Result<Vec<Panel>, String> {
+/// The panel blocks of `text` (the file `file`, named in messages): from
+/// `<!-- region: NAME ... -->` to `<!-- endregion: NAME -->`. The opening marker may
+/// carry nothing but the name (a panel not rendered yet).
+pub fn parse_panels(file: &str, text: &str) -> Result<Vec<Panel>, String> {
     let mut panels = Vec::new();
     let mut open: Option<Panel> = None;
-    for (index, line) in readme.split_inclusive('\n').enumerate() {
+    for (index, line) in text.split_inclusive('\n').enumerate() {
         if let Some(fields) = marker(line, "<!-- region:", "-->") {
             let mut words = fields.split_whitespace();
             let name = words.next().unwrap_or_default().to_string();
             if let Some(outer) = &open {
-                return Err(format!("{README}:{}: panel `{name}` opens inside panel `{}`", index + 1, outer.name));
+                return Err(format!("{file}:{}: panel `{name}` opens inside panel `{}`", index + 1, outer.name));
             }
             let (mut sha256, mut src) = (None, None);
             for word in words {
@@ -227,10 +281,10 @@ pub fn parse_panels(readme: &str) -> Result<Vec<Panel>, String> {
             open = Some(Panel { name, first_line: index, last_line: index, text: line.to_string(), sha256, src });
         } else if let Some(name) = marker(line, "<!-- endregion:", "-->") {
             let Some(mut panel) = open.take() else {
-                return Err(format!("{README}:{}: `endregion: {name}` without a panel open", index + 1));
+                return Err(format!("{file}:{}: `endregion: {name}` without a panel open", index + 1));
             };
             if panel.name != name {
-                return Err(format!("{README}:{}: `endregion: {name}` closes panel `{}`", index + 1, panel.name));
+                return Err(format!("{file}:{}: `endregion: {name}` closes panel `{}`", index + 1, panel.name));
             }
             panel.last_line = index;
             panel.text.push_str(line);
@@ -240,7 +294,7 @@ pub fn parse_panels(readme: &str) -> Result<Vec<Panel>, String> {
         }
     }
     if let Some(panel) = open {
-        return Err(format!("{README}:{}: panel `{}` is never closed", panel.first_line + 1, panel.name));
+        return Err(format!("{file}:{}: panel `{}` is never closed", panel.first_line + 1, panel.name));
     }
     Ok(panels)
 }
@@ -263,20 +317,20 @@ fn panel_code(panel_text: &str) -> Option<String> {
     None
 }
 
-/// Why a panel differs from what rendering its region would write.
-fn diagnose(panel: &Panel, region: &Region) -> String {
+/// Why a panel of `file` differs from what rendering its region would write.
+fn diagnose(file: &str, panel: &Panel, region: &Region) -> String {
     let place = format!("its region in {}:{}-{}", region.file, region.first_line, region.last_line);
     let mut why = Vec::new();
     match panel_code(&panel.text) {
         None => why.push("it holds no complete fenced code block".to_string()),
         Some(code) if code != region.text => {
-            let (readme, source): (Vec<_>, Vec<_>) = (code.lines().collect(), region.text.lines().collect());
-            let at = readme.iter().zip(&source).position(|(a, b)| a != b).unwrap_or(readme.len().min(source.len()));
+            let (doc, source): (Vec<_>, Vec<_>) = (code.lines().collect(), region.text.lines().collect());
+            let at = doc.iter().zip(&source).position(|(a, b)| a != b).unwrap_or(doc.len().min(source.len()));
             let show = |lines: &[&str]| lines.get(at).map_or("(nothing)".to_string(), |l| format!("`{}`", l.trim()));
             why.push(format!(
-                "its code differs from the source at line {} of the region (README: {}; source: {})",
+                "its code differs from the source at line {} of the region ({file}: {}; source: {})",
                 at + 1,
-                show(&readme),
+                show(&doc),
                 show(&source)
             ));
         }
@@ -297,64 +351,82 @@ fn diagnose(panel: &Panel, region: &Region) -> String {
         why.push("its caption or layout differs from the rendered panel".to_string());
     }
     format!(
-        "{README}:{}: the panel of region `{}` differs from {place}: {}. Re-render the panels: {RENDER_COMMAND}",
+        "{file}:{}: the panel of region `{}` differs from {place}: {}. Re-render the panels: {RENDER_COMMAND}",
         panel.first_line + 1,
         region.name,
         why.join("; ")
     )
 }
 
-/// Every way `readme`'s panels differ from `regions`, one message per problem, each
-/// naming its region and how to re-render. Empty when the docs match the code.
-pub fn check_readme(readme: &str, regions: &[Region]) -> Vec<String> {
-    let panels = match parse_panels(readme) {
-        Ok(panels) => panels,
-        Err(e) => return vec![e],
-    };
-    let known: Vec<&str> = regions.iter().map(|r| r.name.as_str()).collect();
+/// Every way the panels of `docs` differ from `regions`, one message per problem, each
+/// naming its file, line and region and how to re-render: a panel that is not its
+/// region's rendering, a panel naming no region, a region's second panel (in the same
+/// file or another), and a region with no panel in any of the files. Empty when the
+/// docs match the code.
+pub fn check_docs(docs: &[Doc], regions: &[Region]) -> Vec<String> {
     let mut problems = Vec::new();
-    for (i, panel) in panels.iter().enumerate() {
-        if panels[..i].iter().any(|p| p.name == panel.name) {
+    let mut all: Vec<(&str, Panel)> = Vec::new();
+    for doc in docs {
+        match parse_panels(&doc.path, &doc.text) {
+            Ok(panels) => all.extend(panels.into_iter().map(|p| (doc.path.as_str(), p))),
+            Err(e) => problems.push(e),
+        }
+    }
+    if !problems.is_empty() {
+        return problems; // a file's panels are unknown: "no panel for region" would mislead
+    }
+    let known: Vec<&str> = regions.iter().map(|r| r.name.as_str()).collect();
+    for (i, (file, panel)) in all.iter().enumerate() {
+        if let Some((first_file, first)) = all[..i].iter().find(|(_, p)| p.name == panel.name) {
             problems.push(format!(
-                "{README}:{}: region `{}` has a second panel (one panel per region)",
+                "{file}:{}: region `{}` has a second panel (one panel per region; the first is at {first_file}:{})",
                 panel.first_line + 1,
-                panel.name
+                panel.name,
+                first.first_line + 1
             ));
             continue;
         }
         match regions.iter().find(|r| r.name == panel.name) {
             None => problems.push(format!(
-                "{README}:{}: the panel `{}` names no region in the source (marked regions: {})",
+                "{file}:{}: the panel `{}` names no region in the source (marked regions: {})",
                 panel.first_line + 1,
                 panel.name,
                 known.join(", ")
             )),
-            Some(region) if panel.text != render_panel(region) => problems.push(diagnose(panel, region)),
+            Some(region) if panel.text != render_panel(region) => problems.push(diagnose(file, panel, region)),
             Some(_) => {}
         }
     }
+    let files: Vec<&str> = docs.iter().map(|d| d.path.as_str()).collect();
     for region in regions {
-        if !panels.iter().any(|p| p.name == region.name) {
+        if !all.iter().any(|(_, p)| p.name == region.name) {
             problems.push(format!(
-                "{README} has no panel for region `{}` ({}:{}-{}): add the two lines `<!-- region: {} -->` and \
-                 `<!-- endregion: {} -->` under `## The code, by region`, then run: {RENDER_COMMAND}",
-                region.name, region.file, region.first_line, region.last_line, region.name, region.name
+                "no panel for region `{}` ({}:{}-{}) in any of {}: add the two lines `<!-- region: {} -->` and \
+                 `<!-- endregion: {} -->` where it belongs (by default under `# The code, by region` in \
+                 {CODE_CHAPTER}), then run: {RENDER_COMMAND}",
+                region.name,
+                region.file,
+                region.first_line,
+                region.last_line,
+                files.join(", "),
+                region.name,
+                region.name
             ));
         }
     }
     problems
 }
 
-/// `readme` with every panel re-rendered from its region; everything outside the
-/// panels is kept byte for byte. A panel naming no region is an error.
-pub fn render_readme(readme: &str, regions: &[Region]) -> Result<String, String> {
-    let panels = parse_panels(readme)?;
-    let lines: Vec<&str> = readme.split_inclusive('\n').collect();
-    let mut out = String::with_capacity(readme.len());
+/// `text` (the file `file`) with every panel re-rendered from its region; everything
+/// outside the panels is kept byte for byte. A panel naming no region is an error.
+pub fn render_doc(file: &str, text: &str, regions: &[Region]) -> Result<String, String> {
+    let panels = parse_panels(file, text)?;
+    let lines: Vec<&str> = text.split_inclusive('\n').collect();
+    let mut out = String::with_capacity(text.len());
     let mut next = 0;
     for panel in &panels {
         let region = regions.iter().find(|r| r.name == panel.name).ok_or_else(|| {
-            format!("{README}:{}: the panel `{}` names no region in the source", panel.first_line + 1, panel.name)
+            format!("{file}:{}: the panel `{}` names no region in the source", panel.first_line + 1, panel.name)
         })?;
         out.push_str(&lines[next..panel.first_line].concat());
         out.push_str(&render_panel(region));
@@ -362,6 +434,21 @@ pub fn render_readme(readme: &str, regions: &[Region]) -> Result<String, String>
     }
     out.push_str(&lines[next..].concat());
     Ok(out)
+}
+
+/// Every doc with its panels re-rendered ([`render_doc`]), in the same order.
+pub fn render_docs(docs: &[Doc], regions: &[Region]) -> Result<Vec<Doc>, String> {
+    docs.iter().map(|d| Ok(Doc::new(d.path.clone(), render_doc(&d.path, &d.text, regions)?))).collect()
+}
+
+/// [`check_docs`] on one file, `README.md`.
+pub fn check_readme(readme: &str, regions: &[Region]) -> Vec<String> {
+    check_docs(&[Doc::new(README, readme)], regions)
+}
+
+/// [`render_doc`] on one file, `README.md`.
+pub fn render_readme(readme: &str, regions: &[Region]) -> Result<String, String> {
+    render_doc(README, readme, regions)
 }
 
 #[cfg(test)]
@@ -462,5 +549,44 @@ mod tests {
         assert!(panel.contains("\n````rust\n"), "{panel}");
         let readme = render_readme("<!-- region: doc -->\n<!-- endregion: doc -->\n", &r).unwrap();
         assert_eq!(check_readme(&readme, &r), Vec::<String>::new());
+    }
+
+    #[test]
+    fn panels_may_live_in_any_doc_one_per_region() {
+        let r = regions();
+        let readme = Doc::new(README, "# T\n<!-- region: alpha -->\n<!-- endregion: alpha -->\n");
+        let code = Doc::new(CODE_CHAPTER, "# Code\n\n<!-- region: beta -->\n<!-- endregion: beta -->\nend\n");
+        let docs = render_docs(&[readme.clone(), code.clone()], &r).unwrap();
+        assert!(docs[0].text.contains("fn a() {}") && !docs[0].text.contains("let y"));
+        assert!(docs[1].text.contains("let y = 1;") && docs[1].text.ends_with("<!-- endregion: beta -->\nend\n"));
+        assert_eq!(check_docs(&docs, &r), Vec::<String>::new());
+        assert_eq!(render_docs(&docs, &r).unwrap(), docs);
+
+        // the unrendered chapter is reported by its own name and line
+        let problems = check_docs(&[docs[0].clone(), code.clone()], &r);
+        assert!(
+            problems.len() == 1 && problems[0].starts_with("docs/code.md:3: the panel of region `beta`"),
+            "{problems:?}"
+        );
+
+        // a second panel in another file, naming where the first is
+        let twice = Doc::new("docs/other.md", docs[0].text.clone());
+        let problems = check_docs(&[docs[0].clone(), docs[1].clone(), twice], &r);
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert!(problems[0].starts_with("docs/other.md:2: region `alpha` has a second panel"), "{}", problems[0]);
+        assert!(problems[0].contains("the first is at README.md:2"), "{}", problems[0]);
+
+        // a region with a panel in no file
+        let problems = check_docs(&docs[..1], &r);
+        assert!(problems.len() == 1 && problems[0].contains("no panel for region `beta`"), "{problems:?}");
+        assert!(problems[0].contains(CODE_CHAPTER) && problems[0].contains(RENDER_COMMAND), "{}", problems[0]);
+
+        // a malformed file is named, and its unknown panels are not reported missing
+        let broken = Doc::new("docs/broken.md", "x\n<!-- region: beta -->\n");
+        let problems = check_docs(&[docs[0].clone(), broken], &r);
+        assert_eq!(problems, vec!["docs/broken.md:2: panel `beta` is never closed".to_string()]);
+        assert!(render_doc("docs/x.md", "<!-- region: gamma -->\n<!-- endregion: gamma -->\n", &r)
+            .unwrap_err()
+            .starts_with("docs/x.md:1: the panel `gamma` names no region"));
     }
 }

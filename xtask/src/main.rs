@@ -1,23 +1,31 @@
-//! `cargo run -p xtask -- regions | render | check`: the source regions the README
-//! shows, their fingerprints, and the README's code panels.
+//! `cargo run -p xtask -- regions | render | check`: the source regions the docs show,
+//! their fingerprints, and the code panels of `README.md` and `docs/*.md`.
 
 use std::fs;
 use std::process::ExitCode;
 
-use xtask::{check_readme, find_regions, render_readme, workspace_root, README};
+use xtask::{check_docs, find_regions, read_docs, render_docs, workspace_root};
 
 const USAGE: &str = "usage: cargo run -p xtask -- <command>
 
 commands:
   regions   print each marked region: NAME SHA256 FILE:FIRST-LAST
-  render    rewrite the README's code panels from the source, in place
-  check     exit 1, naming the region, when a README panel differs from its region";
+  render    rewrite the code panels of README.md and docs/*.md from the source, in place
+  check     exit 1, naming file, line and region, when a panel differs from its region,
+            or a region has no panel or two";
+
+fn report(problems: &[String]) -> ExitCode {
+    problems.iter().for_each(|p| eprintln!("error: {p}"));
+    if problems.is_empty() {
+        ExitCode::SUCCESS
+    } else {
+        ExitCode::FAILURE
+    }
+}
 
 fn run(command: &str) -> Result<ExitCode, String> {
     let root = workspace_root();
     let regions = find_regions(root)?;
-    let readme_path = root.join(README);
-    let read_readme = || fs::read_to_string(&readme_path).map_err(|e| format!("{}: {e}", readme_path.display()));
     match command {
         "regions" => {
             let width = regions.iter().map(|r| r.name.len()).max().unwrap_or(0);
@@ -27,26 +35,28 @@ fn run(command: &str) -> Result<ExitCode, String> {
             Ok(ExitCode::SUCCESS)
         }
         "render" => {
-            let readme = read_readme()?;
-            let rendered = render_readme(&readme, &regions)?;
-            if rendered != readme {
-                fs::write(&readme_path, &rendered).map_err(|e| format!("{}: {e}", readme_path.display()))?;
-                println!("{README}: panels re-rendered");
-            } else {
-                println!("{README}: panels already match the source");
+            let docs = read_docs(root)?;
+            let rendered = render_docs(&docs, &regions)?;
+            for (doc, new) in docs.iter().zip(&rendered) {
+                if new.text != doc.text {
+                    let path = root.join(&new.path);
+                    fs::write(&path, &new.text).map_err(|e| format!("{}: {e}", path.display()))?;
+                    println!("{}: panels re-rendered", new.path);
+                }
+            }
+            if rendered == docs {
+                println!("{} files: panels already match the source", docs.len());
             }
             // a region with no panel yet is reported, not silently left out
-            let problems = check_readme(&rendered, &regions);
-            problems.iter().for_each(|p| eprintln!("error: {p}"));
-            Ok(if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+            Ok(report(&check_docs(&rendered, &regions)))
         }
         "check" => {
-            let problems = check_readme(&read_readme()?, &regions);
-            problems.iter().for_each(|p| eprintln!("error: {p}"));
+            let docs = read_docs(root)?;
+            let problems = check_docs(&docs, &regions);
             if problems.is_empty() {
-                println!("{README}: {} panels match their regions", regions.len());
+                println!("{} panels match their regions", regions.len());
             }
-            Ok(if problems.is_empty() { ExitCode::SUCCESS } else { ExitCode::FAILURE })
+            Ok(report(&problems))
         }
         _ => {
             eprintln!("{USAGE}");

@@ -1,29 +1,28 @@
-//! The README's code panels against the source, as CI runs them: every panel is its
-//! region, byte for byte, with the region's sha256; a panel that drifts fails, naming
-//! its region and the command that re-renders it.
+//! The code panels of the README and the book (`docs/*.md`) against the source, as CI
+//! runs them: every panel is its region, byte for byte, with the region's sha256; every
+//! region has exactly one panel in one of the files; a panel that drifts fails, naming
+//! its file, line and region and the command that re-renders it.
 
-use std::fs;
-
-use xtask::{check_readme, find_regions, render_readme, workspace_root, Region, README, RENDER_COMMAND};
+use xtask::{check_docs, find_regions, read_docs, render_docs, workspace_root, Doc, Region, RENDER_COMMAND};
 
 fn regions() -> Vec<Region> {
     find_regions(workspace_root()).unwrap_or_else(|e| panic!("the source's region markers: {e}"))
 }
 
-fn readme() -> String {
-    fs::read_to_string(workspace_root().join(README)).expect("the README")
+fn docs() -> Vec<Doc> {
+    read_docs(workspace_root()).unwrap_or_else(|e| panic!("the docs: {e}"))
 }
 
 #[test]
-fn every_readme_panel_is_its_region_in_the_source() {
-    let problems = check_readme(&readme(), &regions());
-    assert!(problems.is_empty(), "the README's code panels drifted from the source:\n{}", problems.join("\n"));
+fn every_panel_is_its_region_in_the_source() {
+    let problems = check_docs(&docs(), &regions());
+    assert!(problems.is_empty(), "the docs' code panels drifted from the source:\n{}", problems.join("\n"));
 }
 
 #[test]
-fn rendering_the_readme_changes_nothing() {
-    let readme = readme();
-    assert!(render_readme(&readme, &regions()).unwrap() == readme, "stale panels: run {RENDER_COMMAND}");
+fn rendering_the_docs_changes_nothing() {
+    let docs = docs();
+    assert!(render_docs(&docs, &regions()).unwrap() == docs, "stale panels: run {RENDER_COMMAND}");
 }
 
 #[test]
@@ -48,29 +47,52 @@ fn the_regions_the_docs_show_are_marked_where_the_chapter_puts_them() {
 }
 
 #[test]
-fn a_drifted_panel_fails_and_names_its_region() {
-    let (readme, regions) = (readme(), regions());
+fn a_drifted_panel_fails_and_names_its_file_and_region() {
+    let (docs, regions) = (docs(), regions());
     for region in &regions {
-        // a line of the README's panel edited by hand
+        // the file holding the region's panel, wherever it is
+        let opening = format!("<!-- region: {} ", region.name);
+        let holding: Vec<usize> = (0..docs.len()).filter(|&i| docs[i].text.contains(&opening)).collect();
+        assert_eq!(holding.len(), 1, "region `{}` has one panel, in one file", region.name);
+        let i = holding[0];
+        let text = &docs[i].text;
+
+        // a line of the panel edited by hand
         let line = region.text.lines().find(|l| l.contains("fn ")).expect("a region shows a function");
-        let panel_start = readme.find(&format!("<!-- region: {} ", region.name)).expect("a panel per region");
-        let at = panel_start + readme[panel_start..].find(line).expect("the panel holds the line");
-        let mut edited = readme.clone();
-        edited.insert_str(at + line.len(), " // edited");
-        let problems = check_readme(&edited, &regions);
+        let panel_start = text.find(&opening).expect("a panel per region");
+        let at = panel_start + text[panel_start..].find(line).expect("the panel holds the line");
+        let mut edited = docs.clone();
+        edited[i].text.insert_str(at + line.len(), " // edited");
+        let problems = check_docs(&edited, &regions);
         assert_eq!(problems.len(), 1, "{problems:?}");
         let p = &problems[0];
+        let panel_line = text[..panel_start].lines().count() + 1;
+        assert!(p.starts_with(&format!("{}:{panel_line}: ", docs[i].path)), "{p}");
         assert!(p.contains(&format!("region `{}`", region.name)) && p.contains(&region.file), "{p}");
         assert!(p.contains("its code differs") && p.contains(RENDER_COMMAND), "{p}");
 
-        // the region edited in the source, the README not re-rendered
+        // the region edited in the source, the docs not re-rendered
         let mut changed = regions.clone();
         let r = changed.iter_mut().find(|r| r.name == region.name).unwrap();
         r.text = r.text.replacen(line, &format!("{line} // edited"), 1);
-        let problems = check_readme(&readme, &changed);
+        let problems = check_docs(&docs, &changed);
         assert_eq!(problems.len(), 1, "{problems:?}");
         let p = &problems[0];
-        assert!(p.contains(&format!("region `{}`", region.name)) && p.contains("sha256"), "{p}");
-        assert!(render_readme(&readme, &changed).unwrap().contains(&format!("{line} // edited")));
+        assert!(p.starts_with(&docs[i].path) && p.contains(&format!("region `{}`", region.name)), "{p}");
+        assert!(p.contains("sha256"), "{p}");
+        let rendered = render_docs(&docs, &changed).unwrap();
+        assert!(rendered[i].text.contains(&format!("{line} // edited")));
+        for (j, (before, after)) in docs.iter().zip(&rendered).enumerate() {
+            assert!(j == i || before == after, "rendering one region touched only its file");
+        }
+
+        // the panel removed: the region has none anywhere
+        let mut without = docs.clone();
+        let end = format!("<!-- endregion: {} -->\n", region.name);
+        let panel_end = text.find(&end).expect("the panel closes") + end.len();
+        without[i].text.replace_range(panel_start..panel_end, "");
+        let problems = check_docs(&without, &regions);
+        assert_eq!(problems.len(), 1, "{problems:?}");
+        assert!(problems[0].contains(&format!("no panel for region `{}`", region.name)), "{}", problems[0]);
     }
 }
