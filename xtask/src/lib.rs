@@ -25,7 +25,8 @@
 //!
 //! [`render_docs`] rewrites every such block from the source; [`check_docs`] lists
 //! every block that differs from what rendering would write, naming its file, line and
-//! region, and every region with no panel in any file.
+//! region, and every region with no panel in any file. [`check_links`] lists every
+//! relative link of the docs that names no file, or no heading of a markdown file.
 
 use std::fmt::Write as _;
 use std::fs;
@@ -451,6 +452,222 @@ pub fn render_readme(readme: &str, regions: &[Region]) -> Result<String, String>
     render_doc(README, readme, regions)
 }
 
+/// `text` with fenced code blocks and inline code spans blanked out (each character
+/// but a newline becomes a space), so that line numbers and columns are kept and no
+/// link or heading is seen inside code. A code span ends where its paragraph does.
+fn blank_code(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    let mut fence: Option<(char, usize)> = None; // the open fence's character and length
+    for line in text.split_inclusive('\n') {
+        let trimmed = line.trim_start();
+        let fence_char = trimmed.chars().next().filter(|c| *c == '`' || *c == '~');
+        let run = fence_char.map_or(0, |c| trimmed.len() - trimmed.trim_start_matches(c).len());
+        let blank = |s: &str| s.chars().map(|c| if c == '\n' { '\n' } else { ' ' }).collect::<String>();
+        match fence {
+            Some((c, len)) => {
+                if fence_char == Some(c) && run >= len && trimmed[run..].trim().is_empty() {
+                    fence = None;
+                }
+                out.push_str(&blank(line));
+            }
+            None if run >= 3 => {
+                fence = Some((fence_char.expect("a run of fence characters"), run));
+                out.push_str(&blank(line));
+            }
+            None => out.push_str(line),
+        }
+    }
+    // inline code: a run of backticks opens a span that the next run of the same length
+    // closes, within one paragraph (a blank line ends an unclosed one: it was literal)
+    let mut result = String::with_capacity(out.len());
+    for paragraph in out.split_inclusive("\n\n") {
+        let chars: Vec<char> = paragraph.chars().collect();
+        let mut blanked = chars.clone();
+        let mut i = 0;
+        while i < chars.len() {
+            if chars[i] != '`' {
+                i += 1;
+                continue;
+            }
+            let run = chars[i..].iter().take_while(|c| **c == '`').count();
+            let mut j = i + run;
+            let mut close = None;
+            while j < chars.len() {
+                if chars[j] == '`' {
+                    let other = chars[j..].iter().take_while(|c| **c == '`').count();
+                    if other == run {
+                        close = Some(j);
+                        break;
+                    }
+                    j += other;
+                } else {
+                    j += 1;
+                }
+            }
+            match close {
+                Some(j) => {
+                    for c in &mut blanked[i..j + run] {
+                        if *c != '\n' {
+                            *c = ' ';
+                        }
+                    }
+                    i = j + run;
+                }
+                None => i += run,
+            }
+        }
+        result.extend(blanked);
+    }
+    result
+}
+
+/// GitHub's anchor for a heading: its text as rendered (links keep their text, code and
+/// emphasis marks go), lower-case, every character but letters, digits, `-`, `_` and
+/// spaces dropped, and spaces turned to `-`.
+pub fn slug(heading: &str) -> String {
+    let mut rendered = String::with_capacity(heading.len());
+    let mut rest = heading;
+    // `[text](target)` renders as `text`
+    while let Some(open) = rest.find('[') {
+        let Some(close) = rest[open..].find("](").map(|c| open + c) else { break };
+        let Some(end) = rest[close..].find(')').map(|e| close + e) else { break };
+        rendered.push_str(&rest[..open]);
+        rendered.push_str(&rest[open + 1..close]);
+        rest = &rest[end + 1..];
+    }
+    rendered.push_str(rest);
+    rendered
+        .trim()
+        .to_lowercase()
+        .chars()
+        .filter_map(|c| match c {
+            ' ' => Some('-'),
+            c if c.is_alphanumeric() || c == '-' || c == '_' => Some(c),
+            _ => None,
+        })
+        .collect()
+}
+
+/// The anchors of `markdown`'s ATX headings (`#` to `######`, outside code), in order,
+/// a repeated one numbered as GitHub numbers it (`name`, `name-1`, `name-2`, ...).
+pub fn anchors(markdown: &str) -> Vec<String> {
+    let mut anchors: Vec<String> = Vec::new();
+    for line in blank_code(markdown).lines() {
+        let trimmed = line.trim_start();
+        let hashes = trimmed.len() - trimmed.trim_start_matches('#').len();
+        if !(1..=6).contains(&hashes) || !(trimmed[hashes..].is_empty() || trimmed[hashes..].starts_with(' ')) {
+            continue;
+        }
+        let text = trimmed[hashes..].trim().trim_end_matches('#').trim_end();
+        let base = slug(text);
+        let mut anchor = base.clone();
+        let mut n = 0;
+        while anchors.contains(&anchor) {
+            n += 1;
+            anchor = format!("{base}-{n}");
+        }
+        anchors.push(anchor);
+    }
+    anchors
+}
+
+/// The targets of `markdown`'s inline links and images, `[text](target)` and
+/// `![alt](target "title")` outside code, each with its 1-based line.
+pub fn links(markdown: &str) -> Vec<(usize, String)> {
+    let mut found = Vec::new();
+    for (index, line) in blank_code(markdown).lines().enumerate() {
+        let mut rest = line;
+        while let Some(at) = rest.find("](") {
+            let after = &rest[at + 2..];
+            let end = after.find(')').unwrap_or(after.len());
+            let inner = after[..end].trim();
+            let target = inner.split_whitespace().next().unwrap_or_default();
+            let target = target.strip_prefix('<').and_then(|t| t.strip_suffix('>')).unwrap_or(target);
+            found.push((index + 1, target.to_string()));
+            rest = &after[end..];
+        }
+    }
+    found
+}
+
+/// `path` (relative to the workspace root, `/` separators) with `.` and `..` resolved;
+/// `None` where it climbs out of the root.
+fn normalise(path: &str) -> Option<String> {
+    let mut parts: Vec<&str> = Vec::new();
+    for part in path.split('/') {
+        match part {
+            "" | "." => {}
+            ".." => {
+                parts.pop()?;
+            }
+            part => parts.push(part),
+        }
+    }
+    Some(parts.join("/"))
+}
+
+/// Every relative link of `docs` (files relative to `root`) that does not resolve, one
+/// message each, naming the file and line: a target that names no file or folder (from
+/// the linking file's folder), or an `#anchor` that names no heading of the markdown
+/// file it points into (the file itself where the link is only `#anchor`). Links with a
+/// scheme (`http:`, `https:`, `mailto:`) are not checked. A linked markdown file is read
+/// from `docs` where it is one of them, else from disk.
+pub fn check_links(root: &Path, docs: &[Doc]) -> Vec<String> {
+    let mut problems = Vec::new();
+    for doc in docs {
+        let folder = doc.path.rsplit_once('/').map_or("", |(folder, _)| folder);
+        for (line, target) in links(&doc.text) {
+            let lower = target.to_ascii_lowercase();
+            if ["http://", "https://", "mailto:"].iter().any(|s| lower.starts_with(s)) {
+                continue;
+            }
+            let (path, anchor) = match target.split_once('#') {
+                Some((path, anchor)) => (path, Some(anchor)),
+                None => (target.as_str(), None),
+            };
+            let place = format!("{}:{line}: the link `{target}`", doc.path);
+            let resolved = if path.is_empty() {
+                doc.path.clone()
+            } else {
+                let joined = if folder.is_empty() { path.to_string() } else { format!("{folder}/{path}") };
+                match normalise(&joined) {
+                    Some(resolved) => resolved,
+                    None => {
+                        problems.push(format!("{place} climbs out of the repository"));
+                        continue;
+                    }
+                }
+            };
+            if path.is_empty() && anchor.is_none() {
+                problems.push(format!("{place} is empty"));
+                continue;
+            }
+            if !root.join(&resolved).exists() && !docs.iter().any(|d| d.path == resolved) {
+                problems.push(format!("{place} names no file: {resolved} does not exist"));
+                continue;
+            }
+            let Some(anchor) = anchor else { continue };
+            if !resolved.ends_with(".md") {
+                continue; // an anchor into source or an image: GitHub's own, not checked
+            }
+            let text = match docs.iter().find(|d| d.path == resolved) {
+                Some(d) => d.text.clone(),
+                None => match fs::read_to_string(root.join(&resolved)) {
+                    Ok(text) => text,
+                    Err(e) => {
+                        problems.push(format!("{place}: cannot read {resolved}: {e}"));
+                        continue;
+                    }
+                },
+            };
+            if !anchors(&text).iter().any(|a| a == anchor) {
+                problems.push(format!("{place} names no heading of {resolved}: no heading has the anchor `#{anchor}`"));
+            }
+        }
+    }
+    problems
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -588,5 +805,45 @@ mod tests {
         assert!(render_doc("docs/x.md", "<!-- region: gamma -->\n<!-- endregion: gamma -->\n", &r)
             .unwrap_err()
             .starts_with("docs/x.md:1: the panel `gamma` names no region"));
+    }
+
+    #[test]
+    fn slugs_follow_githubs_rule() {
+        for (heading, anchor) in [
+            ("Set up and run (fresh Debian 12)", "set-up-and-run-fresh-debian-12"),
+            (
+                "The MuJoCo you have: 2.2.2, 3.17 and 4.0 from one source",
+                "the-mujoco-you-have-222-317-and-40-from-one-source",
+            ),
+            (
+                "Attacking the ceiling: plan over what you don't know, or learn it while you act",
+                "attacking-the-ceiling-plan-over-what-you-dont-know-or-learn-it-while-you-act",
+            ),
+            ("The code, by region", "the-code-by-region"),
+            ("`mpc serve`: a_b  c-d", "mpc-serve-a_b--c-d"),
+            ("See [the book](docs/README.md)", "see-the-book"),
+        ] {
+            assert_eq!(slug(heading), anchor, "{heading}");
+        }
+        let md = "# A\n## A\n```\n# not a heading\n```\n#not either\n### B ###\n## A\n";
+        assert_eq!(anchors(md), ["a", "a-1", "b", "a-2"]);
+    }
+
+    #[test]
+    fn links_outside_code_are_found_with_their_lines() {
+        let md = "see [a](x.md#h) and ![i](p.svg \"title\")\n`[no](code.md)` ``[no](a `b` c)``\n\n```\n[no](fence.md)\n```\n[multi `line\nspan` text](y.md) [b](<z.md>)\n";
+        assert_eq!(
+            links(md),
+            [(1, "x.md#h".to_string()), (1, "p.svg".to_string()), (8, "y.md".to_string()), (8, "z.md".to_string())]
+        );
+        // an unclosed backtick is literal: the paragraph's links are still seen
+        assert_eq!(links("a ` b [c](d.md)\n\n[e](f.md)\n"), [(1, "d.md".to_string()), (3, "f.md".to_string())]);
+    }
+
+    #[test]
+    fn paths_resolve_relative_to_the_linking_file() {
+        assert_eq!(normalise("docs/../README.md").as_deref(), Some("README.md"));
+        assert_eq!(normalise("docs/./poster.svg").as_deref(), Some("docs/poster.svg"));
+        assert_eq!(normalise("docs/../../x"), None);
     }
 }

@@ -1,10 +1,11 @@
-//! `cargo run -p xtask -- regions | render | check`: the source regions the docs show,
-//! their fingerprints, and the code panels of `README.md` and `docs/*.md`.
+//! `cargo run -p xtask -- regions | render | check | links`: the source regions the docs
+//! show, their fingerprints, the code panels of `README.md` and `docs/*.md`, and the
+//! docs' relative links.
 
 use std::fs;
 use std::process::ExitCode;
 
-use xtask::{check_docs, find_regions, read_docs, render_docs, workspace_root};
+use xtask::{check_docs, check_links, find_regions, read_docs, render_docs, workspace_root};
 
 const USAGE: &str = "usage: cargo run -p xtask -- <command>
 
@@ -12,7 +13,8 @@ commands:
   regions   print each marked region: NAME SHA256 FILE:FIRST-LAST
   render    rewrite the code panels of README.md and docs/*.md from the source, in place
   check     exit 1, naming file, line and region, when a panel differs from its region,
-            or a region has no panel or two";
+            a region has no panel or two, or a relative link of the docs does not resolve
+  links     exit 1, naming file and line, when a relative link of the docs does not resolve";
 
 fn report(problems: &[String]) -> ExitCode {
     problems.iter().for_each(|p| eprintln!("error: {p}"));
@@ -52,9 +54,22 @@ fn run(command: &str) -> Result<ExitCode, String> {
         }
         "check" => {
             let docs = read_docs(root)?;
-            let problems = check_docs(&docs, &regions);
+            let mut problems = check_docs(&docs, &regions);
+            problems.extend(check_links(root, &docs));
             if problems.is_empty() {
-                println!("{} panels match their regions", regions.len());
+                println!(
+                    "{} panels match their regions, and every relative link of {} files resolves",
+                    regions.len(),
+                    docs.len()
+                );
+            }
+            Ok(report(&problems))
+        }
+        "links" => {
+            let docs = read_docs(root)?;
+            let problems = check_links(root, &docs);
+            if problems.is_empty() {
+                println!("every relative link of {} files resolves", docs.len());
             }
             Ok(report(&problems))
         }
