@@ -3,7 +3,7 @@
 //! region has exactly one panel in one of the files; a panel that drifts fails, naming
 //! its file, line and region and the command that re-renders it.
 
-use xtask::{check_docs, find_regions, read_docs, render_docs, workspace_root, Doc, Region, RENDER_COMMAND};
+use xtask::{check_docs, find_regions, read_docs, render_docs, workspace_root, Doc, Region, README, RENDER_COMMAND};
 
 fn regions() -> Vec<Region> {
     find_regions(workspace_root()).unwrap_or_else(|e| panic!("the source's region markers: {e}"))
@@ -11,6 +11,15 @@ fn regions() -> Vec<Region> {
 
 fn docs() -> Vec<Doc> {
     read_docs(workspace_root()).unwrap_or_else(|e| panic!("the docs: {e}"))
+}
+
+#[test]
+fn the_docs_are_the_readme_and_every_chapter() {
+    let paths: Vec<String> = docs().into_iter().map(|d| d.path).collect();
+    assert_eq!(paths[0], README);
+    for chapter in ["docs/README.md", "docs/code.md", "docs/experiments.md"] {
+        assert!(paths.iter().any(|p| p == chapter), "{chapter} in {paths:?}");
+    }
 }
 
 #[test]
