@@ -41,7 +41,7 @@ impl Norm {
 /// One row of a cost table.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Term {
-    /// What the residual measures (shown by `mpc tasks` and in the README).
+    /// What the residual measures (shown by `mpc tasks` and in docs/tasks.md).
     pub name: &'static str,
     /// The term's weight.
     pub weight: f64,

@@ -1,8 +1,8 @@
 //! The gradient step: iLQR on the plan the sampler found (MJPC's "sample gradient").
 //!
 //! Sampling finds where to go, but it cannot aim finely enough to stay balanced where
-//! the motor barely outweighs gravity (the acrobot at its top: README, "Beyond the
-//! cartpole"). A gradient step can. Around the plan it
+//! the motor barely outweighs gravity (the acrobot at its top: docs/tasks.md and
+//! docs/experiments.md). A gradient step can. Around the plan it
 //!
 //! 1. **linearises** each control step of the model, `dx' = A dx + B du`, by finite
 //!    differences through `mj_step` (positions in the tangent space, so any joint works);
@@ -382,7 +382,7 @@ mod tests {
         }
     }
 
-    /// The README's count: per horizon step, nx + nu + 1 restores for the dynamics and
+    /// The count in docs/tasks.md (the gradient step): per horizon step, nx + nu + 1 restores for the dynamics and
     /// 1 + 2 nz + nz (nz - 1) / 2 for the cost (acrobot: 6 + 21), one for the nominal
     /// rollout and one per line-search try; a sampling rollout restores once.
     #[test]

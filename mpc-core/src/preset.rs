@@ -1,5 +1,5 @@
 //! Named bundles of planner settings: the chapter's, and the few-rollout ones measured
-//! by `mpc budget` (see the README's "Fewer rollouts").
+//! by `mpc budget` (see docs/fewer-rollouts.md).
 
 use std::fmt;
 use std::str::FromStr;

@@ -137,7 +137,7 @@ impl TaskName {
             TaskName::Cartpole => TaskDefaults { steps: 120, config: chapter },
             // 4 s ahead (100 steps of 40 ms), 16 samples of one refinement, then two
             // iLQR steps on the result, over 20 s: sampling alone cannot hold the top
-            // (README, "Beyond the cartpole"). No knots: the gradient's plan is per step,
+            // (docs/tasks.md). No knots: the gradient's plan is per step,
             // and a spline would re-fit it every control step. Predictive sampling holds
             // every seed; CEM and MPPI average the gradient's plan away.
             TaskName::Acrobot => TaskDefaults {
@@ -153,7 +153,7 @@ impl TaskName {
             },
             // hydrax's 1 s ahead (50 steps of 20 ms) on 4 knots; 128 samples, and a
             // narrower start (0.3 of gear 20) than the chapter's 1.0, which loses the
-            // balance on about half the seeds (README, "Beyond the cartpole").
+            // balance on about half the seeds (docs/experiments.md).
             TaskName::DoubleCartpole => TaskDefaults {
                 steps: 250,
                 config: PlannerConfig { horizon: 50, knots: 4, samples: 128, init_std: 0.3, ..chapter },
@@ -162,7 +162,7 @@ impl TaskName {
             TaskName::Particle => TaskDefaults { steps: 250, config: chapter },
             // hydrax's 0.6 s ahead (30 steps of 20 ms) on 5 knots, over 10 s; one
             // refinement, as predictive sampling plans it; 256 samples, not hydrax's 128,
-            // which let the torso dip under the fall line on one seed of ten (README).
+            // which let the torso dip under the fall line on one seed of ten (docs/experiments.md).
             TaskName::Walker => TaskDefaults {
                 steps: 500,
                 config: PlannerConfig { horizon: 30, knots: 5, samples: 256, iters: 1, init_std: 0.3, ..chapter },

@@ -34,7 +34,7 @@ pub const SPEED_WINDOW_S: f64 = 5.0;
 /// The cost, the peers' walker terms: torso height (only below [`STAND_HEIGHT`]),
 /// torso upright 3, forward speed toward [`SPEED`] 1, control 0.1. The height weight is
 /// 30, not the peers' 10: at 10 the torso dipped under the fall line in passing on two
-/// of ten seeds (predictive sampling, to 0.755 m and 0.774 m; README).
+/// of ten seeds (predictive sampling, to 0.755 m and 0.774 m; docs/experiments.md).
 pub const COST: CostTable<4> = CostTable([
     Term { name: "torso height below 1.2 m", weight: 30.0, norm: Norm::Quadratic },
     Term { name: "1 - torso upright cos", weight: 3.0, norm: Norm::Quadratic },
