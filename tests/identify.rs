@@ -99,9 +99,15 @@ fn two_parameters_are_found_together() {
     let pole = Parameter::BodyLength(world.body_index("pole").unwrap());
     let parameters = [pole, Parameter::Gear];
     let believed = mpc_core::control::identify::scaled_all(&world, &parameters, &[2.0, 0.5]).unwrap();
-    let (found, evaluations) =
-        mpc_core::control::identify::estimate_factors(&believed, &task, &parameters, (0.1, 10.0), &[1.0, 1.0], &transitions)
-            .unwrap();
+    let (found, evaluations) = mpc_core::control::identify::estimate_factors(
+        &believed,
+        &task,
+        &parameters,
+        (0.1, 10.0),
+        &[1.0, 1.0],
+        &transitions,
+    )
+    .unwrap();
     assert!(evaluations > 3, "{evaluations} evaluations");
     assert!((found[0] * 2.0 - 1.0).abs() < 1e-3 && (found[1] * 0.5 - 1.0).abs() < 1e-3, "found {found:?}");
 }

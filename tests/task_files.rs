@@ -50,7 +50,10 @@ fn the_walker_file_costs_what_the_built_in_walker_costs() {
     let walker = TaskName::Walker.build(&model).unwrap();
     assert_eq!((file.frame_skip(), file.success_threshold()), (walker.frame_skip(), walker.success_threshold()));
     assert_eq!(file.defaults().unwrap().steps, 500);
-    assert_eq!(file.defaults().unwrap().config, PlannerConfig { method: Method::Cem, ..TaskName::Walker.defaults().config });
+    assert_eq!(
+        file.defaults().unwrap().config,
+        PlannerConfig { method: Method::Cem, ..TaskName::Walker.defaults().config }
+    );
     // the same states, reached by the same actions, cost the same (to rounding: the
     // built-in reads the torso's quaternion, the file its rotation matrix)
     let (mut a, mut b) = (Data::new(&model).unwrap(), Data::new(&model).unwrap());
@@ -59,7 +62,8 @@ fn the_walker_file_costs_what_the_built_in_walker_costs() {
     assert_eq!(a.qpos(), b.qpos());
     for k in 0..40 {
         let action: Vec<f64> = (0..model.nu()).map(|u| ((k * 7 + u * 3) % 11) as f64 / 5.0 - 1.0).collect();
-        let (ra, rb) = (advance_world(&mut a, &walker, &action, k).unwrap(), advance_world(&mut b, &file, &action, k).unwrap());
+        let (ra, rb) =
+            (advance_world(&mut a, &walker, &action, k).unwrap(), advance_world(&mut b, &file, &action, k).unwrap());
         assert_eq!(ra.qpos, rb.qpos, "step {k}");
         assert!((ra.cost - rb.cost).abs() < 1e-9 * ra.cost.abs().max(1.0), "step {k}: {} vs {}", ra.cost, rb.cost);
         assert_eq!(ra.progress, rb.progress, "step {k}");
@@ -79,7 +83,11 @@ fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
         // reset's snapshot already part after one step, so this checks what the costs
         // read, from one state.
         world.restore(&start).unwrap();
-        let action: Vec<f64> = model.ctrl_ranges().iter().map(|&(lo, hi)| if lo.is_finite() { 0.3 * lo + 0.7 * hi } else { 0.2 }).collect();
+        let action: Vec<f64> = model
+            .ctrl_ranges()
+            .iter()
+            .map(|&(lo, hi)| if lo.is_finite() { 0.3 * lo + 0.7 * hi } else { 0.2 })
+            .collect();
         let record = advance_world(&mut world, &task, &action, 0).unwrap();
         let seq = Array2::from_shape_vec((1, model.nu()), action.clone()).unwrap();
         let cost = rollout_cost(&mut rollout, &task, &start, seq.view()).unwrap();
@@ -122,15 +130,43 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
     TaskFile::parse(task_file("good.toml"), GOOD.to_string()).unwrap().build(&model).unwrap();
     let cases: [(&str, &str, &[&str]); 10] = [
         (GOOD.replace("weight = 1", "wieght = 1").leak(), "bad.toml:7: wieght", &["unknown field", "weight"]),
-        (GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity").leak(), "bad.toml:5: cost[0].residual.body", &["trso", "torso", "thigh"]),
-        (GOOD.replace("target = 1.2", "target = [1.2, 0]").leak(), "bad.toml:6: cost[0].target", &["2 values", "residual of 1"]),
-        (GOOD.replace("weight = 1", "weight = 1\nnorm = \"cubic\"").leak(), "bad.toml:8: cost[0].norm", &["cubic", "quadratic, smooth-abs, l2"]),
+        (
+            GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity").leak(),
+            "bad.toml:5: cost[0].residual.body",
+            &["trso", "torso", "thigh"],
+        ),
+        (
+            GOOD.replace("target = 1.2", "target = [1.2, 0]").leak(),
+            "bad.toml:6: cost[0].target",
+            &["2 values", "residual of 1"],
+        ),
+        (
+            GOOD.replace("weight = 1", "weight = 1\nnorm = \"cubic\"").leak(),
+            "bad.toml:8: cost[0].norm",
+            &["cubic", "quadratic, smooth-abs, l2"],
+        ),
         (GOOD.replace("weight = 1", "weight = -1").leak(), "bad.toml:7: cost[0].weight", &["-1", ">= 0"]),
-        (GOOD.replace("body = \"torso\", quantity", "sensor = \"imu\", quantity").leak(), "bad.toml:5: cost[0].residual.sensor", &["imu", "its sensor names: none"]),
-        (GOOD.replace("index = 2 }\ntarget", "index = 5 }\ntarget").leak(), "bad.toml:5: cost[0].residual.index", &["index 5", "3 values"]),
-        (GOOD.replace("quantity = \"position\"", "quantity = \"spin\"").leak(), "bad.toml:5: cost[0].residual.quantity", &["spin", "zaxis"]),
+        (
+            GOOD.replace("body = \"torso\", quantity", "sensor = \"imu\", quantity").leak(),
+            "bad.toml:5: cost[0].residual.sensor",
+            &["imu", "its sensor names: none"],
+        ),
+        (
+            GOOD.replace("index = 2 }\ntarget", "index = 5 }\ntarget").leak(),
+            "bad.toml:5: cost[0].residual.index",
+            &["index 5", "3 values"],
+        ),
+        (
+            GOOD.replace("quantity = \"position\"", "quantity = \"spin\"").leak(),
+            "bad.toml:5: cost[0].residual.quantity",
+            &["spin", "zaxis"],
+        ),
         (GOOD.replace("threshold = 0.8", "threshold = 0.8\n[planner]\nhorizn = 3").leak(), "", &[]),
-        (GOOD.replace("steps = 10", "steps = 10\nstart = { keyframe = \"home\" }").leak(), "bad.toml:4: start.keyframe", &["home", "its keyframe names: none"]),
+        (
+            GOOD.replace("steps = 10", "steps = 10\nstart = { keyframe = \"home\" }").leak(),
+            "bad.toml:4: start.keyframe",
+            &["home", "its keyframe names: none"],
+        ),
     ];
     for (text, place, words) in cases {
         if place.is_empty() {
@@ -148,4 +184,44 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
     }
     let missing = TaskFile::read(task_file("no-such.toml")).unwrap_err();
     assert!(matches!(missing, Error::TaskFile { .. }) && missing.to_string().contains("no-such.toml"), "{missing}");
+}
+
+#[test]
+fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    // a shipped task file by name, and the same file by path, give the same bits
+    let small = ["--method", "ps", "--samples", "4", "--horizon", "4", "--steps", "3", "--no-rrd", "--json"];
+    let by_name = mpc_swingup::run_mpc_in(dir.path(), &[&["--task", "go1-stand"][..], &small].concat());
+    assert!(by_name.status.success(), "{}", String::from_utf8_lossy(&by_name.stderr));
+    let path = task_file("go1-stand.toml");
+    let by_path = mpc_swingup::run_mpc_in(dir.path(), &[&["--task-file", path.to_str().unwrap()][..], &small].concat());
+    assert!(by_path.status.success(), "{}", String::from_utf8_lossy(&by_path.stderr));
+    let json = |out: &std::process::Output| -> serde_json::Value { serde_json::from_slice(&out.stdout).unwrap() };
+    let (a, b) = (json(&by_name), json(&by_path));
+    assert_eq!(a["task"], "go1-stand");
+    assert_eq!((&a["mpc"], &a["steps"]), (&b["mpc"], &b["steps"]));
+    assert_eq!(a["model"], "built-in go1.xml");
+    assert!(b["model"].as_str().unwrap().ends_with("mpc-core/tasks/../models/go1.xml"), "{}", b["model"]);
+
+    // a bad file: one error line that names the file, the line and the key, exit 1, no output
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity")).unwrap();
+    let walker = mpc_swingup::asset("walker.xml");
+    let out = mpc_swingup::run_mpc_in(
+        dir.path(),
+        &["--task-file", bad.to_str().unwrap(), "--model", walker.to_str().unwrap(), "--steps", "2"],
+    );
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.contains("bad.toml:5: cost[0].residual.body") && err.contains("torso"), "{err}");
+    assert!(out.stdout.is_empty() && !dir.path().join("outputs").exists(), "nothing written");
+
+    // `mpc tasks` lists the shipped task files after the built-in tasks
+    let tasks = mpc_swingup::run_mpc_in(dir.path(), &["tasks"]);
+    let text = String::from_utf8_lossy(&tasks.stdout);
+    assert!(
+        text.contains("go1-walk") && text.contains("walker-file") && text.find("cartpole") < text.find("go1-stand"),
+        "{text}"
+    );
 }

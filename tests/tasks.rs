@@ -116,8 +116,16 @@ fn the_walker_planner_keeps_it_up_and_moving_and_random_falls() {
     let mpc = episode(TaskName::Walker, &config, steps, 0, 2);
     let rand = random(TaskName::Walker, steps, 0);
     // progress is the torso's height: 1.3 m standing, 0.8 m the fall line
-    assert!(lowest(&mpc) > mpc_core::task::builtin::walker::FALL_HEIGHT, "MPC let the torso drop to {} m", lowest(&mpc));
-    assert!(lowest(&rand) < mpc_core::task::builtin::walker::FALL_HEIGHT, "random stayed up: lowest {} m", lowest(&rand));
+    assert!(
+        lowest(&mpc) > mpc_core::task::builtin::walker::FALL_HEIGHT,
+        "MPC let the torso drop to {} m",
+        lowest(&mpc)
+    );
+    assert!(
+        lowest(&rand) < mpc_core::task::builtin::walker::FALL_HEIGHT,
+        "random stayed up: lowest {} m",
+        lowest(&rand)
+    );
     let speed: f64 = mpc.steps[25..].iter().map(|s| s.qvel[rootx]).sum::<f64>() / 25.0;
     assert!(speed > 0.3, "MPC's mean forward speed over the second half second: {speed} m/s");
     assert!(mpc.metrics(0.8).mean_cost < rand.metrics(0.8).mean_cost);

@@ -27,6 +27,7 @@ mod recording;
 mod report;
 #[cfg(feature = "rerun")]
 mod scene;
+mod task_choice;
 mod trajectory;
 
 use std::process::ExitCode;

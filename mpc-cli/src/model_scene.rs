@@ -2,7 +2,7 @@
 //! task or a user's model shows up in the recording without code of its own. The
 //! cartpole keeps its chapter scene ([`crate::scene`]).
 
-use mpc_core::{BuiltinTask, Data, Episode, Geom, GeomShape, Model, Task};
+use mpc_core::{AnyTask, Data, Episode, Geom, GeomShape, Model, Task};
 
 /// Half-extent drawn for an infinite plane (MuJoCo's size 0), m.
 const INFINITE_PLANE_HALF: f64 = 3.0;
@@ -21,7 +21,7 @@ pub struct ModelScene {
 
 impl ModelScene {
     /// Every geom of `model` that has a shape to draw, posed at the task's start.
-    pub fn new(model: &Model, task: &BuiltinTask) -> mpc_core::Result<Self> {
+    pub fn new(model: &Model, task: &AnyTask) -> mpc_core::Result<Self> {
         let mut data = Data::new(model)?;
         task.reset(&mut data)?;
         let (mut fixed, mut moving) = (Vec::new(), Vec::new());
@@ -41,7 +41,7 @@ impl ModelScene {
     /// The moving geoms' poses in each realised state of `episode`: its positions and
     /// velocities at the time they were reached, with whatever the task moves itself
     /// (a mocap goal) where it is at that time.
-    pub fn poses(&self, model: &Model, task: &BuiltinTask, episode: &Episode) -> mpc_core::Result<Vec<Vec<Pose>>> {
+    pub fn poses(&self, model: &Model, task: &AnyTask, episode: &Episode) -> mpc_core::Result<Vec<Vec<Pose>>> {
         let mut data = Data::new(model)?;
         task.reset(&mut data)?;
         let mut state = data.snapshot();

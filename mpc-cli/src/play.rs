@@ -1,54 +1,16 @@
 //! One episode as every command plays it: load the model once, then the MPC episode
 //! and the no-plan baseline from the same start.
 
-use std::fmt;
-use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use mpc_core::planner::ensemble::member_factors;
 use mpc_core::{
-    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, BuiltinTask, Data, Episode,
+    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, AnyTask, Data, Episode,
     Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, RealtimeStats, Sim, Task,
-    TaskName,
 };
 
 use crate::episode_args::{EpisodeArgs, ModelError};
-
-/// Where the world's model comes from: the task's own, built into the binary, unless
-/// `--model` names a file (the only way to take another one).
-#[derive(Debug, Clone, PartialEq)]
-pub enum ModelSource {
-    /// The task's MJCF carried inside `mpc-core` ([`TaskName::mjcf`]).
-    BuiltIn(TaskName),
-    /// A file the user named.
-    File(PathBuf),
-}
-
-impl ModelSource {
-    /// `--model`, or `task`'s built-in model.
-    pub fn of(model: Option<&Path>, task: TaskName) -> ModelSource {
-        model.map_or(ModelSource::BuiltIn(task), |path| ModelSource::File(path.to_path_buf()))
-    }
-
-    /// Compiles it.
-    pub fn load(&self) -> Result<Model, String> {
-        match self {
-            ModelSource::BuiltIn(task) => task.model(),
-            ModelSource::File(path) => Model::from_xml(path),
-        }
-        .map_err(|e| e.to_string())
-    }
-}
-
-impl fmt::Display for ModelSource {
-    /// `built-in cartpole.xml`, or the file's path: what the summary and the JSON name.
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        match self {
-            ModelSource::BuiltIn(task) => write!(f, "built-in {}", task.asset()),
-            ModelSource::File(path) => write!(f, "{}", path.display()),
-        }
-    }
-}
+use crate::task_choice::{ModelSource, TaskChoice};
 
 /// The loaded model and task, shared by every episode of a command.
 #[derive(Debug)]
@@ -57,7 +19,8 @@ pub struct Setup {
     pub source: ModelSource,
     /// The world's model.
     pub model: Model,
-    pub task: BuiltinTask,
+    /// The task, built over the world's model.
+    pub task: AnyTask,
     /// The planner's model, when it differs from the world's (`--plan-model`, `--model-error`).
     pub plan_model: Option<Model>,
     /// The ensemble's member models (`--ensemble`); empty without one.
@@ -79,14 +42,12 @@ fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
 impl Setup {
     /// Loads the model of `run` (`--model`, or the task's own) and builds its task.
     pub fn load(run: &EpisodeArgs) -> Result<Setup, String> {
-        Setup::load_task(run.model.as_deref(), run.task_name()?)
+        Setup::load_task(run.model.as_deref(), &run.task_choice()?)
     }
 
-    /// Loads `model` (or `task`'s built-in one) and builds `task` over it.
-    pub fn load_task(model: Option<&Path>, task: TaskName) -> Result<Setup, String> {
-        let source = ModelSource::of(model, task);
-        let model = source.load()?;
-        let task = task.build(&model).map_err(|e| e.to_string())?;
+    /// Loads `model` (or the task's own) and builds the task over it.
+    pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> Result<Setup, String> {
+        let (source, model, task) = task.load(model)?;
         Ok(Setup { source, model, task, plan_model: None, members: Vec::new() })
     }
 
@@ -121,7 +82,11 @@ impl Setup {
         let mut plan_model = source.load()?;
         let same_shape =
             (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
-        if !same_shape || self.task.name().build(&plan_model).ok() != Some(self.task) {
+        let same_task = match &self.task {
+            AnyTask::Builtin(task) => task.name().build(&plan_model).ok() == Some(*task),
+            AnyTask::File(_) => true, // a task file's names are resolved on the world's model
+        };
+        if !same_shape || !same_task {
             return Err(format!("the plan model {} does not have the world's joints and actuators", source));
         }
         for &(error, factor) in &run.model_error {
@@ -165,7 +130,8 @@ pub struct Played {
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
 pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConfig, String> {
-    run.task_name()?; // an unknown task is named before anything else
+    run.task_choice()?; // an unknown task is named before anything else
+    run.task_defaults()?; // and a bad task file
     let config = run.planner_config(method);
     config.validate().map_err(|e| e.to_string())?;
     if run.steps == 0 {

@@ -2,7 +2,7 @@
 //! fan-out of sampled plans at one plan step, and the realised episode. For every task:
 //! the plots are of its own progress readout ([`Readout`]).
 
-use mpc_core::{BuiltinTask, Data, Episode, Model, Task, TaskName};
+use mpc_core::{AnyTask, Data, Episode, Model, Task, TaskName};
 use plotters::prelude::*;
 
 use crate::capture::StepFan;
@@ -19,8 +19,12 @@ pub struct Readout {
     pub best: Vec<f64>,
     /// The threshold of success.
     pub threshold: f64,
-    /// The task, for the titles.
-    pub task: TaskName,
+    /// The built-in task, if it is one (the cartpole keeps the chapter's poster).
+    pub task: Option<TaskName>,
+    /// The task's name, for the titles.
+    pub label: String,
+    /// What its progress readout measures.
+    pub progress_name: String,
 }
 
 impl Readout {
@@ -28,7 +32,7 @@ impl Readout {
     /// task where the episode has it after each step (`before_step` at the time that
     /// step began: one control period before the start for the start itself), and
     /// velocities zero (the paths hold positions only).
-    pub fn of(model: &Model, task: &BuiltinTask, fan: &StepFan) -> mpc_core::Result<Readout> {
+    pub fn of(model: &Model, task: &AnyTask, fan: &StepFan) -> mpc_core::Result<Readout> {
         let mut data = Data::new(model)?;
         task.reset(&mut data)?; // what the task sets once (a fixed goal, say) is set here too
         let period = model.timestep() * task.frame_skip() as f64;
@@ -50,13 +54,14 @@ impl Readout {
         };
         let fans = fan.fan.iter().map(&mut series).collect::<mpc_core::Result<Vec<_>>>()?;
         let best = series(&fan.best)?;
-        Ok(Readout { fan: fans, best, threshold: task.success_threshold(), task: task.name() })
+        let (label, progress_name) = (task.label(), task.progress_name());
+        Ok(Readout { fan: fans, best, threshold: task.success_threshold(), task: task.builtin(), label, progress_name })
     }
 
     /// Whether this is the cartpole's poster, which keeps the chapter's words and its
     /// fixed cos axis.
     fn chapter(&self) -> bool {
-        self.task == TaskName::Cartpole
+        self.task == Some(TaskName::Cartpole)
     }
 
     /// The y range: the cartpole's cos from -1 to 1; any other task's, what it plots.
@@ -93,7 +98,7 @@ pub fn poster(
     let threshold = readout.threshold;
     let (lo, hi) = readout.y_range(mpc, random);
     let method = report.method.to_uppercase();
-    let realised = readout.task.progress_name();
+    let realised = readout.progress_name.as_str();
     let predicted = format!("predicted {realised}");
     {
         let root = SVGBackend::new(file.temp_path(), (1200, 460)).into_drawing_area();
@@ -138,8 +143,8 @@ pub fn poster(
         let title = match (readout.chapter(), first) {
             (true, Some(t)) => format!("the swing-up · {method} · upright @ step {t}"),
             (true, None) => format!("the swing-up · {method} · never upright"),
-            (false, Some(t)) => format!("the {} · {method} · at threshold @ step {t}", readout.task),
-            (false, None) => format!("the {} · {method} · never at threshold", readout.task),
+            (false, Some(t)) => format!("the {} · {method} · at threshold @ step {t}", readout.label),
+            (false, None) => format!("the {} · {method} · never at threshold", readout.label),
         };
         let mut chart = ChartBuilder::on(&right)
             .caption(title, ("sans-serif", 18))
@@ -223,7 +228,7 @@ mod tests {
         // best sample, so that plan's first step is the realised one, bit for bit.
         let task_name = TaskName::Particle;
         let model = task_name.model().unwrap();
-        let task = task_name.build(&model).unwrap();
+        let task = mpc_core::AnyTask::Builtin(task_name.build(&model).unwrap());
         let config = PlannerConfig { method: Method::Ps, samples: 8, iters: 1, ..task_name.defaults().config };
         let mut capture = FanOutCapture::new(4);
         let (mut env, mut sim) = (Data::new(&model).unwrap(), Sim::new(&model, 1).unwrap());

@@ -1,6 +1,6 @@
 //! The cartpole's geometry for pictures: where the cart and the pole tip are.
 
-use mpc_core::{BuiltinTask, Cartpole, Data, Model};
+use mpc_core::{AnyTask, BuiltinTask, Cartpole, Data, Model};
 
 /// Maps `qpos` to the cart and pole-tip positions in the x-z plane (z up).
 #[derive(Debug, Clone, Copy)]
@@ -12,9 +12,9 @@ pub struct Scene {
 
 impl Scene {
     /// The cartpole's scene; the other tasks have none yet (their recordings carry the plots).
-    pub fn of(model: &Model, task: &BuiltinTask) -> mpc_core::Result<Option<Self>> {
+    pub fn of(model: &Model, task: &AnyTask) -> mpc_core::Result<Option<Self>> {
         match task {
-            BuiltinTask::Cartpole(cartpole) => Scene::new(model, *cartpole).map(Some),
+            AnyTask::Builtin(BuiltinTask::Cartpole(cartpole)) => Scene::new(model, *cartpole).map(Some),
             _ => Ok(None),
         }
     }

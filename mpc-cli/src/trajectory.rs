@@ -3,12 +3,12 @@
 
 use std::fmt::Write;
 
-use mpc_core::{BuiltinTask, Episode};
+use mpc_core::{AnyTask, BuiltinTask, Episode};
 
 /// The realised MPC episode, one row per control step. Floats use Rust's shortest
 /// round-trip form, so they parse back to the same bits.
-pub fn trajectory_csv(task: &BuiltinTask, episode: &Episode) -> String {
-    let BuiltinTask::Cartpole(task) = task else { return generic_trajectory_csv(episode) };
+pub fn trajectory_csv(task: &AnyTask, episode: &Episode) -> String {
+    let AnyTask::Builtin(BuiltinTask::Cartpole(task)) = task else { return generic_trajectory_csv(episode) };
     let mut s = String::from("step,action,x,theta,xdot,thetadot,cost,upright_cos\n");
     for (t, r) in episode.steps.iter().enumerate() {
         let theta = mpc_core::cartpole::wrap_angle(r.qpos[task.hinge]);

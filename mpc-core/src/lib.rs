@@ -72,7 +72,7 @@ pub use planner::task_defaults::TaskDefaults;
 pub use planner::warm::{Plan, WarmStart};
 pub use task::any::AnyTask;
 pub use task::builtin::{Acrobot, BuiltinTask, DoubleCartpole, Particle, TaskName, Walker};
-pub use task::file::{FileTask, TaskFile};
+pub use task::file::{FileTask, Shipped, TaskFile, SHIPPED};
 pub use task::record::{Metrics, StepRecord};
 pub use task::step::{step_model, step_task};
 pub use task::task_trait::Task;

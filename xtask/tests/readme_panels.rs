@@ -39,7 +39,11 @@ fn the_regions_the_docs_show_are_marked_where_the_chapter_puts_them() {
     let regions = regions();
     let find = |name: &str| regions.iter().find(|r| r.name == name).unwrap_or_else(|| panic!("region `{name}`"));
     for (name, file, shows) in [
-        ("model", "mpc-core/src/task/builtin/cartpole.rs", &["pub fn wrap_angle", "pub fn upright_cos", "fn state_cost"][..]),
+        (
+            "model",
+            "mpc-core/src/task/builtin/cartpole.rs",
+            &["pub fn wrap_angle", "pub fn upright_cos", "fn state_cost"][..],
+        ),
         (
             "planner",
             "mpc-core/src/planner/plan.rs",

@@ -14,7 +14,8 @@ use mpc_core::{
 use ndarray::Array2;
 
 use crate::output::PendingFile;
-use crate::play::{ModelSource, Setup};
+use crate::play::Setup;
+use crate::task_choice::{ModelSource, TaskChoice};
 
 /// Measure the floor, a rollout, a plan call and whole episodes; write the wall-clock table.
 #[derive(Debug, ClapArgs)]
@@ -53,7 +54,7 @@ pub struct BenchArgs {
 pub const DEFAULT_CSV_DIR: &str = "outputs/bench";
 
 /// `outputs/bench/TASK.csv`.
-fn default_csv(task: TaskName) -> PathBuf {
+fn default_csv(task: &str) -> PathBuf {
     Path::new(DEFAULT_CSV_DIR).join(format!("{task}.csv"))
 }
 
@@ -129,10 +130,15 @@ fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::Stat
 fn model_file(source: &ModelSource) -> Result<ModelFile, String> {
     match source {
         ModelSource::File(path) => Ok(ModelFile::Given(path.clone())),
-        ModelSource::BuiltIn(task) => {
+        ModelSource::BuiltIn(_) | ModelSource::Shipped(_) => {
+            let mjcf = match source {
+                ModelSource::BuiltIn(task) => task.mjcf(),
+                ModelSource::Shipped(s) => s.mjcf,
+                ModelSource::File(_) => unreachable!(),
+            };
             let write = || -> std::io::Result<tempfile::TempPath> {
                 let mut file = tempfile::Builder::new().suffix(".xml").tempfile()?;
-                std::io::Write::write_all(&mut file, task.mjcf().as_bytes())?;
+                std::io::Write::write_all(&mut file, mjcf.as_bytes())?;
                 Ok(file.into_temp_path())
             };
             write().map(ModelFile::Written).map_err(|e| format!("cannot write the model for the Python reference: {e}"))
@@ -172,14 +178,14 @@ fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Metho
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    let task_name = crate::episode_args::parse_task(&args.task)?;
-    let chapter = task_name == TaskName::Cartpole;
-    let implementation = if chapter { "rust".to_string() } else { format!("rust:{task_name}") };
-    let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(task_name));
+    let choice = TaskChoice::of(&args.task, None)?;
+    let chapter = choice.builtin() == Some(TaskName::Cartpole);
+    let implementation = if chapter { "rust".to_string() } else { format!("rust:{}", args.task) };
+    let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(&args.task));
     let csv = PendingFile::reserve(&csv_path)?;
-    let Setup { source, model, task, .. } = Setup::load_task(args.model.as_deref(), task_name)?;
+    let Setup { source, model, task, .. } = Setup::load_task(args.model.as_deref(), &choice)?;
     let err = |e: mpc_core::Error| e.to_string();
-    let defaults = task_name.defaults();
+    let defaults = choice.defaults(args.model.as_deref())?;
     let (config, steps) = (defaults.config, defaults.steps);
     let (h, nu) = (config.horizon, model.nu());
 

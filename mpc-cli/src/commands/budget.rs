@@ -127,7 +127,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     if args.sample_grid.is_empty() || args.iter_grid.is_empty() {
         return Err("--sample-grid and --iter-grid need at least one value each".into());
     }
-    let default = args.episode.task_name()?.defaults().config;
+    let default = args.episode.task_defaults()?.config;
     let defaults = (!args.no_default).then(|| args.methods.iter()).into_iter().flatten().map(|&method| Search {
         label: "default",
         preset: PresetArg::Chapter,

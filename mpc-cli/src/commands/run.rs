@@ -107,7 +107,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     let poster = args.plot.as_deref().map(PendingFile::reserve).transpose()?;
 
     let setup = Setup::load(episode)?.with_plan_model(episode)?;
-    let task = setup.task;
+    let task = setup.task.clone();
     #[cfg(feature = "rerun")]
     let pictures = recording.is_some() || poster.is_some() || viewer.is_some();
     #[cfg(not(feature = "rerun"))]
@@ -118,7 +118,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     #[cfg(feature = "rerun")]
     let mut live = match &viewer {
         Some(rec) => {
-            Some(recording::LiveView::start(rec, task.name(), task.success_threshold(), setup.model.nu(), scene)?)
+            Some(recording::LiveView::start(rec, task.builtin(), task.success_threshold(), setup.model.nu(), scene)?)
         }
         None => None,
     };
@@ -161,7 +161,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     #[cfg(feature = "rerun")]
     if recording.is_some() || viewer.is_some() {
         let threshold = task.success_threshold();
-        let task = task.name();
+        let task = task.builtin();
         let model_scene = match scene {
             Some(_) => None,
             None => {

@@ -11,12 +11,27 @@ pub struct TasksArgs {}
 pub fn run(_: &TasksArgs) -> Result<(), String> {
     let width = mpc_core::TaskName::ALL.iter().map(|t| t.name().len()).max().unwrap_or(0);
     for task in mpc_core::TaskName::ALL {
-        let d = task.defaults();
-        let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
-        let gradient =
-            if d.config.gradient_iters > 0 { format!(" iLQR {}", d.config.gradient_iters) } else { String::new() };
-        let (steps, h) = (d.steps, d.config.horizon);
-        outln!("{:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {}", task.name(), task.summary());
+        outln!("{}", line(task.name(), &task.defaults(), task.summary(), width));
+    }
+    // The task files shipped inside the binary, after a blank line (so the built-in
+    // tasks' lines read as they always have).
+    outln!("");
+    outln!("task files shipped inside the binary (mpc-core/tasks/; --task-file takes your own):");
+    let width = mpc_core::SHIPPED.iter().map(|s| s.name.len()).max().unwrap_or(0).max(width);
+    for shipped in mpc_core::SHIPPED {
+        let err = |e: mpc_core::Error| e.to_string();
+        let model = shipped.model().map_err(err)?;
+        let task = shipped.file().and_then(|f| f.build(&model)).map_err(err)?;
+        outln!("{}", line(shipped.name, &task.defaults().map_err(err)?, &task.description, width));
     }
     Ok(())
+}
+
+/// One task's line: its name, episode length, horizon, knots and gradient steps, and summary.
+fn line(name: &str, d: &mpc_core::TaskDefaults, summary: &str, width: usize) -> String {
+    let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
+    let gradient =
+        if d.config.gradient_iters > 0 { format!(" iLQR {}", d.config.gradient_iters) } else { String::new() };
+    let (steps, h) = (d.steps, d.config.horizon);
+    format!("{name:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {summary}")
 }

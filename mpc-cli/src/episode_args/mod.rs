@@ -6,7 +6,9 @@ use std::path::PathBuf;
 
 use clap::parser::ValueSource;
 use clap::ArgMatches;
-use mpc_core::{Method, PlannerConfig, Preset, TaskName};
+use mpc_core::{Method, PlannerConfig, Preset, TaskDefaults, TaskName};
+
+use crate::task_choice::TaskChoice;
 
 #[cfg(test)]
 mod tests;
@@ -20,6 +22,9 @@ pub struct EpisodeArgs {
     /// The task (`mpc tasks` lists them); its own defaults (steps, horizon, samples, ...) apply unless flags say otherwise.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
+    /// A task file (TOML) to play instead of a named task: its model, start, cost, success rule and planner defaults, over the names in its MJCF (docs/task-files.md).
+    #[arg(long, value_name = "FILE.toml", conflicts_with = "task")]
+    pub task_file: Option<PathBuf>,
     /// Look-ahead H, control steps [default: the task's; the cartpole's is 25].
     #[arg(long, default_value_t = 25, hide_default_value = true)]
     pub horizon: usize,
@@ -119,6 +124,9 @@ pub struct EpisodeArgs {
     /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured.
     #[arg(long)]
     pub compensate_latency: bool,
+    /// The task's defaults, resolved once when the flags are read ([`EpisodeArgs::note_given`]).
+    #[arg(skip)]
+    pub defaults: Option<Result<TaskDefaults, String>>,
     /// The flags given on the command line (filled in by [`EpisodeArgs::note_given`]); a preset yields to them.
     #[arg(skip)]
     pub given: Vec<String>,
@@ -149,16 +157,27 @@ impl EpisodeArgs {
             .filter(|id| matches.value_source(id.as_str()) == Some(ValueSource::CommandLine))
             .map(|id| id.to_string())
             .collect();
-        if let Ok(task) = self.task_name() {
+        let defaults = self.task_choice().and_then(|task| task.defaults(self.model.as_deref()));
+        if let Ok(defaults) = &defaults {
             if !self.given.iter().any(|g| g == "steps") {
-                self.steps = task.defaults().steps;
+                self.steps = defaults.steps;
             }
         }
+        self.defaults = Some(defaults);
     }
 
-    /// The task `--task` names; an unknown name is an error that lists the known ones.
-    pub fn task_name(&self) -> Result<TaskName, String> {
-        parse_task(&self.task)
+    /// The task `--task` or `--task-file` names; an unknown name is an error that lists the known ones.
+    pub fn task_choice(&self) -> Result<TaskChoice, String> {
+        TaskChoice::of(&self.task, self.task_file.as_deref())
+    }
+
+    /// The task's own defaults: the episode length and the planner's settings; a task
+    /// file that cannot be read or whose `[planner]` is wrong is the error.
+    pub fn task_defaults(&self) -> Result<TaskDefaults, String> {
+        match &self.defaults {
+            Some(resolved) => resolved.clone(),
+            None => self.task_choice()?.defaults(self.model.as_deref()),
+        }
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
@@ -188,7 +207,8 @@ impl EpisodeArgs {
             gradient_iters: self.gradient_iters,
             compensate_latency: self.compensate_latency,
         };
-        let base = PlannerConfig { method, ..self.task_name().unwrap_or_default().defaults().config };
+        let defaults = self.task_defaults().unwrap_or_else(|_| TaskName::default().defaults());
+        let base = PlannerConfig { method, ..defaults.config };
         let mut config = preset.map_or(base.clone(), |p| p.apply(base));
         macro_rules! given_wins {
             ($($field:ident),*) => {$(
@@ -206,10 +226,4 @@ impl EpisodeArgs {
         }
         config
     }
-}
-
-/// The task named `name` (`--task`); an unknown name is an error that lists the known
-/// ones. Checked when the command runs, so it exits 1 with the other bad-input errors.
-pub fn parse_task(name: &str) -> Result<TaskName, String> {
-    name.parse().map_err(|e: mpc_core::Error| e.to_string())
 }

@@ -15,7 +15,7 @@ use crate::scene::Scene;
 #[derive(Debug)]
 pub struct LiveView<'a> {
     rec: &'a RecordingStream,
-    task: TaskName,
+    task: Option<TaskName>,
     threshold: f64,
     scene: Option<Scene>,
     panels: Panels,
@@ -37,7 +37,7 @@ impl<'a> LiveView<'a> {
     /// Sends the layout and the fixed parts, so the viewer shows the run as it starts.
     pub fn start(
         rec: &'a RecordingStream,
-        task: TaskName,
+        task: Option<TaskName>,
         threshold: f64,
         nu: usize,
         scene: Option<Scene>,
@@ -46,7 +46,7 @@ impl<'a> LiveView<'a> {
         let panels = Panels {
             progress: progress_path(task),
             cartpole_scene: scene.is_some(),
-            model_scene: task != TaskName::Cartpole,
+            model_scene: task != Some(TaskName::Cartpole),
             estimates: false,
         };
         blueprint::send(rec, &blueprint::layout(panels))?;

@@ -29,8 +29,8 @@ pub(super) fn flat(p: [f64; 2]) -> [f32; 2] {
 
 /// Where the progress readout goes: the cartpole's `plots/upright_cos` (the chapter's
 /// name), every other task's `plots/progress`.
-pub(super) fn progress_path(task: TaskName) -> &'static str {
-    if task == TaskName::Cartpole {
+pub(super) fn progress_path(task: Option<TaskName>) -> &'static str {
+    if task == Some(TaskName::Cartpole) {
         "plots/upright_cos"
     } else {
         "plots/progress"
@@ -49,13 +49,13 @@ pub(super) fn action_paths(nu: usize) -> Vec<String> {
 /// The plots' names and colours.
 pub(super) fn log_series_styles(
     rec: &RecordingStream,
-    task: TaskName,
+    task: Option<TaskName>,
     threshold: f64,
     nu: usize,
 ) -> Result<(), String> {
     let progress = progress_path(task);
     let threshold_name =
-        if task == TaskName::Cartpole { "upright (cos 0.9)".into() } else { format!("threshold ({threshold})") };
+        if task == Some(TaskName::Cartpole) { "upright (cos 0.9)".into() } else { format!("threshold ({threshold})") };
     let series = [
         (format!("{progress}/mpc"), "MPC".to_string(), ORANGE),
         (format!("{progress}/random"), "random (no plan)".into(), GREY),
@@ -110,7 +110,7 @@ pub(super) fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> R
 /// One realised step's plots (and the cartpole's scene, when there is one) at the current time.
 pub(super) fn log_step(
     rec: &RecordingStream,
-    task: TaskName,
+    task: Option<TaskName>,
     threshold: f64,
     scene: Option<&Scene>,
     r: &StepRecord,

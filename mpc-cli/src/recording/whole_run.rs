@@ -21,7 +21,7 @@ use crate::scene::Scene;
 /// What a recording is made from.
 #[derive(Debug)]
 pub struct RunData<'a> {
-    pub task: TaskName,
+    pub task: Option<TaskName>,
     /// The cartpole's scene; `None` for the other tasks.
     pub scene: Option<Scene>,
     /// Every other task's 3-D scene, drawn from its model's geoms, with the moving
@@ -189,12 +189,12 @@ mod tests {
     fn the_recording_after_a_live_view_sends_neither_its_layout_nor_its_steps_again() {
         let model = TaskName::Cartpole.model().unwrap();
         let task = TaskName::Cartpole.build(&model).unwrap();
-        let scene = Scene::of(&model, &task).unwrap();
+        let scene = Scene::of(&model, &mpc_core::AnyTask::Builtin(task)).unwrap();
         let config = PlannerConfig { samples: 4, ..Default::default() };
         let steps = 5;
 
         let (rec, storage) = RecordingStreamBuilder::new("live-test").memory().unwrap();
-        let mut live = LiveView::start(&rec, task.name(), task.success_threshold(), 1, scene).unwrap();
+        let mut live = LiveView::start(&rec, Some(task.name()), task.success_threshold(), 1, scene).unwrap();
         let mpc = run_mpc(
             &mut Data::new(&model).unwrap(),
             &mut Sim::new(&model, 1).unwrap(),
@@ -209,7 +209,7 @@ mod tests {
         assert_eq!((sent.steps, error), (steps, None));
         let random = run_random(&mut Data::new(&model).unwrap(), &task, steps, 0).unwrap();
         let data = RunData {
-            task: task.name(),
+            task: Some(task.name()),
             scene,
             model_scene: None,
             mpc: &mpc,

@@ -1,17 +1,18 @@
 //! Every parameter and result of a run ([`Report`]): the JSON object as it is printed,
 //! and what the table is drawn from.
 
-use mpc_core::{BuiltinTask, Task};
+use mpc_core::{AnyTask, Task};
 use serde::Serialize;
 
 use super::sections::{IdentifyJson, LatencyJson, MetricsJson, RealtimeJson};
 use crate::episode_args::EpisodeArgs;
-use crate::play::{ModelSource, Played};
+use crate::play::Played;
+use crate::task_choice::ModelSource;
 
 /// Every parameter of the run and its results.
 #[derive(Debug, Serialize)]
 pub struct Report {
-    pub task: &'static str,
+    pub task: String,
     pub seed: u64,
     pub method: String,
     #[serde(rename = "break")]
@@ -71,11 +72,11 @@ pub struct Report {
 }
 
 impl Report {
-    pub fn new(run: &EpisodeArgs, seed: u64, model: &ModelSource, played: &Played, task: &BuiltinTask) -> Report {
+    pub fn new(run: &EpisodeArgs, seed: u64, model: &ModelSource, played: &Played, task: &AnyTask) -> Report {
         let (config, mpc, random) = (&played.config, &played.mpc, &played.random);
         let threshold = task.success_threshold();
         Report {
-            task: task.name().name(),
+            task: task.label(),
             seed,
             method: config.method.to_string(),
             break_: run.break_.map(|b| b.name()),

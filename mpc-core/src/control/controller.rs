@@ -5,18 +5,18 @@ use std::ops::Deref;
 
 use ndarray::Array2;
 
-use crate::planner::config::PlannerConfig;
-use crate::error::Result;
 use crate::engine::data::State;
 use crate::engine::model::Model;
+use crate::error::Result;
+use crate::planner::config::PlannerConfig;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
-use crate::planner::warm::Plan;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
+use crate::planner::warm::Plan;
+use crate::planner::warm::WarmStart;
 use crate::task::step::clipped;
 use crate::task::task_trait::Task;
-use crate::planner::warm::WarmStart;
 
 /// Model-predictive control over `sim` for `task`.
 ///

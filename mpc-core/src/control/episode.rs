@@ -5,11 +5,11 @@ use std::ops::Deref;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-use crate::planner::config::PlannerConfig;
 use crate::control::controller::Controller;
-use crate::error::{Error, Result};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::planner::config::PlannerConfig;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::sim::Sim;

@@ -8,18 +8,18 @@
 use std::ops::Deref;
 use std::sync::Arc;
 
-use crate::planner::config::PlannerConfig;
 use crate::control::controller::Controller;
-use crate::control::episode::{Episode, PREALLOCATED_STEPS, control_step};
-use crate::error::{Error, Result};
+use crate::control::episode::{control_step, Episode, PREALLOCATED_STEPS};
 use crate::engine::data::{Data, State};
 use crate::engine::model::{Model, Parameter};
+use crate::error::{Error, Result};
+use crate::planner::config::PlannerConfig;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::sim::Sim;
+use crate::planner::warm::WarmStart;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
-use crate::planner::warm::WarmStart;
 
 /// What to identify and how often.
 #[derive(Debug, Clone, PartialEq)]

@@ -18,20 +18,20 @@ use std::ops::Deref;
 
 use ndarray::{Array2, Array3};
 
-use crate::planner::config::PlannerConfig;
-use crate::task::step::clipped;
-use crate::control::episode::{Episode, PREALLOCATED_STEPS, advance_world};
-use crate::error::{Error, Result};
+use crate::control::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::engine::data::Data;
 use crate::engine::data::State;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::planner::config::PlannerConfig;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
+use crate::planner::warm::WarmStart;
+use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
-use crate::planner::warm::WarmStart;
-use crate::engine::data::Data;
 
 /// How long a plan takes, in control steps.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -21,18 +21,18 @@ use std::time::{Duration, Instant};
 
 use ndarray::{Array2, Array3};
 
-use crate::planner::config::PlannerConfig;
-use crate::task::step::clipped;
-use crate::control::episode::{Episode, PREALLOCATED_STEPS, advance_world};
-use crate::error::Result;
+use crate::control::episode::{advance_world, Episode, PREALLOCATED_STEPS};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
+use crate::error::Result;
+use crate::planner::config::PlannerConfig;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
-use crate::task::task_trait::Task;
 use crate::planner::warm::WarmStart;
+use crate::task::step::clipped;
+use crate::task::task_trait::Task;
 
 /// A finished plan, stamped with the tick its state was measured at.
 struct Stamped {

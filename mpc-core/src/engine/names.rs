@@ -109,9 +109,9 @@ impl Model {
         let id = self.find(NameKind::Joint, name)?;
         let raw = self.raw();
         let kind = self.int_slice(raw.jnt_type, raw.njnt)[id];
-        let (qpos_len, dof_len) = match kind as u32 {
-            k if k == sys::mjJNT_FREE as u32 => (7, 6),
-            k if k == sys::mjJNT_BALL as u32 => (4, 3),
+        let (qpos_len, dof_len) = match i64::from(kind) {
+            k if k == sys::mjJNT_FREE as i64 => (7, 6),
+            k if k == sys::mjJNT_BALL as i64 => (4, 3),
             _ => (1, 1),
         };
         let qpos = self.int_slice(raw.jnt_qposadr, raw.njnt)[id] as usize;

@@ -22,10 +22,10 @@ use std::ops::Deref;
 use nalgebra::{DMatrix, DVector};
 use ndarray::{Array2, ArrayView2};
 
-use crate::task::step::clipped;
-use crate::error::Result;
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
+use crate::error::Result;
+use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
 

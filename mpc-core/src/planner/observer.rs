@@ -2,9 +2,9 @@
 
 use ndarray::{ArrayView1, ArrayView2, ArrayView3};
 
-use crate::task::record::StepRecord;
 use crate::engine::data::State;
 use crate::planner::warm::Plan;
+use crate::task::record::StepRecord;
 
 /// One refinement iteration of [`crate::plan`], as the planner saw it.
 #[derive(Debug, Clone, Copy)]

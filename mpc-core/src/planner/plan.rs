@@ -13,15 +13,15 @@ use std::ops::Deref;
 
 use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView3, Axis};
 
-use crate::planner::config::{Method, PlannerConfig};
-use crate::error::{Error, Result};
 use crate::engine::data::State;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::planner::config::{Method, PlannerConfig};
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::{Iteration, Observer};
 use crate::planner::sim::Sim;
-use crate::task::task_trait::Task;
 use crate::planner::warm::{Plan, WarmStart};
+use crate::task::task_trait::Task;
 
 // region: planner
 /// The std floor of CEM's refit: keeps the search from collapsing to zero width.
@@ -160,7 +160,6 @@ impl Iteration<'_> {
         mppi_weights(self.costs, temperature)
     }
 }
-
 
 /// Clips every action of `samples` `(N, H, nu)` to its actuator's `ctrlrange`.
 fn clip_to_ctrl_range(mut samples: Array3<f64>, model: &Model) -> Array3<f64> {

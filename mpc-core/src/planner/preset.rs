@@ -4,8 +4,8 @@
 use std::fmt;
 use std::str::FromStr;
 
-use crate::planner::config::{Method, PlannerConfig};
 use crate::error::{Error, Result};
+use crate::planner::config::{Method, PlannerConfig};
 use crate::planner::noise::kind::NoiseKind;
 use crate::planner::spline::Interp;
 

@@ -13,10 +13,10 @@ use std::sync::Mutex;
 
 use ndarray::{ArrayView2, ArrayView3, Axis};
 
-use crate::planner::ensemble::Risk;
-use crate::error::{Error, Result};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::planner::ensemble::Risk;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
 

@@ -89,10 +89,16 @@ impl FileTask {
                 message,
             };
             let count = || {
-                value.as_integer().and_then(|i| usize::try_from(i).ok()).ok_or_else(|| fail(format!("a whole number >= 0, got {}", shown(value))))
+                value
+                    .as_integer()
+                    .and_then(|i| usize::try_from(i).ok())
+                    .ok_or_else(|| fail(format!("a whole number >= 0, got {}", shown(value))))
             };
             let number = || {
-                value.as_float().or_else(|| value.as_integer().map(|i| i as f64)).ok_or_else(|| fail(format!("a number, got {}", shown(value))))
+                value
+                    .as_float()
+                    .or_else(|| value.as_integer().map(|i| i as f64))
+                    .ok_or_else(|| fail(format!("a number, got {}", shown(value))))
             };
             let word = || value.as_str().ok_or_else(|| fail(format!("a string, got {}", shown(value))));
             match key.as_str() {
@@ -105,11 +111,19 @@ impl FileTask {
                 "noise" => config.noise = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "beta" => config.beta = number()?,
                 "keep-elites" => config.keep_elites = number()?,
-                "nominal" => config.nominal = value.as_bool().ok_or_else(|| fail(format!("true or false, got {}", shown(value))))?,
+                "nominal" => {
+                    config.nominal =
+                        value.as_bool().ok_or_else(|| fail(format!("true or false, got {}", shown(value))))?
+                }
                 "knots" => config.knots = count()?,
                 "interp" => config.interp = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "gradient-iters" => config.gradient_iters = count()?,
-                _ => return Err(fail(format!("not a planner setting (the settings: {})", TASK_FILE_PLANNER_KEYS.join(", ")))),
+                _ => {
+                    return Err(fail(format!(
+                        "not a planner setting (the settings: {})",
+                        TASK_FILE_PLANNER_KEYS.join(", ")
+                    )))
+                }
             }
         }
         config.validate().map_err(|e| Error::TaskFile {

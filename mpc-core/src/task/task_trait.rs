@@ -3,10 +3,10 @@
 
 use std::ops::Deref;
 
-use crate::task::record::{Metrics, StepRecord};
-use crate::error::Result;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
+use crate::error::Result;
+use crate::task::record::{Metrics, StepRecord};
 
 /// A control task over some MuJoCo model.
 ///

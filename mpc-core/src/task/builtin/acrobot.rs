@@ -6,10 +6,10 @@
 use std::f64::consts::PI;
 use std::ops::Deref;
 
-use crate::task::cost::{CostTable, Norm, Term};
-use crate::error::{Error, Result};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::task::cost::{CostTable, Norm, Term};
 use crate::task::task_trait::Task;
 
 /// Physics steps per control step: 4 x 10 ms = 25 Hz control.

@@ -3,9 +3,9 @@
 use std::f64::consts::PI;
 use std::ops::Deref;
 
-use crate::error::{Error, Result};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
 use crate::task::task_trait::Task;
 
 // region: model

@@ -22,10 +22,10 @@ pub use double_cartpole::DoubleCartpole;
 pub use particle::Particle;
 pub use walker::Walker;
 
-use crate::task::record::StepRecord;
-use crate::error::{Error, Result};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
 /// A built-in task.

@@ -6,12 +6,12 @@
 use std::f64::consts::PI;
 use std::ops::Deref;
 
-use crate::task::cost::{CostTable, Norm, Term};
-use crate::task::record::StepRecord;
-use crate::error::{Error, Result};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::engine::readouts::Mocap;
+use crate::error::{Error, Result};
+use crate::task::cost::{CostTable, Norm, Term};
+use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
 /// Physics steps per control step: 2 x 10 ms = 50 Hz control.

@@ -6,11 +6,11 @@
 
 use std::ops::Deref;
 
-use crate::task::cost::{CostTable, Norm, Term};
-use crate::task::record::StepRecord;
-use crate::error::{Error, Result};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::task::cost::{CostTable, Norm, Term};
+use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
 /// Physics steps per control step: 4 x 5 ms = 50 Hz control.

@@ -201,7 +201,11 @@ impl FileTask {
         let mut value = Vec::new();
         for (k, step) in steps.iter().enumerate() {
             if step.qpos.len() != self.model.nq() || step.qvel.len() != self.model.nv() {
-                return Err(Error::Shape(format!("a recorded step of {} positions for a model of {}", step.qpos.len(), self.model.nq())));
+                return Err(Error::Shape(format!(
+                    "a recorded step of {} positions for a model of {}",
+                    step.qpos.len(),
+                    self.model.nq()
+                )));
             }
             data.qpos_mut().copy_from_slice(&step.qpos);
             data.qvel_mut().copy_from_slice(&step.qvel);

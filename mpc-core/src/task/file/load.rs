@@ -111,7 +111,11 @@ impl TaskFile {
             let target = self.target(t.target.as_ref(), &residual, &format!("{key}.target"), model, &goals)?;
             let weight = *t.weight.get_ref();
             if !(weight.is_finite() && weight >= 0.0) {
-                return self.error(t.weight.span(), &format!("{key}.weight"), format!("must be finite and >= 0, got {weight}"));
+                return self.error(
+                    t.weight.span(),
+                    &format!("{key}.weight"),
+                    format!("must be finite and >= 0, got {weight}"),
+                );
             }
             let norm = self.norm(t, &key)?;
             let only = match t.only.as_ref().map(|s| (s.get_ref().as_str(), s.span())) {
@@ -119,7 +123,11 @@ impl TaskFile {
                 Some(("below", _)) => Side::Below,
                 Some(("above", _)) => Side::Above,
                 Some((other, span)) => {
-                    return self.error(span, &format!("{key}.only"), format!("`{other}` is not one of both, below, above"))
+                    return self.error(
+                        span,
+                        &format!("{key}.only"),
+                        format!("`{other}` is not one of both, below, above"),
+                    )
                 }
             };
             let name = t.name.clone().unwrap_or_else(|| format!("term {i}"));
@@ -128,8 +136,11 @@ impl TaskFile {
         let progress = self.progress(model, &goals)?;
         let (rule, checks) = self.success(model, &goals, control_dt, steps as usize)?;
         let pushes = self.pushes(model)?;
-        let planner =
-            raw.planner.iter().map(|(k, v)| (k.clone(), v.get_ref().clone(), line_of(&self.text, v.span().start))).collect();
+        let planner = raw
+            .planner
+            .iter()
+            .map(|(k, v)| (k.clone(), v.get_ref().clone(), line_of(&self.text, v.span().start)))
+            .collect();
         Ok(FileTask {
             name: self.name(),
             description: raw.description.clone().unwrap_or_default(),
@@ -152,22 +163,21 @@ impl TaskFile {
     fn start(&self, model: &Model) -> Result<Start> {
         let mut data = Data::new(model)?;
         data.reset()?;
-        let mut start = Start {
-            qpos: data.qpos().to_vec(),
-            qvel: data.qvel().to_vec(),
-            ctrl: vec![0.0; model.nu()],
-            time: 0.0,
-        };
+        let mut start =
+            Start { qpos: data.qpos().to_vec(), qvel: data.qvel().to_vec(), ctrl: vec![0.0; model.nu()], time: 0.0 };
         let Some(raw) = &self.raw.start else { return Ok(start) };
         let s = raw.get_ref();
         if let Some(key) = &s.keyframe {
             if s.qpos.is_some() || s.qvel.is_some() {
                 return self.error(key.span(), "start", "give a keyframe or qpos/qvel, not both");
             }
-            let frame = model.keyframe(key.get_ref()).or_else(|e| self.error(key.span(), "start.keyframe", e.to_string()))?;
+            let frame =
+                model.keyframe(key.get_ref()).or_else(|e| self.error(key.span(), "start.keyframe", e.to_string()))?;
             return Ok(Start { qpos: frame.qpos, qvel: frame.qvel, ctrl: frame.ctrl, time: frame.time });
         }
-        for (values, len, key, what) in [(&s.qpos, model.nq(), "start.qpos", "nq"), (&s.qvel, model.nv(), "start.qvel", "nv")] {
+        for (values, len, key, what) in
+            [(&s.qpos, model.nq(), "start.qpos", "nq"), (&s.qvel, model.nv(), "start.qvel", "nv")]
+        {
             if let Some(v) = values {
                 if v.get_ref().len() != len {
                     return self.error(
@@ -194,7 +204,11 @@ impl TaskFile {
             let g = raw.get_ref();
             let mut waypoints = Vec::new();
             if g.waypoints.get_ref().is_empty() {
-                return self.error(g.waypoints.span(), &format!("{key}.waypoints"), "a goal needs at least one waypoint");
+                return self.error(
+                    g.waypoints.span(),
+                    &format!("{key}.waypoints"),
+                    "a goal needs at least one waypoint",
+                );
             }
             for (i, w) in g.waypoints.get_ref().iter().enumerate() {
                 let w = w.get_ref();
@@ -205,14 +219,20 @@ impl TaskFile {
                 }
                 let at = *w.at.get_ref();
                 if waypoints.last().is_some_and(|&(t, _, _)| at < t) || !at.is_finite() {
-                    return self.error(w.at.span(), &format!("{key}.waypoints[{i}].at"), "waypoint times must be finite and in order");
+                    return self.error(
+                        w.at.span(),
+                        &format!("{key}.waypoints[{i}].at"),
+                        "waypoint times must be finite and in order",
+                    );
                 }
                 waypoints.push((at, [p[0], p[1], p[2]], w.heading.to_radians()));
             }
             let mocap = match &g.mocap {
                 // A model without the body (an unmodified robot file) shows no goal.
                 Some(body) if model.find(NameKind::Body, body.get_ref()).is_ok() => Some(
-                    model.mocap(body.get_ref()).or_else(|e| self.error(body.span(), &format!("{key}.mocap"), e.to_string()))?,
+                    model
+                        .mocap(body.get_ref())
+                        .or_else(|e| self.error(body.span(), &format!("{key}.mocap"), e.to_string()))?,
                 ),
                 _ => None,
             };
@@ -243,7 +263,11 @@ impl TaskFile {
         let named: Vec<_> = sources.into_iter().flatten().collect();
         let control = q.control.as_ref().is_some_and(|c| *c.get_ref());
         if named.len() + usize::from(control) != 1 {
-            return self.error(span.clone(), key, "give exactly one of sensor, body, site, joint, goal or control = true");
+            return self.error(
+                span.clone(),
+                key,
+                "give exactly one of sensor, body, site, joint, goal or control = true",
+            );
         }
         let what = q.quantity.as_ref().map(|s| (s.get_ref().as_str(), s.span()));
         let quantity_key = format!("{key}.quantity");
@@ -258,12 +282,20 @@ impl TaskFile {
             (Reading::Control, model.nu())
         } else {
             let (source, name) = named[0];
-            let at = |kind| model.find(kind, name.get_ref()).or_else(|e| self.error(name.span(), &format!("{key}.{source}"), e.to_string()));
+            let at = |kind| {
+                model
+                    .find(kind, name.get_ref())
+                    .or_else(|e| self.error(name.span(), &format!("{key}.{source}"), e.to_string()))
+            };
             match source {
                 "sensor" => {
                     at(NameKind::Sensor)?;
                     if let Some((_, span)) = what {
-                        return self.error(span, &quantity_key, "a sensor reads what its type says: leave out quantity");
+                        return self.error(
+                            span,
+                            &quantity_key,
+                            "a sensor reads what its type says: leave out quantity",
+                        );
                     }
                     let sensor = model.sensor(name.get_ref())?;
                     (Reading::Sensor(sensor), sensor.dim)
@@ -300,8 +332,12 @@ impl TaskFile {
                     at(NameKind::Joint)?;
                     let slots = model.joint_slots(name.get_ref())?;
                     match what.unwrap_or(("position", span.clone())) {
-                        ("position", _) => (Reading::JointPosition { adr: slots.qpos, len: slots.qpos_len }, slots.qpos_len),
-                        ("velocity", _) => (Reading::JointVelocity { adr: slots.dof, len: slots.dof_len }, slots.dof_len),
+                        ("position", _) => {
+                            (Reading::JointPosition { adr: slots.qpos, len: slots.qpos_len }, slots.qpos_len)
+                        }
+                        ("velocity", _) => {
+                            (Reading::JointVelocity { adr: slots.dof, len: slots.dof_len }, slots.dof_len)
+                        }
                         (other, span) => return unknown(other, span, "position, velocity"),
                     }
                 }
@@ -309,7 +345,11 @@ impl TaskFile {
                     let Some(g) = goals.iter().position(|g| &g.name == name.get_ref()) else {
                         let have: Vec<_> = goals.iter().map(|g| g.name.as_str()).collect();
                         let have = if have.is_empty() { "none".to_string() } else { have.join(", ") };
-                        return self.error(name.span(), &format!("{key}.goal"), format!("no goal `{}` in this file (its goals: {have})", name.get_ref()));
+                        return self.error(
+                            name.span(),
+                            &format!("{key}.goal"),
+                            format!("no goal `{}` in this file (its goals: {have})", name.get_ref()),
+                        );
                     };
                     match what.unwrap_or(("position", span.clone())) {
                         ("position", _) => (Reading::GoalPosition(g), 3),
@@ -359,7 +399,7 @@ impl TaskFile {
         let Some(raw) = raw else { return Ok(Quantity::constant(vec![0.0; residual.len()])) };
         let target = match raw.get_ref() {
             RawTarget::Numbers(numbers) => Quantity::constant(numbers.clone()),
-            RawTarget::Quantity(q) => self.quantity_of(q, raw.span(), key, model, goals)?,
+            RawTarget::Quantity(q) => self.quantity_of(q.as_ref(), raw.span(), key, model, goals)?,
         };
         if target.len() != residual.len() {
             return self.error(
@@ -377,11 +417,19 @@ impl TaskFile {
         match (name, &t.p) {
             ("quadratic", None) => Ok(Norm::Quadratic),
             ("l2", None) => Ok(Norm::L2),
-            ("smooth-abs", Some(p)) if *p.get_ref() > 0.0 && p.get_ref().is_finite() => Ok(Norm::SmoothAbs(*p.get_ref())),
+            ("smooth-abs", Some(p)) if *p.get_ref() > 0.0 && p.get_ref().is_finite() => {
+                Ok(Norm::SmoothAbs(*p.get_ref()))
+            }
             ("smooth-abs", Some(p)) => self.error(p.span(), &format!("{key}.p"), "must be finite and > 0"),
-            ("smooth-abs", None) => self.error(span, &format!("{key}.norm"), "smooth-abs needs its width p (p = 0.1, say)"),
-            ("quadratic" | "l2", Some(p)) => self.error(p.span(), &format!("{key}.p"), format!("the {name} norm takes no p")),
-            (other, _) => self.error(span, &format!("{key}.norm"), format!("`{other}` is not one of quadratic, smooth-abs, l2")),
+            ("smooth-abs", None) => {
+                self.error(span, &format!("{key}.norm"), "smooth-abs needs its width p (p = 0.1, say)")
+            }
+            ("quadratic" | "l2", Some(p)) => {
+                self.error(p.span(), &format!("{key}.p"), format!("the {name} norm takes no p"))
+            }
+            (other, _) => {
+                self.error(span, &format!("{key}.norm"), format!("`{other}` is not one of quadratic, smooth-abs, l2"))
+            }
         }
     }
 
@@ -416,14 +464,22 @@ impl TaskFile {
             None | Some(("settle", _)) => Rule::Settle,
             Some(("always", _)) => Rule::Always,
             Some(("at", span)) => {
-                let Some(at) = &s.at else { return self.error(span, "success.at", "rule = \"at\" needs the times: at = [5.0, 10.0]") };
+                let Some(at) = &s.at else {
+                    return self.error(span, "success.at", "rule = \"at\" needs the times: at = [5.0, 10.0]");
+                };
                 let end = control_dt * steps as f64;
                 if at.get_ref().is_empty() || at.get_ref().iter().any(|&t| !(t > 0.0 && t <= end + 1e-9)) {
-                    return self.error(at.span(), "success.at", format!("times must be within the episode, (0, {end}] s"));
+                    return self.error(
+                        at.span(),
+                        "success.at",
+                        format!("times must be within the episode, (0, {end}] s"),
+                    );
                 }
                 Rule::At(at.get_ref().clone())
             }
-            Some((other, span)) => return self.error(span, "success.rule", format!("`{other}` is not one of settle, always, at")),
+            Some((other, span)) => {
+                return self.error(span, "success.rule", format!("`{other}` is not one of settle, always, at"))
+            }
         };
         if let (Some(at), false) = (&s.at, matches!(rule, Rule::At(_))) {
             return self.error(at.span(), "success.at", "times are for rule = \"at\"");
@@ -444,7 +500,7 @@ impl TaskFile {
             }
             let window = ((seconds / control_dt).round() as usize).max(1);
             let tolerance = *m.tolerance.get_ref();
-            if !(tolerance >= 0.0) {
+            if tolerance.is_nan() || tolerance < 0.0 {
                 return self.error(m.tolerance.span(), &format!("{key}.tolerance"), "must be >= 0");
             }
             checks.push(Check::Mean { quantity, steps: window, target: *m.target.get_ref(), tolerance });
@@ -455,7 +511,11 @@ impl TaskFile {
     fn scalar(&self, raw: &Spanned<RawQuantity>, key: &str, model: &Model, goals: &[Goal]) -> Result<Quantity> {
         let q = self.quantity(raw, key, model, goals)?;
         if q.len() != 1 {
-            return self.error(raw.span(), key, format!("a check reads one number, this quantity has {} (choose one with index)", q.len()));
+            return self.error(
+                raw.span(),
+                key,
+                format!("a check reads one number, this quantity has {} (choose one with index)", q.len()),
+            );
         }
         if matches!(q.reading, Reading::Control) {
             return self.error(raw.span(), key, "a check reads the recorded state, not the control");
@@ -468,10 +528,16 @@ impl TaskFile {
         for (i, p) in self.raw.push.iter().enumerate() {
             let key = format!("push[{i}]");
             let p = p.get_ref();
-            let body = model.find(NameKind::Body, p.body.get_ref()).or_else(|e| self.error(p.body.span(), &format!("{key}.body"), e.to_string()))?;
+            let body = model
+                .find(NameKind::Body, p.body.get_ref())
+                .or_else(|e| self.error(p.body.span(), &format!("{key}.body"), e.to_string()))?;
             let f = p.force.get_ref();
             if f.len() != 3 || f.iter().any(|x| !x.is_finite()) {
-                return self.error(p.force.span(), &format!("{key}.force"), "a force is three finite numbers (x, y, z), N");
+                return self.error(
+                    p.force.span(),
+                    &format!("{key}.force"),
+                    "a force is three finite numbers (x, y, z), N",
+                );
             }
             let (from, duration) = (*p.at.get_ref(), *p.duration.get_ref());
             if !(duration > 0.0 && duration.is_finite() && from.is_finite()) {

@@ -65,7 +65,7 @@ pub enum RawIndex {
 #[derive(Debug)]
 pub enum RawTarget {
     Numbers(Vec<f64>),
-    Quantity(RawQuantity),
+    Quantity(Box<RawQuantity>),
 }
 
 impl<'de> Deserialize<'de> for RawTarget {
@@ -93,7 +93,8 @@ impl<'de> Deserialize<'de> for RawTarget {
                 Ok(RawTarget::Numbers(out))
             }
             fn visit_map<A: serde::de::MapAccess<'de>>(self, map: A) -> Result<RawTarget, A::Error> {
-                RawQuantity::deserialize(serde::de::value::MapAccessDeserializer::new(map)).map(RawTarget::Quantity)
+                RawQuantity::deserialize(serde::de::value::MapAccessDeserializer::new(map))
+                    .map(|q| RawTarget::Quantity(Box::new(q)))
             }
         }
         deserializer.deserialize_any(Visitor)

@@ -1,0 +1,129 @@
+//! Which task a run plays, and where its model comes from: a built-in task by name
+//! (`--task cartpole`), a task file shipped inside the binary by name (`--task
+//! go1-walk`), or a task file by path (`--task-file FILE`); `--model` replaces the
+//! task's own model in each case.
+
+use std::fmt;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use mpc_core::{AnyTask, Model, Shipped, TaskDefaults, TaskFile, TaskName, SHIPPED};
+
+/// What `--task` or `--task-file` named.
+#[derive(Debug, Clone, PartialEq)]
+pub enum TaskChoice {
+    /// A built-in task.
+    Builtin(TaskName),
+    /// A task file shipped inside the binary.
+    Shipped(Shipped),
+    /// A task file on disk.
+    File(PathBuf),
+}
+
+/// Every name `--task` takes, built-in tasks first.
+pub fn task_names() -> Vec<&'static str> {
+    TaskName::ALL.iter().map(|t| t.name()).chain(SHIPPED.iter().map(|s| s.name)).collect()
+}
+
+impl TaskChoice {
+    /// The task `--task NAME` or `--task-file PATH` names; an unknown name is an error
+    /// that lists the known ones.
+    pub fn of(task: &str, task_file: Option<&Path>) -> Result<TaskChoice, String> {
+        if let Some(path) = task_file {
+            return Ok(TaskChoice::File(path.to_path_buf()));
+        }
+        if let Ok(name) = task.parse::<TaskName>() {
+            return Ok(TaskChoice::Builtin(name));
+        }
+        Shipped::find(task).map(TaskChoice::Shipped).ok_or_else(|| {
+            format!("invalid configuration: unknown task `{task}` (expected one of {})", task_names().join(", "))
+        })
+    }
+
+    /// The built-in task, if this is one.
+    pub fn builtin(&self) -> Option<TaskName> {
+        match self {
+            TaskChoice::Builtin(name) => Some(*name),
+            _ => None,
+        }
+    }
+
+    /// The task file, read (for a file task).
+    fn file(&self) -> Result<Option<TaskFile>, String> {
+        match self {
+            TaskChoice::Builtin(_) => Ok(None),
+            TaskChoice::Shipped(s) => s.file().map(Some).map_err(|e| e.to_string()),
+            TaskChoice::File(path) => TaskFile::read(path).map(Some).map_err(|e| e.to_string()),
+        }
+    }
+
+    /// Where the world's model comes from: `--model`, else the task's own.
+    fn source(&self, model: Option<&Path>, file: Option<&TaskFile>) -> ModelSource {
+        if let Some(path) = model {
+            return ModelSource::File(path.to_path_buf());
+        }
+        match (self, file) {
+            (TaskChoice::Builtin(name), _) => ModelSource::BuiltIn(*name),
+            (TaskChoice::Shipped(s), _) => ModelSource::Shipped(*s),
+            (TaskChoice::File(_), Some(file)) => ModelSource::File(file.model_path()),
+            (TaskChoice::File(path), None) => ModelSource::File(path.clone()),
+        }
+    }
+
+    /// Loads the model (`--model`, or the task's own) and builds the task over it.
+    pub fn load(&self, model: Option<&Path>) -> Result<(ModelSource, Model, AnyTask), String> {
+        let file = self.file()?;
+        let source = self.source(model, file.as_ref());
+        let world = source.load()?;
+        let task = match (self, &file) {
+            (TaskChoice::Builtin(name), _) => AnyTask::Builtin(name.build(&world).map_err(|e| e.to_string())?),
+            (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world).map_err(|e| e.to_string())?)),
+            (_, None) => unreachable!("a file task has its file"),
+        };
+        Ok((source, world, task))
+    }
+
+    /// The task's defaults (episode length and planner settings), reading its file and
+    /// model for a file task.
+    pub fn defaults(&self, model: Option<&Path>) -> Result<TaskDefaults, String> {
+        match self {
+            TaskChoice::Builtin(name) => Ok(name.defaults()),
+            _ => self.load(model)?.2.defaults().map_err(|e| e.to_string()),
+        }
+    }
+}
+
+/// Where the world's model comes from: the task's own, built into the binary, unless
+/// `--model` names a file (or the task file names one).
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModelSource {
+    /// The task's MJCF carried inside `mpc-core` ([`TaskName::mjcf`]).
+    BuiltIn(TaskName),
+    /// A shipped task file's MJCF, carried inside `mpc-core`.
+    Shipped(Shipped),
+    /// A file: the user's `--model`, or what a task file names.
+    File(PathBuf),
+}
+
+impl ModelSource {
+    /// Compiles it.
+    pub fn load(&self) -> Result<Model, String> {
+        match self {
+            ModelSource::BuiltIn(task) => task.model(),
+            ModelSource::Shipped(s) => s.model(),
+            ModelSource::File(path) => Model::from_xml(path),
+        }
+        .map_err(|e| e.to_string())
+    }
+}
+
+impl fmt::Display for ModelSource {
+    /// `built-in cartpole.xml`, or the file's path: what the summary and the JSON name.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ModelSource::BuiltIn(task) => write!(f, "built-in {}", task.asset()),
+            ModelSource::Shipped(s) => write!(f, "built-in {}", s.asset),
+            ModelSource::File(path) => write!(f, "{}", path.display()),
+        }
+    }
+}
