@@ -225,3 +225,22 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
         "{text}"
     );
 }
+
+#[test]
+fn a_push_moves_the_world_and_never_the_planners_model() {
+    let (model, task) = load("h1-balance.toml");
+    let push = task.pushes[0].clone();
+    let (mut world, mut model_copy) = (Data::new(&model).unwrap(), Data::new(&model).unwrap());
+    task.reset(&mut world).unwrap();
+    task.reset(&mut model_copy).unwrap();
+    let action = vec![0.0; model.nu()];
+    let dt = task.control_dt();
+    let steps = ((push.until / dt).ceil() as usize) + 1;
+    for k in 0..steps {
+        let before_push = world.time() < push.from - 1e-6;
+        advance_world(&mut world, &task, &action, k).unwrap(); // the world's step: the push applies
+        mpc_core::step_task(&mut model_copy, &task, &action).unwrap(); // a rollout's step: it never does
+        assert_eq!(before_push, world.qvel() == model_copy.qvel(), "step {k}, time {}", world.time());
+    }
+    assert!(world.qvel() != model_copy.qvel(), "the push never reached the world");
+}

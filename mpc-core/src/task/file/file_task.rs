@@ -273,7 +273,9 @@ impl Task for FileTask {
 
     /// The pushes: each body's force while its window is open, none outside it.
     fn disturb<M: Deref<Target = Model>>(&self, data: &mut Data<M>) {
-        let t = data.time();
+        // within a microsecond: the time is a sum of timesteps, and a push at 1.0 s must
+        // not miss the step that starts at 0.9999999999999 s
+        let t = data.time() + 1e-6;
         for push in &self.pushes {
             let on = t >= push.from && t < push.until;
             let f = if on { push.force } else { [0.0; 3] };
