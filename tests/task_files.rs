@@ -78,9 +78,9 @@ fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
         let mut rollout = Data::new(&model).unwrap();
         task.reset(&mut world).unwrap();
         let start = world.snapshot();
-        // The world restarts from the snapshot, as the planner does: on the Go1 (elliptic
-        // cones, impratio 100) a world reset to its keyframe and one restored from that
-        // reset's snapshot already part after one step, so this checks what the costs
+        // The world restarts from the snapshot, as the planner does: on MuJoCo 2.2.2 a Go1
+        // reset to its keyframe and one restored from that reset's snapshot part by about
+        // 1e-12 within a few steps (docs/task-files.md), so this checks what the costs
         // read, from one state.
         world.restore(&start).unwrap();
         let action: Vec<f64> = model

@@ -58,6 +58,7 @@
 pub mod file_task;
 pub mod load;
 pub mod quantity;
+mod resolve;
 mod schema;
 pub mod shipped;
 
