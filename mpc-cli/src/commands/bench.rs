@@ -128,22 +128,17 @@ fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::Stat
 /// A file the Python reference can read the world's model from: the user's, or the
 /// built-in text written out to a temporary file (removed when it drops).
 fn model_file(source: &ModelSource) -> Result<ModelFile, String> {
-    match source {
-        ModelSource::File(path) => Ok(ModelFile::Given(path.clone())),
-        ModelSource::BuiltIn(_) | ModelSource::Shipped(_) => {
-            let mjcf = match source {
-                ModelSource::BuiltIn(task) => task.mjcf(),
-                ModelSource::Shipped(s) => s.mjcf,
-                ModelSource::File(_) => unreachable!(),
-            };
-            let write = || -> std::io::Result<tempfile::TempPath> {
-                let mut file = tempfile::Builder::new().suffix(".xml").tempfile()?;
-                std::io::Write::write_all(&mut file, mjcf.as_bytes())?;
-                Ok(file.into_temp_path())
-            };
-            write().map(ModelFile::Written).map_err(|e| format!("cannot write the model for the Python reference: {e}"))
-        }
-    }
+    let mjcf = match source {
+        ModelSource::File(path) => return Ok(ModelFile::Given(path.clone())),
+        ModelSource::BuiltIn(task) => task.mjcf(),
+        ModelSource::Shipped(shipped) => shipped.mjcf,
+    };
+    let write = || -> std::io::Result<tempfile::TempPath> {
+        let mut file = tempfile::Builder::new().suffix(".xml").tempfile()?;
+        std::io::Write::write_all(&mut file, mjcf.as_bytes())?;
+        Ok(file.into_temp_path())
+    };
+    write().map(ModelFile::Written).map_err(|e| format!("cannot write the model for the Python reference: {e}"))
 }
 
 /// The model file handed to the Python reference.
