@@ -6,7 +6,8 @@ use std::time::{Duration, Instant};
 use mpc_core::planner::ensemble::member_factors;
 use mpc_core::{
     run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, AnyTask, Data, Episode,
-    Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlannerConfig, RealtimeStats, Sim, Task,
+    Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlanPhysics, PlannerConfig, RealtimeStats,
+    Sim, Task,
 };
 
 use crate::episode_args::{EpisodeArgs, ModelError};
@@ -25,6 +26,9 @@ pub struct Setup {
     pub plan_model: Option<Model>,
     /// The ensemble's member models (`--ensemble`); empty without one.
     pub members: Vec<Model>,
+    /// The planner's own physics (`--plan-timestep`, `--plan-cone`, `--plan-impratio`, or
+    /// the task file's), set in the planner's model and the members; none by default.
+    pub physics: PlanPhysics,
 }
 
 /// The model parameter `--model-error` and `--ensemble` name, in `model`.
@@ -48,14 +52,17 @@ impl Setup {
     /// Loads `model` (or the task's own) and builds the task over it.
     pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> Result<Setup, String> {
         let (source, model, task) = task.load(model)?;
-        Ok(Setup { source, model, task, plan_model: None, members: Vec::new() })
+        Ok(Setup { source, model, task, plan_model: None, members: Vec::new(), physics: PlanPhysics::default() })
     }
 
     /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
     /// the chapter's honest ceiling, a plan dreamed through a model the world does not follow.
     /// With `--ensemble`, the planner's model is that model scaled, member by member.
+    /// Planning physics of its own (`--plan-timestep`, ...) are set in that model.
     pub fn with_plan_model(mut self, run: &EpisodeArgs) -> Result<Setup, String> {
-        if run.plan_model.is_none() && run.model_error.is_empty() && run.ensemble.is_empty() {
+        self.physics = run.plan_physics()?;
+        self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
+        if run.plan_model.is_none() && run.model_error.is_empty() && run.ensemble.is_empty() && self.physics.is_none() {
             return Ok(self);
         }
         if !run.ensemble.is_empty() {
@@ -92,6 +99,7 @@ impl Setup {
         for &(error, factor) in &run.model_error {
             plan_model.scale(parameter(&plan_model, error)?, factor).map_err(|e| e.to_string())?;
         }
+        self.physics.apply(&mut plan_model).map_err(|e| e.to_string())?;
         Ok(plan_model)
     }
 
@@ -99,11 +107,21 @@ impl Setup {
     /// through the planner's one model.
     pub fn sim(&self, run: &EpisodeArgs) -> Result<Sim<&Model>, String> {
         let err = |e: mpc_core::Error| e.to_string();
-        if self.members.is_empty() {
-            Sim::new(self.planner_model(), run.threads()).map_err(err)
+        let sim = if self.members.is_empty() {
+            Sim::new(self.planner_model(), run.threads()).map_err(err)?
         } else {
-            Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk).map_err(err)
+            Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk).map_err(err)?
+        };
+        match self.physics.timestep {
+            None => Ok(sim),
+            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(err),
         }
+    }
+
+    /// Physics steps per control step in the planner's model: the task's, or fewer at a
+    /// coarser planning timestep.
+    pub fn plan_frame_skip(&self) -> Result<usize, String> {
+        self.physics.frame_skip(self.model.timestep(), self.task.frame_skip()).map_err(|e| e.to_string())
     }
 
     /// The model the planner rolls through.
@@ -139,6 +157,9 @@ pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConf
     }
     if let Some(latency) = run.latency() {
         latency.validate(&config).map_err(|e| e.to_string())?;
+    }
+    if !run.identify.is_empty() && run.plan_physics()?.timestep.is_some() {
+        return Err("--identify replays the world's steps at the world's timestep: it cannot take a planning timestep of its own".into());
     }
     if config.compensate_latency && run.latency().is_none() && !run.realtime {
         return Err("--compensate-latency needs --latency-steps, --latency-from-work or --realtime".into());

@@ -18,7 +18,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Duration;
 
 use clap::Args as ClapArgs;
-use mpc_core::{with_agent, Agent, Controller, Method, Sim, State, Task};
+use mpc_core::{with_agent, Agent, Controller, Method, State, Task};
 use serde::Deserialize;
 use serde_json::json;
 
@@ -137,14 +137,14 @@ fn serve_client(
     let reader = BufReader::new(stream);
     let model = setup.planner_model();
     let dims = (model.nq(), model.nv(), model.na());
-    let mut sim = Sim::new(model, args.episode.threads()).map_err(|e| e.to_string())?;
+    let mut sim = setup.sim(&args.episode)?; // its ensemble and planning timestep, as an episode's
     let noise = config.noise.seeded(args.seed, config.beta);
     if !args.asynchronous {
         let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
         let mut answer = |state: State| agent.act(&state, &mut ()).map(|a| (a, 0.0)).map_err(|e| e.to_string());
         return requests(reader, writer, dims, &mut answer);
     }
-    let period = model.timestep() * setup.task.frame_skip() as f64;
+    let period = setup.model.timestep() * setup.task.frame_skip() as f64; // the world's control period
     let served = with_agent(&mut sim, &setup.task, config, noise, |agent| {
         let mut answer = |state: State| -> Result<(Vec<f64>, f64), String> {
             let tick = (state.time.max(0.0) / period).round() as usize;

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use clap::parser::ValueSource;
 use clap::ArgMatches;
-use mpc_core::{Method, PlannerConfig, Preset, TaskDefaults, TaskName};
+use mpc_core::{Method, PlanPhysics, PlannerConfig, Preset, TaskDefaults, TaskName};
 
 use crate::task_choice::TaskChoice;
 
@@ -14,7 +14,7 @@ use crate::task_choice::TaskChoice;
 mod tests;
 mod values;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
-pub use values::{Break, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
+pub use values::{Break, ConeArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
 
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
@@ -59,6 +59,15 @@ pub struct EpisodeArgs {
     /// pole-mass, pole-length, cart-mass, gear or damping, e.g. `pole-mass=2`.
     #[arg(long, value_name = "NAME=FACTOR", value_parser = parse_model_error)]
     pub model_error: Vec<(ModelError, f64)>,
+    /// The planner's own timestep, seconds, coarser than the world's, as MJPC's agent plans: a rollout's control step takes fewer, longer physics steps (it must divide the control period) [default: the task's; the world's].
+    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true, conflicts_with = "identify")]
+    pub plan_timestep: Option<f64>,
+    /// The planner's friction cone (pyramidal is cheaper than the elliptic cone of Menagerie's robots) [default: the task's; the world's].
+    #[arg(long, value_enum)]
+    pub plan_cone: Option<ConeArg>,
+    /// The planner's ratio of frictional to normal contact impedance, > 0 (lower is cheaper; Menagerie's Go1 has 100) [default: the task's; the world's].
+    #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
+    pub plan_impratio: Option<f64>,
     /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
     #[arg(long, value_enum, default_value_t = Device::Cpu)]
     pub device: Device,
@@ -178,6 +187,17 @@ impl EpisodeArgs {
             Some(resolved) => resolved.clone(),
             None => self.task_choice()?.defaults(self.model.as_deref()),
         }
+    }
+
+    /// The planner's own physics: the task's (a task file's `plan-*` keys), changed by
+    /// `--plan-timestep`, `--plan-cone` and `--plan-impratio`.
+    pub fn plan_physics(&self) -> Result<PlanPhysics, String> {
+        let task = self.task_defaults()?.physics;
+        Ok(PlanPhysics {
+            timestep: self.plan_timestep.or(task.timestep),
+            cone: self.plan_cone.map(Into::into).or(task.cone),
+            impratio: self.plan_impratio.or(task.impratio),
+        })
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.

@@ -3,7 +3,7 @@
 //! values have a shape of their own (NAME=FACTOR, NAME=LO..HI, LO..HI, a risk measure).
 
 use clap::ValueEnum;
-use mpc_core::{Interp, Method, NoiseKind, Preset};
+use mpc_core::{Cone, Interp, Method, NoiseKind, Preset};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
@@ -113,6 +113,21 @@ impl From<NoiseArg> for NoiseKind {
         match n {
             NoiseArg::White => NoiseKind::White,
             NoiseArg::Colored => NoiseKind::Colored,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ConeArg {
+    Pyramidal,
+    Elliptic,
+}
+
+impl From<ConeArg> for Cone {
+    fn from(c: ConeArg) -> Cone {
+        match c {
+            ConeArg::Pyramidal => Cone::Pyramidal,
+            ConeArg::Elliptic => Cone::Elliptic,
         }
     }
 }

@@ -4,7 +4,7 @@
 use mpc_core::{AnyTask, Task};
 use serde::Serialize;
 
-use super::sections::{IdentifyJson, LatencyJson, MetricsJson, RealtimeJson};
+use super::sections::{IdentifyJson, LatencyJson, MetricsJson, PlanPhysicsJson, RealtimeJson};
 use crate::episode_args::EpisodeArgs;
 use crate::play::Played;
 use crate::task_choice::ModelSource;
@@ -41,6 +41,9 @@ pub struct Report {
     pub mujoco: String,
     /// The planner's own model, when it differs from the world's.
     pub plan_model: Option<String>,
+    /// The planner's own timestep and contact options, when it has any (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub plan_physics: Option<PlanPhysicsJson>,
     /// Parameters scaled in the planner's model only, as NAME=FACTOR.
     pub model_error: Vec<String>,
     /// The ensemble's ranges as NAME=LO..HI (empty without one), its members and risk measure.
@@ -99,6 +102,7 @@ impl Report {
             model: model.to_string(),
             mujoco: mpc_core::engine::loaded_version(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),
+            plan_physics: run.plan_physics().ok().and_then(|p| PlanPhysicsJson::new(&p)),
             model_error: run.model_error.iter().map(|(e, f)| format!("{}={f}", e.name())).collect(),
             ensemble: run.ensemble.iter().map(|(e, lo, hi)| format!("{}={lo}..{hi}", e.name())).collect(),
             members: (!run.ensemble.is_empty()).then_some(run.members),

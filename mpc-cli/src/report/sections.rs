@@ -1,7 +1,7 @@
 //! The report's parts that are objects of their own: the metrics of an episode, and the
 //! sections only some runs have (real time, identification, latency).
 
-use mpc_core::{LatencyStats, Metrics, RealtimeStats};
+use mpc_core::{LatencyStats, Metrics, PlanPhysics, RealtimeStats};
 use serde::Serialize;
 
 use crate::episode_args::EpisodeArgs;
@@ -94,5 +94,39 @@ impl LatencyJson {
             plan_age_p50: ages.get(ages.len() / 2).copied(),
             plan_age_max: ages.last().copied(),
         }
+    }
+}
+
+/// The planner's own physics (`--plan-timestep`, `--plan-cone`, `--plan-impratio`); left
+/// out of the JSON when it plans through the world's.
+#[derive(Debug, Serialize)]
+pub struct PlanPhysicsJson {
+    pub timestep: Option<f64>,
+    pub cone: Option<&'static str>,
+    pub impratio: Option<f64>,
+}
+
+impl PlanPhysicsJson {
+    pub fn new(physics: &PlanPhysics) -> Option<PlanPhysicsJson> {
+        (!physics.is_none()).then(|| PlanPhysicsJson {
+            timestep: physics.timestep,
+            cone: physics.cone.map(|c| c.name()),
+            impratio: physics.impratio,
+        })
+    }
+
+    /// As the table's model line shows it.
+    pub fn line(&self) -> String {
+        let mut parts = Vec::new();
+        if let Some(t) = self.timestep {
+            parts.push(format!("timestep {t} s"));
+        }
+        if let Some(c) = self.cone {
+            parts.push(format!("{c} cone"));
+        }
+        if let Some(r) = self.impratio {
+            parts.push(format!("impratio {r}"));
+        }
+        format!("   plan physics: {}", parts.join(", "))
     }
 }

@@ -117,7 +117,8 @@ impl Report {
             );
         }
         let plan_model = self.plan_model.as_ref().map(|p| format!("   plan model: {p}")).unwrap_or_default();
-        let _ = writeln!(s, "model: {}{plan_model}   MuJoCo {}", self.model, self.mujoco);
+        let physics = self.plan_physics.as_ref().map(|p| p.line()).unwrap_or_default();
+        let _ = writeln!(s, "model: {}{plan_model}{physics}   MuJoCo {}", self.model, self.mujoco);
         if self.diverged_rollouts > 0 {
             let _ = writeln!(s, "diverged rollouts (scored as infinitely bad): {}", self.diverged_rollouts);
         }

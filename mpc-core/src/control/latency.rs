@@ -141,7 +141,8 @@ where
     config.validate_for(nu, sim.model().nq())?;
     latency.validate(config)?;
     task.reset(env)?;
-    let period_s = sim.model().timestep() * task.frame_skip() as f64;
+    let period_s = env.model().timestep() * task.frame_skip() as f64; // the world's control period
+    let planning = sim.planning_task(task); // the world's actions meanwhile, as the planner steps them
     let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
     let ranges = sim.model().ctrl_ranges().to_vec();
     let mut stats = LatencyStats::default();
@@ -166,7 +167,7 @@ where
             } else {
                 let meanwhile: Vec<Vec<f64>> =
                     (step..step + ahead).map(|k| action_of(newest.as_ref(), k, &ranges, nu)).collect();
-                predict(sim.data_mut(), task, &measured, &meanwhile)?
+                predict(sim.data_mut(), &planning, &measured, &meanwhile)?
             };
             let started = step + ahead;
             let warm = warm_start(newest.as_ref(), started, config.horizon, nu);

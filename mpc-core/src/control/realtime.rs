@@ -128,6 +128,7 @@ where
     let shared = Mutex::new(Shared { state: None, plan: None, served: None, done: false });
     let (wake, failed) = (Condvar::new(), AtomicBool::new(false));
     let planner_ranges = ranges.clone();
+    let planning = sim.planning_task(task); // the world's action meanwhile, as the planner steps it
     std::thread::scope(|scope| {
         let planner = scope.spawn(|| -> Result<usize> {
             let mut plans = 0;
@@ -155,7 +156,7 @@ where
                         (row < p.mean.nrows()).then(|| clipped(p.mean.row(row), &planner_ranges))
                     });
                     let applied = applied.unwrap_or_else(|| vec![0.0; nu]);
-                    match crate::control::latency::predict(sim.data_mut(), task, &measured, &[applied]) {
+                    match crate::control::latency::predict(sim.data_mut(), &planning, &measured, &[applied]) {
                         Ok(predicted) => (measured_tick + 1, predicted),
                         Err(e) => {
                             failed.store(true, Ordering::SeqCst);

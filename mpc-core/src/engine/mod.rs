@@ -7,7 +7,8 @@
 //! stdin, a `MUJOCO_LOG.TXT` or an exit.
 //!
 //! The files: [`model`] (the compiled MJCF), [`data`] (a simulation state that holds its
-//! model), [`names`] (what the model names, listed and resolved), [`readouts`] (poses,
+//! model), [`names`] (what the model names, listed and resolved), [`options`] (the
+//! timestep and contact options a planner's copy may change), [`readouts`] (poses,
 //! velocities, sensors and mocap bodies), [`geoms`] (shapes for
 //! drawing), [`tangent`] (moving and comparing positions on a free joint's manifold), and
 //! `ffi` (the error handlers and raw slices every other file goes through).
@@ -17,6 +18,7 @@ mod ffi;
 pub mod geoms;
 pub mod model;
 pub mod names;
+pub mod options;
 pub mod readouts;
 pub mod tangent;
 
@@ -25,4 +27,5 @@ pub use ffi::{built_version, loaded_version};
 pub use geoms::{Geom, GeomShape};
 pub use model::{Model, Parameter};
 pub use names::{JointSlots, Keyframe, NameKind};
+pub use options::Cone;
 pub use readouts::{Mocap, Sensor};

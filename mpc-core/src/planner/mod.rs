@@ -6,7 +6,8 @@
 //! - `config.rs` and `preset.rs`: its settings, their defaults and validation, and named
 //!   bundles of them; `task_defaults.rs`: what each built-in task runs with.
 //! - `sim.rs`: the model it rolls through, one MuJoCo data per thread; `ensemble.rs`:
-//!   several models at once, and how their costs combine.
+//!   several models at once, and how their costs combine; `plan_physics.rs`: a cheaper
+//!   model to plan through (a coarser timestep, another friction cone).
 //! - `noise/`: where the draws come from; `spline.rs`: plans set by a few knots;
 //!   `warm.rs`: what a plan call returns and where the next one starts.
 //! - `ilqr.rs`: the opt-in gradient step on the sampled plan.
@@ -18,6 +19,7 @@ pub mod ilqr;
 pub mod noise;
 pub mod observer;
 pub mod plan;
+pub mod plan_physics;
 pub mod preset;
 pub mod sim;
 pub mod spline;
@@ -26,6 +28,7 @@ pub mod warm;
 
 pub use config::{Method, PlannerConfig};
 pub use plan::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, CEM_STD_FLOOR};
+pub use plan_physics::PlanPhysics;
 pub use sim::{rollout_cost, Sim};
 pub use task_defaults::TaskDefaults;
 pub use warm::{shift_mean, Plan, WarmStart};

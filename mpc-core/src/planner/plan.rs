@@ -93,6 +93,7 @@ where
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
     if config.gradient_iters > 0 {
         // opt-in: iLQR steps from where the sampling ended (one data, so thread-count free)
+        let task = &sim.planning_task(task);
         mean = crate::planner::ilqr::refine(sim.data_mut(), task, start, mean.view(), config.gradient_iters)?;
     }
     Ok(Plan { mean, elites: kept, first_samples, diverged })

@@ -17,6 +17,7 @@ use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
 use crate::planner::ensemble::Risk;
+use crate::task::retimed::Retimed;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
 
@@ -69,6 +70,9 @@ pub struct Sim<M: Deref<Target = Model>> {
     workers: Vec<Vec<Data<M>>>,
     pool: Option<rayon::ThreadPool>,
     risk: Risk,
+    /// Physics steps per control step when the model steps at a timestep of its own
+    /// ([`Sim::with_frame_skip`]); the task's otherwise.
+    frame_skip: Option<usize>,
 }
 
 impl<M: Deref<Target = Model>> std::fmt::Debug for Sim<M> {
@@ -78,6 +82,7 @@ impl<M: Deref<Target = Model>> std::fmt::Debug for Sim<M> {
             .field("members", &self.members())
             .field("risk", &self.risk)
             .field("mj_steps", &self.mj_steps())
+            .field("frame_skip", &self.frame_skip)
             .finish()
     }
 }
@@ -115,11 +120,27 @@ impl<M: Deref<Target = Model> + Clone> Sim<M> {
         } else {
             None
         };
-        Ok(Sim { workers, pool, risk })
+        Ok(Sim { workers, pool, risk, frame_skip: None })
     }
 }
 
 impl<M: Deref<Target = Model>> Sim<M> {
+    /// Each control step of a rollout takes `frame_skip` physics steps instead of the
+    /// task's: for a model that steps at a timestep of its own, coarser than the world's
+    /// ([`crate::planner::plan_physics::PlanPhysics::frame_skip`] computes it).
+    pub fn with_frame_skip(mut self, frame_skip: usize) -> Result<Self> {
+        if frame_skip == 0 {
+            return Err(Error::InvalidConfig("a frame skip must be at least 1".into()));
+        }
+        self.frame_skip = Some(frame_skip);
+        Ok(self)
+    }
+
+    /// `task` as the rollouts see it: its control step in this model's physics steps.
+    pub fn planning_task<'t, T: Task>(&self, task: &'t T) -> Retimed<'t, T> {
+        Retimed::new(task, self.frame_skip.unwrap_or_else(|| task.frame_skip()))
+    }
+
     /// The model every worker's data belongs to.
     pub fn model(&self) -> &Model {
         self.workers[0][0].model()
@@ -168,6 +189,7 @@ impl<M: Deref<Target = Model>> Sim<M> {
     {
         let (n, h, _) = samples.dim();
         let k = self.members();
+        let task = &self.planning_task(task);
         let stride = if paths.is_empty() { 0 } else { h * self.model().nq() };
         debug_assert_eq!(costs.len(), n);
         debug_assert!(paths.is_empty() || paths.len() == n * stride);

@@ -2,8 +2,10 @@
 //! chapter's for the cartpole; for the others, what they need (and why, beside each);
 //! for a task file, its `[planner]` table over the chapter's.
 
+use crate::engine::options::Cone;
 use crate::error::{Error, Result};
 use crate::planner::config::PlannerConfig;
+use crate::planner::plan_physics::PlanPhysics;
 use crate::task::any::AnyTask;
 use crate::task::builtin::TaskName;
 use crate::task::file::file_task::FileTask;
@@ -15,6 +17,15 @@ pub struct TaskDefaults {
     pub steps: usize,
     /// The planner's settings (the method is the caller's).
     pub config: PlannerConfig,
+    /// The planner's own physics (none for the built-in tasks: they plan at the world's).
+    pub physics: PlanPhysics,
+}
+
+impl TaskDefaults {
+    /// `steps` control steps with `config`, planning through the world's physics.
+    pub fn new(steps: usize, config: PlannerConfig) -> TaskDefaults {
+        TaskDefaults { steps, config, physics: PlanPhysics::default() }
+    }
 }
 
 impl TaskName {
@@ -22,45 +33,37 @@ impl TaskName {
     pub fn defaults(self) -> TaskDefaults {
         let chapter = PlannerConfig::default();
         match self {
-            TaskName::Cartpole => TaskDefaults { steps: 120, config: chapter },
+            TaskName::Cartpole => TaskDefaults::new(120, chapter),
             // 4 s ahead (100 steps of 40 ms), 16 samples of one refinement, then two
             // iLQR steps on the result, over 20 s: sampling alone cannot hold the top
             // (docs/tasks.md). No knots: the gradient's plan is per step,
             // and a spline would re-fit it every control step. Predictive sampling holds
             // every seed; CEM and MPPI average the gradient's plan away.
-            TaskName::Acrobot => TaskDefaults {
-                steps: 500,
-                config: PlannerConfig {
-                    horizon: 100,
-                    samples: 16,
-                    iters: 1,
-                    init_std: 0.3,
-                    gradient_iters: 2,
-                    ..chapter
-                },
-            },
+            TaskName::Acrobot => TaskDefaults::new(
+                500,
+                PlannerConfig { horizon: 100, samples: 16, iters: 1, init_std: 0.3, gradient_iters: 2, ..chapter },
+            ),
             // hydrax's 1 s ahead (50 steps of 20 ms) on 4 knots; 128 samples, and a
             // narrower start (0.3 of gear 20) than the chapter's 1.0, which loses the
             // balance on about half the seeds (docs/experiments.md).
-            TaskName::DoubleCartpole => TaskDefaults {
-                steps: 250,
-                config: PlannerConfig { horizon: 50, knots: 4, samples: 128, init_std: 0.3, ..chapter },
-            },
+            TaskName::DoubleCartpole => {
+                TaskDefaults::new(250, PlannerConfig { horizon: 50, knots: 4, samples: 128, init_std: 0.3, ..chapter })
+            }
             // MJPC's 0.5 s horizon: the chapter's 25 steps of 20 ms.
-            TaskName::Particle => TaskDefaults { steps: 250, config: chapter },
+            TaskName::Particle => TaskDefaults::new(250, chapter),
             // hydrax's 0.6 s ahead (30 steps of 20 ms) on 5 knots, over 10 s; one
             // refinement, as predictive sampling plans it; 256 samples, not hydrax's 128,
             // which let the torso dip under the fall line on one seed of ten (docs/experiments.md).
-            TaskName::Walker => TaskDefaults {
-                steps: 500,
-                config: PlannerConfig { horizon: 30, knots: 5, samples: 256, iters: 1, init_std: 0.3, ..chapter },
-            },
+            TaskName::Walker => TaskDefaults::new(
+                500,
+                PlannerConfig { horizon: 30, knots: 5, samples: 256, iters: 1, init_std: 0.3, ..chapter },
+            ),
         }
     }
 }
 
 /// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 13] = [
+pub const TASK_FILE_PLANNER_KEYS: [&str; 16] = [
     "horizon",
     "samples",
     "iters",
@@ -74,13 +77,16 @@ pub const TASK_FILE_PLANNER_KEYS: [&str; 13] = [
     "knots",
     "interp",
     "gradient-iters",
+    "plan-timestep",
+    "plan-cone",
+    "plan-impratio",
 ];
 
 impl FileTask {
     /// Its defaults: its own episode length, and the chapter's planner changed by its
     /// `[planner]` table; a bad key or value is an error naming the file, line and key.
     pub fn defaults(&self) -> Result<TaskDefaults> {
-        let mut config = PlannerConfig::default();
+        let (mut config, mut physics) = (PlannerConfig::default(), PlanPhysics::default());
         for (key, value, line) in &self.planner {
             let fail = |message: String| Error::TaskFile {
                 file: self.path.clone(),
@@ -100,6 +106,8 @@ impl FileTask {
                     .or_else(|| value.as_integer().map(|i| i as f64))
                     .ok_or_else(|| fail(format!("a number, got {}", shown(value))))
             };
+            let positive =
+                |x: f64| if x.is_finite() && x > 0.0 { Ok(x) } else { Err(fail(format!("a number > 0, got {x}"))) };
             let word = || value.as_str().ok_or_else(|| fail(format!("a string, got {}", shown(value))));
             match key.as_str() {
                 "horizon" => config.horizon = count()?,
@@ -118,6 +126,9 @@ impl FileTask {
                 "knots" => config.knots = count()?,
                 "interp" => config.interp = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "gradient-iters" => config.gradient_iters = count()?,
+                "plan-timestep" => physics.timestep = Some(positive(number()?)?),
+                "plan-cone" => physics.cone = Some(word()?.parse::<Cone>().map_err(|e| fail(e.to_string()))?),
+                "plan-impratio" => physics.impratio = Some(positive(number()?)?),
                 _ => {
                     return Err(fail(format!(
                         "not a planner setting (the settings: {})",
@@ -132,7 +143,13 @@ impl FileTask {
             key: "planner".into(),
             message: e.to_string(),
         })?;
-        Ok(TaskDefaults { steps: self.steps, config })
+        physics.frame_skip(self.model.timestep(), self.frame_skip).map_err(|e| Error::TaskFile {
+            file: self.path.clone(),
+            line: self.planner.iter().find(|p| p.0 == "plan-timestep").map_or(0, |p| p.2),
+            key: "planner.plan-timestep".into(),
+            message: e.to_string(),
+        })?;
+        Ok(TaskDefaults { steps: self.steps, config, physics })
     }
 }
 

@@ -12,6 +12,8 @@
 //! [planner]                        # the planner's defaults, by the CLI's flag names; flags still win
 //! horizon = 30
 //! samples = 256
+//! # plan-timestep = 0.01           # the planner's own, coarser physics: plan-timestep,
+//! # plan-cone = "pyramidal"        # plan-cone and plan-impratio, in its copy of the model only
 //!
 //! [[cost]]                         # weight * norm(residual - target)
 //! name = "torso height below 1.2 m"
