@@ -5,6 +5,7 @@ use clap::{CommandFactory, FromArgMatches, Parser};
 
 use crate::commands::bench::BenchArgs;
 use crate::commands::budget::BudgetArgs;
+use crate::commands::merge::MergeArgs;
 use crate::commands::run::RunArgs;
 use crate::commands::serve::ServeArgs;
 use crate::commands::sweep::SweepArgs;
@@ -34,8 +35,10 @@ pub struct Cli {
 pub enum Command {
     /// Time the floor, a rollout, a plan call and whole episodes; write outputs/bench/TASK.csv.
     Bench(BenchArgs),
-    /// Run a grid of seeds x methods and print one table (or one JSON object per run).
+    /// Run a grid of tasks x seeds x methods and print one table (or one JSON object per run), or one shard of it (`--shard`).
     Sweep(SweepArgs),
+    /// Put the shards of a sweep (`mpc sweep --shard`) back together: the same table or JSON lines.
+    Merge(MergeArgs),
     /// Find the fewest samples N that still do the task on every seed, per method and preset.
     Budget(BudgetArgs),
     /// List the tasks `--task` takes, one line each.

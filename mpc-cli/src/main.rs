@@ -17,16 +17,19 @@ mod capture;
 mod cli;
 mod commands;
 mod episode_args;
+mod grid;
 #[cfg(feature = "rerun")]
 mod model_scene;
 mod output;
 mod play;
 mod plot;
+mod provenance;
 #[cfg(feature = "rerun")]
 mod recording;
 mod report;
 #[cfg(feature = "rerun")]
 mod scene;
+mod sweep_table;
 mod task_choice;
 mod trajectory;
 
@@ -43,6 +46,7 @@ fn main() -> ExitCode {
     let result = match &cli.command {
         Some(Command::Bench(bench)) => commands::bench::run(bench),
         Some(Command::Sweep(sweep)) => commands::sweep::run(sweep),
+        Some(Command::Merge(merge)) => commands::merge::run(merge),
         Some(Command::Budget(budget)) => commands::budget::run(budget),
         Some(Command::Serve(serve)) => {
             output::stop_gracefully();

@@ -157,6 +157,11 @@ impl EpisodeArgs {
             .filter(|id| matches.value_source(id.as_str()) == Some(ValueSource::CommandLine))
             .map(|id| id.to_string())
             .collect();
+        self.resolve_defaults();
+    }
+
+    /// Resolves the task's defaults, and gives its own episode length where `--steps` was not given.
+    fn resolve_defaults(&mut self) {
         let defaults = self.task_choice().and_then(|task| task.defaults(self.model.as_deref()));
         if let Ok(defaults) = &defaults {
             if !self.given.iter().any(|g| g == "steps") {
@@ -164,6 +169,14 @@ impl EpisodeArgs {
             }
         }
         self.defaults = Some(defaults);
+    }
+
+    /// These flags with `--task NAME` instead (one task of `mpc sweep --tasks`): the named
+    /// task's own defaults apply where the flags given do not say otherwise.
+    pub fn for_task(&self, name: &str) -> EpisodeArgs {
+        let mut run = EpisodeArgs { task: name.to_string(), task_file: None, ..self.clone() };
+        run.resolve_defaults();
+        run
     }
 
     /// The task `--task` or `--task-file` names; an unknown name is an error that lists the known ones.

@@ -1,0 +1,81 @@
+//! `mpc sweep --shard I/N [--out FILE] [--resume DIR]`: one slice of the grid, written as
+//! shard lines (the sweep's own JSON line of each cell, wrapped with the grid's identity,
+//! the cell, its provenance and trajectory hash) for `mpc merge` to put back together.
+
+use std::collections::HashSet;
+use std::path::Path;
+
+use super::sweep::{Prepared, SweepArgs};
+use crate::grid::line::ShardLine;
+use crate::grid::shard::{partition, ShardArg};
+use crate::grid::writer::ShardOut;
+use crate::grid::{store, Grid};
+use crate::provenance::{trajectory_sha256, Provenance};
+
+pub fn run(args: &SweepArgs, prepared: &Prepared) -> Result<(), String> {
+    if args.episode.realtime {
+        return Err("--realtime episodes are not bitwise repeatable: they cannot be sharded or merged".into());
+    }
+    let grid = &prepared.grid;
+    let shard = args.shard.unwrap_or(ShardArg::Fixed { index: 0, count: 1 });
+    let (index, count) = shard.resolve(|name| std::env::var(name).ok())?;
+    let costs: Vec<u128> = (0..grid.len()).map(|i| grid.cost(i)).collect();
+    let slice = partition(&costs, count);
+    let done = match &args.resume {
+        Some(dir) => complete_cells(dir, grid)?,
+        None => HashSet::new(),
+    };
+    let mine: Vec<usize> = (0..grid.len()).filter(|&i| slice[i] == index).collect();
+    let todo: Vec<usize> = mine.iter().copied().filter(|i| !done.contains(i)).collect();
+    eprintln!(
+        "shard {index}/{count} of grid {}: {} of {} cells, {} already complete",
+        &grid.id[..12],
+        mine.len(),
+        grid.len(),
+        mine.len() - todo.len()
+    );
+    let mut out = ShardOut::open(args.out.as_deref(), args.resume.is_some())?;
+    let provenance = Provenance::here();
+    let cells = grid.spec.cells();
+    for i in todo {
+        let (played, report, row) = prepared.play(i)?;
+        let cell = &cells[i];
+        let line = ShardLine {
+            grid: grid.id.clone(),
+            spec: grid.spec.clone(),
+            cell: i,
+            task: cell.task.clone(),
+            method: cell.method.clone(),
+            seed: cell.seed,
+            trajectory_sha256: trajectory_sha256(&played),
+            provenance: provenance.clone(),
+            row,
+            report: report.json(),
+        };
+        out.write_line(&line.to_line())?;
+    }
+    Ok(())
+}
+
+/// The cells of `grid` that `dir`'s shard files already hold whole lines of. Lines of
+/// another grid there are an error: the folder belongs to another sweep.
+fn complete_cells(dir: &Path, grid: &Grid) -> Result<HashSet<usize>, String> {
+    if !dir.is_dir() {
+        return Err(format!("--resume {}: no such folder", dir.display()));
+    }
+    let found = store::read(&store::shard_files(&[dir.to_path_buf()])?)?.found;
+    let cells = grid.spec.cells();
+    let mut done = HashSet::new();
+    for f in &found {
+        if f.line.grid != grid.id || cells.get(f.line.cell) != Some(&f.line.named_cell()) {
+            return Err(format!(
+                "--resume {}: {} is a line of another grid ({}...); resume with the flags that made it, or into another folder",
+                dir.display(),
+                f.place(),
+                f.line.grid.get(..12).unwrap_or(&f.line.grid)
+            ));
+        }
+        done.insert(f.line.cell);
+    }
+    Ok(done)
+}

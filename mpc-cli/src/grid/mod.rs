@@ -1,0 +1,134 @@
+//! The grid `mpc sweep` plays, tasks x methods x seeds, as a thing of its own: its cells in
+//! order, its identity (a hash of every flag and every cell), how it splits into shards
+//! (`shard.rs`), the line a shard writes per cell (`line.rs`), and reading shards back
+//! (`store.rs`) for `mpc sweep --resume` and `mpc merge`.
+
+pub mod line;
+pub mod merge;
+pub mod shard;
+pub mod store;
+pub mod writer;
+
+use clap::{Args, ValueEnum};
+use serde::{Deserialize, Serialize};
+use sha2::{Digest, Sha256};
+
+use crate::episode_args::{EpisodeArgs, MethodArg};
+
+/// What the grid spans; every shard line carries it, so `mpc merge` knows every cell.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct GridSpec {
+    /// As `--tasks` (or `--task`, `--task-file`) named them.
+    pub tasks: Vec<String>,
+    /// As `--methods` names them (`cem`, `mppi`, `ps`).
+    pub methods: Vec<String>,
+    pub seeds: Vec<u64>,
+}
+
+/// One cell: one episode of one task, method and seed.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Cell {
+    pub task: String,
+    pub method: String,
+    pub seed: u64,
+}
+
+impl std::fmt::Display for Cell {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{} {} seed {}", self.task, self.method, self.seed)
+    }
+}
+
+impl GridSpec {
+    /// The cells in the grid's order: task by task, method by method, seed by seed (the
+    /// order `mpc sweep` prints them in).
+    pub fn cells(&self) -> Vec<Cell> {
+        let mut cells = Vec::with_capacity(self.tasks.len() * self.methods.len() * self.seeds.len());
+        for task in &self.tasks {
+            for method in &self.methods {
+                for &seed in &self.seeds {
+                    cells.push(Cell { task: task.clone(), method: method.clone(), seed });
+                }
+            }
+        }
+        cells
+    }
+}
+
+/// The flag's own name of a method, e.g. `ps`.
+pub fn method_name(method: MethodArg) -> String {
+    method.to_possible_value().expect("no method is hidden").get_name().to_string()
+}
+
+/// The grid a sweep's flags describe: its span, the flags of each of its tasks, and its identity.
+#[derive(Debug)]
+pub struct Grid {
+    pub spec: GridSpec,
+    pub methods: Vec<MethodArg>,
+    /// The episode flags of each task, in `spec.tasks`' order.
+    pub runs: Vec<EpisodeArgs>,
+    /// sha256 over every flag of every task (threads aside) and every cell.
+    pub id: String,
+}
+
+impl Grid {
+    /// The grid of `runs` (one per task, named `tasks`) x `methods` x `seeds`.
+    pub fn new(tasks: Vec<String>, runs: Vec<EpisodeArgs>, methods: &[MethodArg], seeds: &[u64]) -> Grid {
+        let spec =
+            GridSpec { tasks, methods: methods.iter().map(|&m| method_name(m)).collect(), seeds: seeds.to_vec() };
+        let mut hasher = Sha256::new();
+        hasher.update(b"mpc sweep grid v1\n");
+        hasher.update(serde_json::to_string(&spec).expect("names and numbers serialise"));
+        for run in &runs {
+            hasher.update(format!("\n{:?}", identity_of(run)));
+        }
+        let id = format!("{:x}", hasher.finalize());
+        Grid { spec, methods: methods.to_vec(), runs, id }
+    }
+
+    /// Which task (in `spec.tasks`' order) the `i`-th cell plays.
+    pub fn task_index(&self, i: usize) -> usize {
+        i / (self.methods.len() * self.spec.seeds.len())
+    }
+
+    /// The `i`-th cell's task flags, method and seed.
+    pub fn cell(&self, i: usize) -> (&EpisodeArgs, MethodArg, u64) {
+        let per_method = self.spec.seeds.len();
+        (
+            &self.runs[self.task_index(i)],
+            self.methods[i / per_method % self.methods.len()],
+            self.spec.seeds[i % per_method],
+        )
+    }
+
+    /// The cells' count.
+    pub fn len(&self) -> usize {
+        self.runs.len() * self.methods.len() * self.spec.seeds.len()
+    }
+
+    /// The expected work of the `i`-th cell: control steps x samples x horizon x the plan
+    /// call's passes (iterations, gradient iterations) x ensemble members. A proxy for its
+    /// time that needs no run; the split balances it.
+    pub fn cost(&self, i: usize) -> u128 {
+        let (run, method, _) = self.cell(i);
+        let config = run.planner_config(method.into());
+        let passes = (config.iters + config.gradient_iters).max(1);
+        let members = if run.ensemble.is_empty() { 1 } else { run.members.max(1) };
+        [run.steps, config.samples, config.horizon, passes, members]
+            .iter()
+            .fold(1u128, |c, &x| c.saturating_mul(x as u128))
+    }
+}
+
+/// The flags that make a task's episodes what they are: all of them but the thread
+/// count (any count gives the same bits), with the flags given in one order.
+fn identity_of(run: &EpisodeArgs) -> EpisodeArgs {
+    let episode_ids: Vec<String> = EpisodeArgs::augment_args(clap::Command::new("episode"))
+        .get_arguments()
+        .map(|a| a.get_id().to_string())
+        .filter(|id| id != "threads")
+        .collect();
+    let mut given: Vec<String> = run.given.iter().filter(|g| episode_ids.contains(g)).cloned().collect();
+    given.sort();
+    EpisodeArgs { threads: None, given, ..run.clone() }
+}
