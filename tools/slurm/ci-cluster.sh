@@ -28,7 +28,7 @@ on_exit() {
   stop_daemons
   if [ "$rc" -ne 0 ]; then
     echo "ci-cluster: failed ($rc); the daemons' logs:" >&2
-    tail -n 20 "$root"/*.log >&2 || true
+    tail -n 20 "$root"/*.log "$root"/logs/* >&2 || true
   fi
   rm -rf "$root"
 }
@@ -43,7 +43,7 @@ chmod 400 "$root/munge-etc/munge.key"
 socket="$root/munge-run/munge.socket.2"
 runuser -u munge -- munged --foreground --force --socket="$socket" --key-file="$root/munge-etc/munge.key" \
   --pid-file="$root/munge-run/munged.pid" --seed-file="$root/munge-lib/munged.seed" \
-  --log-file="$root/munged.log" &
+  --log-file="$root/munged.log" >"$root/munged.out" 2>&1 &
 pids+=($!)
 
 host=$(hostname)
@@ -80,9 +80,9 @@ PartitionName=ci Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 for _ in $(seq 50); do [ -S "$socket" ] && break; sleep 0.1; done
 [ -S "$socket" ] || { echo "munged did not start" >&2; exit 1; }
-slurmctld -D -i -f "$SLURM_CONF" &
+slurmctld -D -i -f "$SLURM_CONF" >"$root/slurmctld.out" 2>&1 &
 pids+=($!)
-slurmd -D -f "$SLURM_CONF" &
+slurmd -D -f "$SLURM_CONF" >"$root/slurmd.out" 2>&1 &
 pids+=($!)
 for _ in $(seq 100); do
   sinfo -h -o %T 2>/dev/null | grep -qE '^(idle|mixed|allocated)' && break
@@ -109,7 +109,7 @@ cat "$root/local.txt"
 
 echo "== the grid as an array of 4 on Slurm"
 start=$(date +%s)
-submit --wait --array=0-3 tools/slurm/sweep.sbatch "${grid[@]}"
+submit --wait --array=0-3 tools/slurm/sweep.sbatch "${grid[@]}" >/dev/null
 echo "array done in $(($(date +%s) - start)) s"
 same
 
@@ -135,6 +135,8 @@ if "$mpc" merge "$shards" >"$root/refused.txt" 2>"$root/refused.err"; then
 fi
 cat "$root/refused.err"
 grep -q "cells missing" "$root/refused.err"
-submit --wait --array=0-3 tools/slurm/sweep.sbatch "${grid[@]}"
+rm -f "$root"/logs/*
+submit --wait --array=0-3 tools/slurm/sweep.sbatch "${grid[@]}" >/dev/null
+grep -h "already complete" "$root"/logs/*
 same
 echo "ci-cluster: passed"
