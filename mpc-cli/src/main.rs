@@ -29,6 +29,7 @@ mod recording;
 mod report;
 #[cfg(feature = "rerun")]
 mod scene;
+mod sweep_grid;
 mod sweep_table;
 mod task_choice;
 mod trajectory;

@@ -6,12 +6,11 @@ use std::path::PathBuf;
 
 use clap::Args as ClapArgs;
 
+use super::sweep_shard::ShardOutput;
 use crate::batch::{parse_seeds, progress_bar};
 use crate::episode_args::{EpisodeArgs, MethodArg};
 use crate::grid::shard::{parse_shard, ShardArg};
-use crate::grid::Grid;
-use crate::play::{play, validated_config, Played, Setup};
-use crate::report::Report;
+use crate::sweep_grid::SweepGrid;
 use crate::sweep_table;
 
 /// Run a grid of tasks x seeds x methods.
@@ -57,49 +56,12 @@ impl SweepArgs {
     }
 }
 
-/// The grid and each task's loaded setup, every cell's settings checked first.
-pub struct Prepared {
-    pub grid: Grid,
-    pub setups: Vec<Setup>,
-}
-
-impl Prepared {
-    fn new(args: &SweepArgs) -> Result<Prepared, String> {
-        let (names, runs): (Vec<String>, Vec<EpisodeArgs>) = if args.tasks.is_empty() {
-            let name = match &args.episode.task_file {
-                Some(path) => path.display().to_string(),
-                None => args.episode.task.clone(),
-            };
-            (vec![name], vec![args.episode.clone()])
-        } else {
-            args.tasks.iter().map(|t| (t.clone(), args.episode.for_task(t))).unzip()
-        };
-        for run in &runs {
-            for &m in &args.methods {
-                validated_config(run, m.into())?;
-            }
-        }
-        let setups = runs.iter().map(|run| Setup::load(run)?.with_plan_model(run)).collect::<Result<_, _>>()?;
-        Ok(Prepared { grid: Grid::new(names, runs, &args.methods, &args.seeds), setups })
-    }
-
-    /// Plays cell `i`: its episode and report, and the table's row for it.
-    pub fn play(&self, i: usize) -> Result<(Played, Report, String), String> {
-        let (run, method, seed) = self.grid.cell(i);
-        let task = self.grid.task_index(i);
-        let setup = &self.setups[task];
-        let played = play(setup, run, method.into(), seed, &mut ())?;
-        let report = Report::new(run, seed, &setup.source, &played, &setup.task);
-        let name = (self.grid.spec.tasks.len() > 1).then(|| self.grid.spec.tasks[task].as_str());
-        let row = sweep_table::row(name, &report);
-        Ok((played, report, row))
-    }
-}
-
 pub fn run(args: &SweepArgs) -> Result<(), String> {
-    let prepared = Prepared::new(args)?;
+    let prepared = SweepGrid::prepare(&args.tasks, &args.episode, &args.methods, &args.seeds)?;
     if args.sharded() {
-        return super::sweep_shard::run(args, &prepared);
+        let shard = args.shard.unwrap_or(ShardArg::Fixed { index: 0, count: 1 });
+        let out = ShardOutput { shard, out: args.out.as_deref(), resume: args.resume.as_deref() };
+        return super::sweep_shard::run(&out, args.episode.realtime, &prepared);
     }
     let grid = &prepared.grid;
     let bar = progress_bar(grid.len());

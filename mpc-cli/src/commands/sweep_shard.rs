@@ -5,20 +5,28 @@
 use std::collections::HashSet;
 use std::path::Path;
 
-use super::sweep::{Prepared, SweepArgs};
 use crate::grid::line::ShardLine;
 use crate::grid::shard::{partition, ShardArg};
 use crate::grid::writer::ShardOut;
 use crate::grid::{store, Grid};
 use crate::provenance::{trajectory_sha256, Provenance};
+use crate::sweep_grid::SweepGrid;
 
-pub fn run(args: &SweepArgs, prepared: &Prepared) -> Result<(), String> {
-    if args.episode.realtime {
+/// Which slice to play and where its lines go.
+pub struct ShardOutput<'a> {
+    pub shard: ShardArg,
+    /// `--out FILE`; stdout without it.
+    pub out: Option<&'a Path>,
+    /// `--resume DIR`.
+    pub resume: Option<&'a Path>,
+}
+
+pub fn run(args: &ShardOutput<'_>, realtime: bool, prepared: &SweepGrid) -> Result<(), String> {
+    if realtime {
         return Err("--realtime episodes are not bitwise repeatable: they cannot be sharded or merged".into());
     }
     let grid = &prepared.grid;
-    let shard = args.shard.unwrap_or(ShardArg::Fixed { index: 0, count: 1 });
-    let (index, count) = shard.resolve(|name| std::env::var(name).ok())?;
+    let (index, count) = args.shard.resolve(|name| std::env::var(name).ok())?;
     let costs: Vec<u128> = (0..grid.len()).map(|i| grid.cost(i)).collect();
     let slice = partition(&costs, count);
     let done = match &args.resume {
@@ -34,7 +42,7 @@ pub fn run(args: &SweepArgs, prepared: &Prepared) -> Result<(), String> {
         grid.len(),
         mine.len() - todo.len()
     );
-    let mut out = ShardOut::open(args.out.as_deref(), args.resume.is_some())?;
+    let mut out = ShardOut::open(args.out, args.resume.is_some())?;
     let provenance = Provenance::here();
     let cells = grid.spec.cells();
     for i in todo {
