@@ -10,7 +10,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 mpc=$(realpath "${MPC:?MPC names the mpc binary}")
-grid=(--tasks cartpole,particle --methods cem,mppi --seeds 0,1 --steps 80)
+# Cells of about a second each on an idle core: long enough that a cancel lands mid-cell.
+grid=(--tasks cartpole,particle --methods cem,mppi --seeds 0,1 --steps 100 --samples 128)
 
 root=$(mktemp -d /tmp/mpc-slurm.XXXXXX)
 chmod 755 "$root"
@@ -103,8 +104,10 @@ same() { # the merge equals the local sweep, table and JSON lines (wall time asi
 }
 
 echo "== the local sweep of the grid"
-"$mpc" sweep "${grid[@]}" --threads 1 >"$root/local.txt"
+"$mpc" sweep "${grid[@]}" --threads 1 >"$root/local.txt" &
+table=$!
 "$mpc" sweep "${grid[@]}" --threads 1 --json >"$root/local.jsonl"
+wait "$table"
 cat "$root/local.txt"
 
 echo "== the grid as an array of 4 on Slurm"
