@@ -1,11 +1,12 @@
-//! The 3-D scene of any model, drawn from its own geoms (shape, size, colour, pose), so a
-//! task or a user's model shows up in the recording without code of its own. The
-//! cartpole keeps its chapter scene ([`crate::scene`]).
+//! The 3-D scene of any model, drawn from its own geoms (shape, size, colour, pose) and
+//! its own meshes, so a task or a user's model shows up in the recording without code of
+//! its own. The cartpole keeps its chapter scene ([`crate::scene`]).
 
-use mpc_core::{AnyTask, Data, Episode, Geom, GeomShape, Model, Task};
+use mpc_core::{AnyTask, Data, Episode, Geom, GeomShape, Mesh, Model, Task};
 
-/// Half-extent drawn for an infinite plane (MuJoCo's size 0), m.
-const INFINITE_PLANE_HALF: f64 = 3.0;
+/// The last visual group drawn: MuJoCo's viewer shows groups 0 to 2 and hides the rest,
+/// where robot models keep their collision shapes (Menagerie puts them in group 3).
+const LAST_DRAWN_GROUP: i32 = 2;
 
 /// A geom's world pose: position and unit quaternion (w, x, y, z).
 pub type Pose = ([f64; 3], [f64; 4]);
@@ -17,16 +18,19 @@ pub struct ModelScene {
     pub fixed: Vec<(Geom, Pose)>,
     /// Geoms on moving bodies, and their indices in the model.
     pub moving: Vec<(Geom, usize)>,
+    /// The model's meshes, as [`GeomShape::Mesh`] indexes them (none for most models).
+    pub meshes: Vec<Mesh>,
 }
 
 impl ModelScene {
-    /// Every geom of `model` that has a shape to draw, posed at the task's start.
+    /// Every geom of `model` that has a shape to draw and a group MuJoCo's viewer shows,
+    /// posed at the task's start.
     pub fn new(model: &Model, task: &AnyTask) -> mpc_core::Result<Self> {
         let mut data = Data::new(model)?;
         task.reset(&mut data)?;
         let (mut fixed, mut moving) = (Vec::new(), Vec::new());
         for (i, geom) in model.geoms().into_iter().enumerate() {
-            if geom.shape == GeomShape::Other || geom.rgba[3] == 0.0 {
+            if geom.shape == GeomShape::Other || geom.rgba[3] == 0.0 || geom.group > LAST_DRAWN_GROUP {
                 continue;
             }
             if geom.body == 0 {
@@ -35,7 +39,27 @@ impl ModelScene {
                 moving.push((geom, i));
             }
         }
-        Ok(ModelScene { fixed, moving })
+        let meshes = (0..model.nmesh()).map(|i| model.mesh(i)).collect();
+        Ok(ModelScene { fixed, moving, meshes })
+    }
+
+    /// The scene of `episode`, with the moving geoms' poses at every step ([`Self::poses`])
+    /// and each infinite plane (MuJoCo's size 0) drawn as a square that holds every pose
+    /// with the model's extent to spare: wide enough for where the robot goes, and small
+    /// enough that the viewer's camera, which frames the whole scene, frames the robot.
+    pub fn recorded(model: &Model, task: &AnyTask, episode: &Episode) -> mpc_core::Result<(Self, Vec<Vec<Pose>>)> {
+        let mut scene = Self::new(model, task)?;
+        let poses = scene.poses(model, task, episode)?;
+        for (plane, ([px, py, _], _)) in scene.fixed.iter_mut() {
+            if plane.shape != GeomShape::Plane {
+                continue;
+            }
+            let (px, py) = (*px, *py);
+            let reach = poses.iter().flatten().map(|([x, y, _], _)| (x - px).abs().max((y - py).abs()));
+            let half = model.extent() + reach.fold(0.0, f64::max);
+            plane.size[..2].iter_mut().filter(|h| **h <= 0.0).for_each(|h| *h = half);
+        }
+        Ok((scene, poses))
     }
 
     /// The moving geoms' poses in each realised state of `episode`: its positions and
@@ -73,18 +97,17 @@ pub enum Primitive {
     Cylinder(f64, f64),
 }
 
-/// `geom`'s primitive; `None` for a shape that is not drawn.
+/// `geom`'s primitive; `None` for a mesh (drawn from its vertices) or a shape that is not drawn.
 pub fn primitive(geom: &Geom) -> Option<Primitive> {
     let [a, b, c] = geom.size;
-    let plane = |h: f64| if h > 0.0 { h } else { INFINITE_PLANE_HALF };
     Some(match geom.shape {
-        GeomShape::Plane => Primitive::Box([plane(a), plane(b), 0.001]),
+        GeomShape::Plane => Primitive::Box([a, b, 0.001]),
         GeomShape::Box => Primitive::Box([a, b, c]),
         GeomShape::Sphere => Primitive::Ellipsoid([a, a, a]),
         GeomShape::Ellipsoid => Primitive::Ellipsoid([a, b, c]),
         GeomShape::Capsule => Primitive::Capsule(a, b),
         GeomShape::Cylinder => Primitive::Cylinder(a, b),
-        GeomShape::Other => return None,
+        GeomShape::Mesh(_) | GeomShape::Other => return None,
     })
 }
 

@@ -9,7 +9,9 @@ use std::path::Path;
 use std::process::Command;
 
 use re_log_encoding::DecoderApp;
+use rerun::components::{Position3D, TriangleIndices};
 use rerun::log::{Chunk, LogMsg};
+use rerun::Mesh3D;
 
 fn mpc(dir: &Path, args: &[&str]) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_mpc")).current_dir(dir).args(args).output().unwrap()
@@ -104,6 +106,57 @@ fn another_tasks_scene_is_drawn_from_its_models_geoms() {
         assert!(rows.get(fixed).is_some_and(|r| r.contains_key("static")), "{task}: {rows:?}");
         assert!(!rows.contains_key("/scene/cart"), "{task}: no cartpole scene");
     }
+}
+
+/// Each entity's mesh: its vertex and triangle counts, from the rows that carry them.
+fn mesh_sizes(path: &Path) -> BTreeMap<String, (usize, usize)> {
+    let mut sizes = BTreeMap::new();
+    for msg in DecoderApp::decode_lazy(BufReader::new(File::open(path).unwrap())) {
+        let LogMsg::ArrowMsg(store, arrow) = msg.expect("the file decodes") else { continue };
+        if store.is_blueprint() {
+            continue;
+        }
+        let chunk = Chunk::from_arrow_msg(&arrow).expect("a chunk");
+        let vertices = Mesh3D::descriptor_vertex_positions().component;
+        let triangles = Mesh3D::descriptor_triangle_indices().component;
+        let n_vertices: usize = chunk.iter_component::<Position3D>(vertices).map(|row| row.len()).sum();
+        let n_triangles: usize = chunk.iter_component::<TriangleIndices>(triangles).map(|row| row.len()).sum();
+        if n_vertices + n_triangles > 0 {
+            sizes.insert(chunk.entity_path().to_string(), (n_vertices, n_triangles));
+        }
+    }
+    sizes
+}
+
+#[test]
+fn a_models_meshes_are_drawn_from_its_own_vertices_and_move_with_their_geoms() {
+    let dir = tempfile::tempdir().unwrap();
+    let task = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/mesh_cart.toml");
+    let out = mpc(dir.path(), &["--task-file", task, "--steps", "6", "--samples", "4", "--rrd", "cart.rrd"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let file = dir.path().join("cart.rrd");
+    let (rows, sizes) = (rows_per_entity(&file), mesh_sizes(&file));
+    // The hull (a box mesh) on the cart, the wedge on the world: each logged once, whole.
+    assert_eq!(sizes.get("/scene3d/bodies/meshes/0"), Some(&(8, 12)), "{sizes:?}");
+    assert_eq!(sizes.get("/scene3d/world/meshes/0"), Some(&(6, 8)), "{sizes:?}");
+    assert_eq!(sizes.len(), 2, "{sizes:?}");
+    // The hull moves with its geom every step; the wedge is placed once.
+    let hull = &rows["/scene3d/bodies/meshes/0"];
+    assert_eq!((hull.get("step"), hull.contains_key("static")), (Some(&6), true), "{rows:?}");
+    assert_eq!(rows["/scene3d/world/meshes/0"].keys().collect::<Vec<_>>(), ["static"], "{rows:?}");
+    // The floor is still a box; the cart's collision box (group 3) is hidden, as MuJoCo's viewer hides it.
+    assert!(rows.contains_key("/scene3d/world/boxes"), "{rows:?}");
+    assert!(!rows.contains_key("/scene3d/bodies/boxes"), "{rows:?}");
+}
+
+#[test]
+fn the_built_in_robots_have_no_meshes_to_draw() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = mpc(dir.path(), &["--task", "go1-stand", "--steps", "2", "--samples", "4", "--rrd", "go1.rrd"]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let rows = rows_per_entity(&dir.path().join("go1.rrd"));
+    assert!(rows.keys().any(|e| e.starts_with("/scene3d/bodies/")), "{rows:?}");
+    assert!(!rows.keys().any(|e| e.contains("/meshes")), "{rows:?}");
 }
 
 #[test]

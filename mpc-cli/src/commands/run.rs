@@ -164,11 +164,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         let task = task.builtin();
         let model_scene = match scene {
             Some(_) => None,
-            None => {
-                let geoms = ModelScene::new(&setup.model, &setup.task).map_err(|e| e.to_string())?;
-                let poses = geoms.poses(&setup.model, &setup.task, mpc).map_err(|e| e.to_string())?;
-                Some((geoms, poses))
-            }
+            None => Some(ModelScene::recorded(&setup.model, &setup.task, mpc).map_err(|e| e.to_string())?),
         };
         let fans = &capture.steps;
         let summary = report.table();

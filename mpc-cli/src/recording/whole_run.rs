@@ -12,6 +12,7 @@ use rerun::{LineStrips2D, RecordingStream, RecordingStreamBuilder, Scalars, Text
 use super::blueprint::{self, Panels};
 use super::geom_drawing::log_geoms;
 use super::live::Sent;
+use super::mesh_drawing::{log_mesh_poses, log_meshes};
 use super::series::{err, flat, log_cartpole_statics, log_series_styles, log_step, progress_path, GREY, RED};
 use crate::capture::StepFan;
 use crate::model_scene::{ModelScene, Pose};
@@ -42,6 +43,9 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     if let Some((scene, _)) = &data.model_scene {
         rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
         log_geoms(rec, "scene3d/world", scene.fixed.iter().map(|(g, pose)| (g, *pose)), true)?;
+        log_meshes(rec, "scene3d/world", scene.fixed.iter().map(|(g, _)| g), &scene.meshes)?;
+        log_mesh_poses(rec, "scene3d/world", scene.fixed.iter().map(|(g, pose)| (g, *pose)), true)?;
+        log_meshes(rec, "scene3d/bodies", scene.moving.iter().map(|(g, _)| g), &scene.meshes)?;
     }
     if data.scene.is_some() {
         log_cartpole_statics(rec)?;
@@ -65,7 +69,9 @@ fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), St
 }
 
 fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) -> Result<(), String> {
-    log_geoms(rec, "scene3d/bodies", scene.moving.iter().map(|(g, _)| g).zip(poses.iter().copied()), false)
+    let posed = || scene.moving.iter().map(|(g, _)| g).zip(poses.iter().copied());
+    log_geoms(rec, "scene3d/bodies", posed(), false)?;
+    log_mesh_poses(rec, "scene3d/bodies", posed(), false)
 }
 
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.

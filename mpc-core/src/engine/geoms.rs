@@ -24,7 +24,9 @@ pub enum GeomShape {
     Cylinder,
     /// A box: `size` the three half-sizes.
     Box,
-    /// A height field, a mesh or anything else (not drawn from its size).
+    /// A mesh: the model's mesh with this index ([`Model::mesh`]), placed by the geom's pose.
+    Mesh(usize),
+    /// A height field or anything else (not drawn from its size).
     Other,
 }
 
@@ -41,6 +43,8 @@ pub struct Geom {
     pub rgba: [f32; 4],
     /// The body it is fixed to; 0 is the world (the geom never moves).
     pub body: usize,
+    /// Its visual group (0 unless the model says; MuJoCo's viewer shows 0, 1 and 2).
+    pub group: i32,
 }
 
 impl Model {
@@ -54,23 +58,27 @@ impl Model {
         let n = self.raw().ngeom;
         let kinds = self.int_slice(self.raw().geom_type, n);
         let bodies = self.int_slice(self.raw().geom_bodyid, n);
+        let data_ids = self.int_slice(self.raw().geom_dataid, n);
+        let groups = self.int_slice(self.raw().geom_group, n);
         let sizes = self.num_slice(self.raw().geom_size, 3 * n);
         // SAFETY: geom_rgba holds 4 x ngeom floats, allocated with the model.
         let rgba = unsafe { slice_or_empty(self.raw().geom_rgba, 4 * n as usize) };
         (0..n as usize)
             .map(|i| Geom {
                 name: self.id_to_name(sys::mjOBJ_GEOM, i),
-                shape: shape_of(kinds[i]),
+                shape: shape_of(kinds[i], data_ids[i]),
                 size: std::array::from_fn(|k| sizes[3 * i + k]),
                 rgba: std::array::from_fn(|k| rgba[4 * i + k]),
                 body: bodies[i] as usize,
+                group: groups[i],
             })
             .collect()
     }
 }
 
-fn shape_of(kind: i32) -> GeomShape {
+fn shape_of(kind: i32, data_id: i32) -> GeomShape {
     match kind as sys::mjtGeom {
+        sys::mjGEOM_MESH => usize::try_from(data_id).map_or(GeomShape::Other, GeomShape::Mesh),
         sys::mjGEOM_PLANE => GeomShape::Plane,
         sys::mjGEOM_SPHERE => GeomShape::Sphere,
         sys::mjGEOM_CAPSULE => GeomShape::Capsule,

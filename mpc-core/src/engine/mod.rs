@@ -8,13 +8,15 @@
 //!
 //! The files: [`model`] (the compiled MJCF), [`data`] (a simulation state that holds its
 //! model), [`names`] (what the model names, listed and resolved), [`readouts`] (poses,
-//! velocities, sensors and mocap bodies), [`geoms`] (shapes for
-//! drawing), [`tangent`] (moving and comparing positions on a free joint's manifold), and
+//! velocities, sensors and mocap bodies), [`geoms`] (shapes for drawing), [`meshes`] (the
+//! vertices and triangles of mesh geoms), [`tangent`] (moving and comparing positions on a
+//! free joint's manifold), and
 //! `ffi` (the error handlers and raw slices every other file goes through).
 
 pub mod data;
 mod ffi;
 pub mod geoms;
+pub mod meshes;
 pub mod model;
 pub mod names;
 pub mod readouts;
@@ -23,6 +25,7 @@ pub mod tangent;
 pub use data::{Data, State};
 pub use ffi::{built_version, loaded_version};
 pub use geoms::{Geom, GeomShape};
+pub use meshes::Mesh;
 pub use model::{Model, Parameter};
 pub use names::{JointSlots, Keyframe, NameKind};
 pub use readouts::{Mocap, Sensor};

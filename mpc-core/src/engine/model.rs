@@ -158,6 +158,11 @@ impl Model {
     pub fn timestep(&self) -> f64 {
         self.raw().opt.timestep
     }
+    /// The model's spatial extent, m: MuJoCo's `stat.extent`, the size of its bodies'
+    /// bounding box that MuJoCo's own viewer frames its camera by.
+    pub fn extent(&self) -> f64 {
+        self.raw().stat.extent
+    }
 
     pub(super) fn name_to_id(&self, kind: sys::mjtObj, name: &str) -> Option<usize> {
         let c_name = CString::new(name).ok()?;
