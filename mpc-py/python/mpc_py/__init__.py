@@ -13,15 +13,20 @@ numbers (same seed, same bits).
 True
 """
 
-from ._native import (
-    MUJOCO_VERSION,
-    PLANNER_SETTINGS,
-    TASKS,
-    Planner,
-    Task,
-    World,
-    episode,
-    sweep,
-)
+try:
+    from ._native import (
+        MUJOCO_VERSION,
+        PLANNER_SETTINGS,
+        TASKS,
+        Planner,
+        Task,
+        World,
+        episode,
+        sweep,
+    )
+except ImportError as error:  # another MuJoCo release than the one it was built against
+    from ._load import mismatch
+
+    raise mismatch(error) from None
 
 __all__ = ["MUJOCO_VERSION", "PLANNER_SETTINGS", "TASKS", "Planner", "Task", "World", "episode", "sweep"]

@@ -1,0 +1,79 @@
+"""episode() and sweep() give the CLI's numbers, bit for bit: same seed, same bits."""
+
+import csv
+import io
+
+import pytest
+
+import mpc_py
+from conftest import REPO, cli_json, results, run_cli
+
+
+@pytest.mark.parametrize("method", ["cem", "mppi", "ps"])
+def test_episode_is_the_clis_json(method):
+    ours = mpc_py.episode("cartpole", seed=1, method=method)
+    theirs = cli_json("--seed", "1", "--method", method)
+    assert list(ours) == list(theirs), "the same keys, in the same order"
+    assert results(ours) == results(theirs)
+    assert ours["success"] is True and ours["mpc"]["upright_frac"] == 1.0
+
+
+def test_settings_are_the_clis_flags():
+    settings = dict(samples=24, horizon=18, iters=3, init_std=0.7, temperature=0.4, elite_frac=0.2, knots=6)
+    ours = mpc_py.episode("cartpole", seed=3, method="mppi", steps=60, threads=1, **settings)
+    flags = [f"--{k.replace('_', '-')}={v}" for k, v in settings.items()]
+    theirs = cli_json("--seed", "3", "--method", "mppi", "--steps", "60", "--threads", "1", *flags)
+    assert results(ours) == results(theirs)
+    assert ours["samples"] == 24 and ours["knots"] == 6
+
+
+def test_a_preset_yields_to_the_settings_given():
+    ours = mpc_py.episode("cartpole", seed=0, preset="icem", samples=8, steps=40)
+    theirs = cli_json("--preset", "icem", "--samples", "8", "--steps", "40")
+    assert results(ours) == results(theirs)
+    assert ours["preset"] == "icem" and ours["samples"] == 8
+
+
+def test_the_trajectory_is_the_clis_csv(tmp_path):
+    ours = mpc_py.episode("cartpole", seed=2, method="cem", trajectory=True)["trajectory"]
+    run_cli("--seed", "2", "--method", "cem", "--trajectory", str(tmp_path / "t.csv"))
+    rows = list(csv.DictReader(io.StringIO((tmp_path / "t.csv").read_text())))
+    assert len(rows) == len(ours["action"]) == 120
+    for t, row in enumerate(rows):
+        assert float(row["action"]) == ours["action"][t, 0]
+        assert float(row["x"]) == ours["qpos"][t, 0]
+        assert float(row["xdot"]) == ours["qvel"][t, 0]
+        assert float(row["thetadot"]) == ours["qvel"][t, 1]
+        assert float(row["cost"]) == ours["cost"][t]
+        assert float(row["upright_cos"]) == ours["progress"][t]
+
+
+def test_sweep_is_the_clis_sweep():
+    ours = mpc_py.sweep("acrobot", seeds=[0, 1], methods=["mppi", "cem"], steps=30, samples=16)
+    theirs = cli_json("sweep", "--task", "acrobot", "--seeds", "0,1", "--methods", "mppi,cem", "--steps", "30",
+                      "--samples", "16")
+    assert [(r["method"], r["seed"]) for r in ours] == [("mppi", 0), ("mppi", 1), ("cem", 0), ("cem", 1)]
+    assert [results(r) for r in ours] == [results(r) for r in theirs]
+
+
+def test_a_shipped_task_file_a_task_file_and_a_model_file():
+    ours = mpc_py.episode(mpc_py.Task("go1-stand"), seed=0, method="ps", steps=3, samples=4, horizon=5)
+    theirs = cli_json("--task", "go1-stand", "--method", "ps", "--steps", "3", "--samples", "4", "--horizon", "5")
+    assert results(ours) == results(theirs)
+    walker = REPO / "mpc-core" / "tasks" / "walker.toml"
+    ours = mpc_py.episode(mpc_py.Task(file=walker), seed=1, steps=5, samples=8)
+    theirs = cli_json("--task-file", str(walker), "--seed", "1", "--steps", "5", "--samples", "8")
+    assert results(ours) == results(theirs)
+    model = REPO / "assets" / "cartpole.xml"
+    task = mpc_py.Task("cartpole", model=model)
+    assert task.model_source == str(model) and task.mjcf is None
+    ours = mpc_py.episode(task, seed=0, steps=20)
+    theirs = cli_json("--model", str(model), "--steps", "20")
+    assert results(ours) == results(theirs)
+
+
+def test_any_thread_count_gives_the_same_bits():
+    one = mpc_py.episode("cartpole", seed=0, method="mppi", steps=40, threads=1, trajectory=True)
+    three = mpc_py.episode("cartpole", seed=0, method="mppi", steps=40, threads=3, trajectory=True)
+    assert results(one) == results(three)
+    assert (one["trajectory"]["action"] == three["trajectory"]["action"]).all()
