@@ -16,6 +16,7 @@ import json
 
 import ray
 from ray import tune
+from ray.tune.search.basic_variant import BasicVariantGenerator
 
 import mpc_py
 
@@ -38,6 +39,8 @@ def main() -> None:
     ap.add_argument("--method", default="mppi", choices=["cem", "mppi", "ps"])
     ap.add_argument("--seeds", type=int, default=10, help="seeds 0..SEEDS-1 [10]")
     ap.add_argument("--trials", type=int, default=24)
+    ap.add_argument("--search-seed", type=int, default=0, help="seed of the search's own draws [0]")
+    ap.add_argument("--results", default="/tmp/mpc-tune", help="where Tune keeps its trials [/tmp/mpc-tune]")
     args = ap.parse_args()
     ray.init(address=args.address, log_to_driver=False)
     space = {
@@ -52,7 +55,13 @@ def main() -> None:
     tuner = tune.Tuner(
         tune.with_resources(trial, {"cpu": 1}),
         param_space=space,
-        tune_config=tune.TuneConfig(metric="score", mode="min", num_samples=args.trials),
+        tune_config=tune.TuneConfig(
+            metric="score",
+            mode="min",
+            num_samples=args.trials,
+            search_alg=BasicVariantGenerator(random_state=args.search_seed),  # the same trials every run
+        ),
+        run_config=tune.RunConfig(storage_path=args.results, name=f"{args.task}-{args.method}"),
     )
     grid = tuner.fit()
     best = grid.get_best_result()
