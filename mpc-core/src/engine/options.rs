@@ -42,7 +42,7 @@ impl std::str::FromStr for Cone {
 impl Model {
     /// The friction cone its contacts use.
     pub fn cone(&self) -> Cone {
-        if self.raw().opt.cone as u32 == sys::mjCONE_ELLIPTIC as u32 {
+        if i64::from(self.raw().opt.cone) == i64::from(sys::mjCONE_ELLIPTIC) {
             Cone::Elliptic
         } else {
             Cone::Pyramidal
