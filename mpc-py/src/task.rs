@@ -69,6 +69,14 @@ impl Loaded {
             Some(t) => t.defaults(),
             None => lib(|| task.defaults())?,
         };
+        if !defaults.physics.is_none() {
+            // the CLI's planner would step a coarser copy of the model: planning at the
+            // world's here would give other bits without a word
+            return Err(crate::errors::value_error(
+                "this task file sets a planning physics of its own (plan-timestep, plan-cone, \
+                 plan-impratio), which mpc_py does not plan with yet: run it with the mpc CLI",
+            ));
+        }
         Ok(Loaded { model: Arc::new(world), task, defaults, source, mjcf })
     }
 }
