@@ -158,8 +158,9 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     // The shares' reference: the default's model work, N x H rollouts of every control
     // step's iterations; the first default row that passes replaces it with what it
     // measured, which is the same number unless a gradient step adds its own.
+    // (in the planner's physics steps: fewer at a coarser --plan-timestep)
     let mut default_steps =
-        (args.episode.steps * setup.task.frame_skip() * default.horizon * default.samples * default.iters) as f64;
+        (args.episode.steps * setup.plan_frame_skip()? * default.horizon * default.samples * default.iters) as f64;
     let mut measured_default = false;
 
     let bar = progress_bar(searches.len());
