@@ -103,18 +103,39 @@ impl Setup {
         Ok(plan_model)
     }
 
+    /// Gives the planner a copy of the world's model with `physics` set in it (none: the
+    /// world's own model), for a command that takes no other planning model (`mpc bench`).
+    pub fn with_plan_physics(mut self, physics: PlanPhysics) -> Result<Setup, String> {
+        self.physics = physics;
+        self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
+        if !self.physics.is_none() {
+            let mut plan_model = self.source.load()?;
+            self.physics.apply(&mut plan_model).map_err(|e| e.to_string())?;
+            self.plan_model = Some(plan_model);
+        }
+        Ok(self)
+    }
+
     /// The planner's rollouts: through the ensemble's members when there are any, else
     /// through the planner's one model.
     pub fn sim(&self, run: &EpisodeArgs) -> Result<Sim<&Model>, String> {
-        let err = |e: mpc_core::Error| e.to_string();
-        let sim = if self.members.is_empty() {
-            Sim::new(self.planner_model(), run.threads()).map_err(err)?
-        } else {
-            Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk).map_err(err)?
-        };
+        if self.members.is_empty() {
+            return self.planner_sim(run.threads());
+        }
+        let sim = Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk);
+        self.retimed(sim.map_err(|e| e.to_string())?)
+    }
+
+    /// The planner's rollouts through its one model on `threads` threads.
+    pub fn planner_sim(&self, threads: usize) -> Result<Sim<&Model>, String> {
+        self.retimed(Sim::new(self.planner_model(), threads).map_err(|e| e.to_string())?)
+    }
+
+    /// `sim` stepping the planner's own frame skip, when it has a timestep of its own.
+    fn retimed<'m>(&self, sim: Sim<&'m Model>) -> Result<Sim<&'m Model>, String> {
         match self.physics.timestep {
             None => Ok(sim),
-            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(err),
+            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(|e| e.to_string()),
         }
     }
 

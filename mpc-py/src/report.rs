@@ -16,6 +16,7 @@ pub fn settings_dict<'py>(py: Python<'py>, c: &PlannerConfig, preset: Option<Pre
     out.set_item("samples", c.samples)?;
     out.set_item("iters", c.iters)?;
     out.set_item("init_std", c.init_std)?;
+    out.set_item("std_scale", c.std_scale.name())?;
     out.set_item("elite_frac", c.elite_frac)?;
     out.set_item("temperature", c.temperature)?;
     out.set_item("preset", preset.map(|p| p.name()))?;
@@ -62,7 +63,13 @@ pub fn report<'py>(py: Python<'py>, loaded: &Loaded, played: &Played) -> PyResul
     out.set_item("seed", played.seed)?;
     out.set_item("method", c.method.name())?;
     out.set_item("break", py.None())?;
-    for key in ["horizon", "samples", "iters", "init_std", "elite_frac", "temperature", "preset", "noise", "beta"] {
+    for key in ["horizon", "samples", "iters", "init_std"] {
+        out.set_item(key, settings.get_item(key)?)?;
+    }
+    if c.std_scale != mpc_core::StdScale::Uniform {
+        out.set_item("std_scale", c.std_scale.name())?; // as the CLI: only when it is not the default
+    }
+    for key in ["elite_frac", "temperature", "preset", "noise", "beta"] {
         out.set_item(key, settings.get_item(key)?)?;
     }
     for key in ["keep_elites", "nominal", "knots", "interp", "gradient_iters", "compensate_latency"] {

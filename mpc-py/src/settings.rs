@@ -10,13 +10,14 @@ use pyo3::types::{PyBool, PyDict};
 use crate::errors::{to_py, value_error};
 
 /// Every planner setting a keyword argument takes, in the CLI's order.
-pub const PLANNER_SETTINGS: [&str; 15] = [
+pub const PLANNER_SETTINGS: [&str; 16] = [
     "method",
     "preset",
     "horizon",
     "samples",
     "iters",
     "init_std",
+    "std_scale",
     "elite_frac",
     "temperature",
     "noise",
@@ -105,7 +106,7 @@ impl Settings {
         }
         given!(horizon: count, samples: count, iters: count, init_std: number, elite_frac: number);
         given!(temperature: number, noise: word, beta: number, keep_elites: number, knots: count);
-        given!(interp: word, gradient_iters: count);
+        given!(interp: word, gradient_iters: count, std_scale: word);
         if let Some(v) = get("nominal") {
             config.nominal =
                 v.extract::<bool>().map_err(|_| value_error(format!("nominal must be True or False, got {v}")))?;

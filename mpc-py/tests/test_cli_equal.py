@@ -77,3 +77,16 @@ def test_any_thread_count_gives_the_same_bits():
     three = mpc_py.episode("cartpole", seed=0, method="mppi", steps=40, threads=3, trajectory=True)
     assert results(one) == results(three)
     assert (one["trajectory"]["action"] == three["trajectory"]["action"]).all()
+
+
+def test_std_scale_is_the_clis_flag_on_a_robot():
+    # the Go1's position servos span 1.7 to 5.2 rad: ctrl-range samples each in proportion
+    settings = dict(samples=4, horizon=3, init_std=0.2, std_scale="ctrl-range")
+    ours = mpc_py.episode("go1-stand", seed=1, method="mppi", steps=2, threads=1, **settings)
+    flags = [f"--{k.replace('_', '-')}={v}" for k, v in settings.items()]
+    theirs = cli_json("--task", "go1-stand", "--seed", "1", "--method", "mppi", "--steps", "2", "--threads", "1", *flags)
+    assert list(ours) == list(theirs), "the same keys, in the same order"
+    assert results(ours) == results(theirs)
+    assert ours["std_scale"] == "ctrl-range"
+    plain = mpc_py.episode("go1-stand", seed=1, method="mppi", steps=2, threads=1, samples=4, horizon=3, init_std=0.2)
+    assert "std_scale" not in plain and results(plain) != results(ours)

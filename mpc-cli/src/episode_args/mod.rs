@@ -10,11 +10,13 @@ use mpc_core::{Method, PlanPhysics, PlannerConfig, Preset, TaskDefaults, TaskNam
 
 use crate::task_choice::TaskChoice;
 
+mod plan_physics_args;
 #[cfg(test)]
 mod tests;
 mod values;
+pub use plan_physics_args::PlanPhysicsArgs;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
-pub use values::{Break, ConeArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg};
+pub use values::{Break, ConeArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg, StdScaleArg};
 
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
@@ -37,6 +39,9 @@ pub struct EpisodeArgs {
     /// Sampling std at the start of every plan call [default: the task's; the cartpole's is 1].
     #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, hide_default_value = true)]
     pub init_std: f64,
+    /// What --init-std is measured in: the actuators' own units (uniform), or a share of each actuator's half ctrlrange, as MJPC scales its noise (ctrl-range) [default: the task's; uniform].
+    #[arg(long, value_enum, default_value_t = StdScaleArg::Uniform, hide_default_value = true)]
+    pub std_scale: StdScaleArg,
     /// CEM elite fraction, in (0, 1].
     #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     pub elite_frac: f64,
@@ -59,15 +64,9 @@ pub struct EpisodeArgs {
     /// pole-mass, pole-length, cart-mass, gear or damping, e.g. `pole-mass=2`.
     #[arg(long, value_name = "NAME=FACTOR", value_parser = parse_model_error)]
     pub model_error: Vec<(ModelError, f64)>,
-    /// The planner's own timestep, seconds, coarser than the world's, as MJPC's agent plans: a rollout's control step takes fewer, longer physics steps (it must divide the control period) [default: the task's; the world's].
-    #[arg(long, value_name = "SECONDS", allow_negative_numbers = true, conflicts_with = "identify")]
-    pub plan_timestep: Option<f64>,
-    /// The planner's friction cone (pyramidal is cheaper than the elliptic cone of Menagerie's robots) [default: the task's; the world's].
-    #[arg(long, value_enum)]
-    pub plan_cone: Option<ConeArg>,
-    /// The planner's ratio of frictional to normal contact impedance, > 0 (lower is cheaper; Menagerie's Go1 has 100) [default: the task's; the world's].
-    #[arg(long, value_name = "RATIO", allow_negative_numbers = true)]
-    pub plan_impratio: Option<f64>,
+    /// The planner's own physics (`--plan-timestep`, `--plan-cone`, `--plan-impratio`).
+    #[command(flatten)]
+    pub physics: PlanPhysicsArgs,
     /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
     #[arg(long, value_enum, default_value_t = Device::Cpu)]
     pub device: Device,
@@ -109,7 +108,7 @@ pub struct EpisodeArgs {
     #[arg(long, default_value = "mean", value_parser = parse_risk, requires = "ensemble")]
     pub risk: mpc_core::Risk,
     /// Identify these parameters of the planner's model (comma-separated) from the world's transitions while acting, and plan through the estimate.
-    #[arg(long, value_enum, value_name = "NAME,...", value_delimiter = ',', conflicts_with_all = ["ensemble", "latency_steps", "latency_from_work"])]
+    #[arg(long, value_enum, value_name = "NAME,...", value_delimiter = ',', conflicts_with_all = ["ensemble", "latency_steps", "latency_from_work", "plan_timestep"])]
     pub identify: Vec<ModelError>,
     /// The factors searched, relative to the planner's model.
     #[arg(long, value_name = "LO..HI", default_value = "0.1..10", value_parser = parse_range, requires = "identify")]
@@ -205,12 +204,7 @@ impl EpisodeArgs {
     /// The planner's own physics: the task's (a task file's `plan-*` keys), changed by
     /// `--plan-timestep`, `--plan-cone` and `--plan-impratio`.
     pub fn plan_physics(&self) -> Result<PlanPhysics, String> {
-        let task = self.task_defaults()?.physics;
-        Ok(PlanPhysics {
-            timestep: self.plan_timestep.or(task.timestep),
-            cone: self.plan_cone.map(Into::into).or(task.cone),
-            impratio: self.plan_impratio.or(task.impratio),
-        })
+        Ok(self.physics.over(self.task_defaults()?.physics))
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
@@ -229,6 +223,7 @@ impl EpisodeArgs {
             samples: self.samples,
             iters: self.iters,
             init_std: self.init_std,
+            std_scale: self.std_scale.into(),
             elite_frac: self.elite_frac,
             temperature: self.temperature,
             noise: self.noise.into(),
@@ -250,7 +245,7 @@ impl EpisodeArgs {
                 }
             )*};
         }
-        given_wins!(horizon, samples, iters, init_std, elite_frac, temperature);
+        given_wins!(horizon, samples, iters, init_std, std_scale, elite_frac, temperature);
         given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,

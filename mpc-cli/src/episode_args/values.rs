@@ -3,7 +3,7 @@
 //! values have a shape of their own (NAME=FACTOR, NAME=LO..HI, LO..HI, a risk measure).
 
 use clap::ValueEnum;
-use mpc_core::{Cone, Interp, Method, NoiseKind, Preset};
+use mpc_core::{Cone, Interp, Method, NoiseKind, Preset, StdScale};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
@@ -128,6 +128,21 @@ impl From<ConeArg> for Cone {
         match c {
             ConeArg::Pyramidal => Cone::Pyramidal,
             ConeArg::Elliptic => Cone::Elliptic,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StdScaleArg {
+    Uniform,
+    CtrlRange,
+}
+
+impl From<StdScaleArg> for StdScale {
+    fn from(s: StdScaleArg) -> StdScale {
+        match s {
+            StdScaleArg::Uniform => StdScale::Uniform,
+            StdScaleArg::CtrlRange => StdScale::CtrlRange,
         }
     }
 }

@@ -21,6 +21,9 @@ pub struct Report {
     pub samples: usize,
     pub iters: usize,
     pub init_std: f64,
+    /// What `init_std` is measured in, when it is a share of each actuator's range (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub std_scale: Option<&'static str>,
     pub elite_frac: f64,
     pub temperature: f64,
     /// The preset the settings started from, if any (`--preset`).
@@ -87,6 +90,7 @@ impl Report {
             samples: config.samples,
             iters: config.iters,
             init_std: config.init_std,
+            std_scale: (config.std_scale != mpc_core::StdScale::Uniform).then(|| config.std_scale.name()),
             elite_frac: config.elite_frac,
             temperature: config.temperature,
             preset: run.preset.map(|p| mpc_core::Preset::from(p).name()),

@@ -7,3 +7,4 @@ mod sections;
 mod table;
 
 pub use fields::Report;
+pub use sections::PlanPhysicsJson;

@@ -34,6 +34,9 @@ impl Report {
         if let Some(preset) = self.preset {
             let _ = write!(s, " preset={preset}");
         }
+        if let Some(scale) = self.std_scale {
+            let _ = write!(s, " std_scale={scale}");
+        }
         if self.noise != "white" {
             let _ = write!(s, " noise={}(beta={})", self.noise, self.beta);
         }

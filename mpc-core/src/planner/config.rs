@@ -48,6 +48,45 @@ impl FromStr for Method {
     }
 }
 
+/// What [`PlannerConfig::init_std`] is measured in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum StdScale {
+    /// In each actuator's own units, the same for all (the chapter's).
+    #[default]
+    Uniform,
+    /// As a share of each actuator's half `ctrlrange`, as MJPC scales its sampling noise:
+    /// a robot whose motors span +-18 to +-300 N m samples each in proportion. An
+    /// actuator without a range keeps `init_std` as it is.
+    CtrlRange,
+}
+
+impl StdScale {
+    /// The name used on the command line, in task files and in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            StdScale::Uniform => "uniform",
+            StdScale::CtrlRange => "ctrl-range",
+        }
+    }
+}
+
+impl fmt::Display for StdScale {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+impl FromStr for StdScale {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        match s {
+            "uniform" => Ok(StdScale::Uniform),
+            "ctrl-range" => Ok(StdScale::CtrlRange),
+            _ => Err(Error::InvalidConfig(format!("unknown std scale `{s}` (expected uniform or ctrl-range)"))),
+        }
+    }
+}
+
 /// The largest number of actions (N x H x nu) one iteration may sample: 2^24 f64s is
 /// 128 MiB per array (the planner holds a few). Past it, the configuration is rejected
 /// before anything is allocated.
@@ -96,6 +135,9 @@ pub struct PlannerConfig {
     /// model with the actions the world applies meanwhile, instead of from the measured
     /// state. No effect in a lock-step run.
     pub compensate_latency: bool,
+    /// What `init_std` is measured in: the actuators' own units, or a share of each
+    /// one's half range.
+    pub std_scale: StdScale,
 }
 
 impl Default for PlannerConfig {
@@ -116,6 +158,7 @@ impl Default for PlannerConfig {
             interp: Interp::Linear,
             gradient_iters: 0,
             compensate_latency: false,
+            std_scale: StdScale::Uniform,
         }
     }
 }

@@ -16,7 +16,7 @@ use ndarray::{s, Array1, Array2, Array3, ArrayView1, ArrayView3, Axis};
 use crate::engine::data::State;
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
-use crate::planner::config::{Method, PlannerConfig};
+use crate::planner::config::{Method, PlannerConfig, StdScale};
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::{Iteration, Observer};
 use crate::planner::sim::Sim;
@@ -48,7 +48,7 @@ where
     warm.check(h, nu)?;
     let spline = config.spline()?; // a sequence's knots -> its H actions (every step a knot by default)
     let mut mean = warm.mean.clone();
-    let mut std = Array2::from_elem((h, nu), config.init_std); // re-initialised every call
+    let mut std = initial_std(config, sim.model(), h); // re-initialised every call
     let mut kept = warm.elites.slice(s![..config.n_kept().min(warm.kept()), .., ..]).to_owned();
     let mut draws = Array3::zeros((n, spline.len(h), nu));
     let mut costs = Array1::zeros(n);
@@ -97,6 +97,21 @@ where
         mean = crate::planner::ilqr::refine(sim.data_mut(), task, start, mean.view(), config.gradient_iters)?;
     }
     Ok(Plan { mean, elites: kept, first_samples, diverged })
+}
+
+/// The sampling std a plan call starts from, `(H, nu)`: `init_std` everywhere, or with
+/// [`StdScale::CtrlRange`] times each actuator's half range.
+fn initial_std(config: &PlannerConfig, model: &Model, h: usize) -> Array2<f64> {
+    let per_actuator: Vec<f64> = match config.std_scale {
+        StdScale::Uniform => vec![config.init_std; model.nu()],
+        StdScale::CtrlRange => model
+            .ctrl_ranges()
+            .iter()
+            .map(|&(lo, hi)| if lo.is_finite() && hi.is_finite() { 0.5 * (hi - lo) } else { 1.0 })
+            .map(|half_range| config.init_std * half_range)
+            .collect(),
+    };
+    Array2::from_shape_fn((h, model.nu()), |(_, j)| per_actuator[j])
 }
 
 fn as_slice<D: ndarray::Dimension>(a: &mut ndarray::Array<f64, D>) -> &mut [f64] {

@@ -63,11 +63,12 @@ impl TaskName {
 }
 
 /// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 16] = [
+pub const TASK_FILE_PLANNER_KEYS: [&str; 17] = [
     "horizon",
     "samples",
     "iters",
     "init-std",
+    "std-scale",
     "elite-frac",
     "temperature",
     "noise",
@@ -114,6 +115,7 @@ impl FileTask {
                 "samples" => config.samples = count()?,
                 "iters" => config.iters = count()?,
                 "init-std" => config.init_std = number()?,
+                "std-scale" => config.std_scale = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "elite-frac" => config.elite_frac = number()?,
                 "temperature" => config.temperature = number()?,
                 "noise" => config.noise = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,

@@ -49,7 +49,8 @@ class Planner:
     """The receding-horizon planner of a control loop: ``plan(qpos, qvel)`` returns the action to apply now.
 
     Settings (keyword arguments, as the CLI's flags): method ("cem", "mppi", "ps"), preset
-    ("chapter", "spline", "icem"), horizon, samples, iters, init_std, elite_frac, temperature,
+    ("chapter", "spline", "icem"), horizon, samples, iters, init_std, std_scale ("uniform",
+    "ctrl-range": init_std as a share of each actuator's half range), elite_frac, temperature,
     noise ("white", "colored"), beta, keep_elites, nominal, knots, interp ("zero", "linear"),
     gradient_iters. Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
@@ -67,6 +68,7 @@ class Planner:
         samples: int = ...,
         iters: int = ...,
         init_std: float = ...,
+        std_scale: str = ...,
         elite_frac: float = ...,
         temperature: float = ...,
         noise: str = ...,

@@ -1,21 +1,29 @@
 //! `mpc bench`: what one episode costs, against the physics floor and the Python
-//! reference, and whether a plan call fits the 20 ms control period. A benchmark, not a
-//! test: it reports numbers and judges nothing.
+//! reference, and whether a plan call fits the control period. A benchmark, not a
+//! test: it reports numbers and judges nothing. Any task can be timed, a task file and
+//! the planner's own physics included; the Python reference and the icem episode are the
+//! chapter's cartpole's only.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 use std::time::Instant;
 
 use clap::Args as ClapArgs;
 use mpc_core::{
-    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlannerConfig, Preset, Sim, Task, TaskName,
-    WarmStart,
+    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlannerConfig, Preset, Sim, State, Task,
+    TaskName, WarmStart,
 };
 use ndarray::Array2;
 
+mod floors;
+mod python_reference;
+use floors::{calls_for, episode_floor_us, floor_steps, floor_us, forward_floor_us, median, percentile};
+use python_reference::{model_file, python_episode_s};
+
+use crate::episode_args::{MethodArg, PlanPhysicsArgs};
 use crate::output::PendingFile;
 use crate::play::Setup;
-use crate::task_choice::{ModelSource, TaskChoice};
+use crate::report::PlanPhysicsJson;
+use crate::task_choice::TaskChoice;
 
 /// Measure the floor, a rollout, a plan call and whole episodes; write the wall-clock table.
 #[derive(Debug, ClapArgs)]
@@ -23,9 +31,21 @@ pub struct BenchArgs {
     /// The task to time at its own defaults; the Python reference and the icem episode are the cartpole's only.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
+    /// A task file (TOML) to time instead of a named task (docs/task-files.md).
+    #[arg(long, value_name = "FILE.toml", conflicts_with = "task")]
+    pub task_file: Option<PathBuf>,
     /// MJCF model file [default: the task's own, built into the binary (`mpc tasks` lists them)].
     #[arg(long)]
     pub model: Option<PathBuf>,
+    /// Control steps of each timed episode [default: the task's episode length].
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
+    pub steps: Option<u64>,
+    /// The methods whose episodes are timed, comma-separated.
+    #[arg(long, value_enum, value_delimiter = ',', default_value = "cem,mppi")]
+    pub methods: Vec<MethodArg>,
+    /// The planner's own physics, as an episode takes it (the task file's `plan-*` keys apply too).
+    #[command(flatten)]
+    pub physics: PlanPhysicsArgs,
     /// Episodes timed per (method, threads); the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
     pub repeats: u32,
@@ -58,63 +78,6 @@ fn default_csv(task: &str) -> PathBuf {
     Path::new(DEFAULT_CSV_DIR).join(format!("{task}.csv"))
 }
 
-fn median(xs: &mut [f64]) -> f64 {
-    xs.sort_by(f64::total_cmp);
-    xs[xs.len() / 2]
-}
-
-fn percentile(sorted: &[f64], p: f64) -> f64 {
-    sorted[((p * (sorted.len() - 1) as f64).round() as usize).min(sorted.len() - 1)]
-}
-
-/// The floor: `n` `mj_step`s on one data in MuJoCo's own C loop, us per step.
-fn floor_us(model: &Model, task: &impl Task, n: usize) -> mpc_core::Result<f64> {
-    let mut data = Data::new(model)?;
-    task.reset(&mut data)?;
-    data.ctrl_mut().fill(0.3);
-    data.step(1000)?; // warm up
-    task.reset(&mut data)?;
-    data.ctrl_mut().fill(0.3);
-    let t0 = Instant::now();
-    data.step(n)?;
-    Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
-}
-
-/// The floor along the episode's own path: `episode`'s realised actions replayed open
-/// loop from the start (the same world, so the same states, contacts included), at
-/// least `n` `mj_step`s, us per step. For a task with contacts this is the fair floor:
-/// the constant-control loop of [`floor_us`] may touch a wall on every step, or never.
-fn episode_floor_us(model: &Model, task: &impl Task, episode: &Episode, n: usize) -> mpc_core::Result<f64> {
-    let mut data = Data::new(model)?;
-    task.reset(&mut data)?;
-    let start = data.snapshot();
-    let per_replay = (episode.steps.len() * task.frame_skip()).max(1);
-    // Each replay restores the start as a rollout does (a reset would clear all of
-    // mjData's memory, which no rollout pays for).
-    let replay = |data: &mut Data<&Model>| -> mpc_core::Result<()> {
-        data.restore(&start)?;
-        episode.steps.iter().try_for_each(|r| step_task(data, task, &r.action))
-    };
-    replay(&mut data)?; // warm up
-    let replays = n.div_ceil(per_replay);
-    let t0 = Instant::now();
-    for _ in 0..replays {
-        replay(&mut data)?;
-    }
-    Ok(1e6 * t0.elapsed().as_secs_f64() / (replays * per_replay) as f64)
-}
-
-/// The floor of `mj_forward`, which every restore (a rollout's start, each of the
-/// gradient step's cost evaluations) runs: `n` calls on one data at `state`, us per call.
-fn forward_floor_us(model: &Model, state: &mpc_core::State, n: usize) -> mpc_core::Result<f64> {
-    let mut data = Data::new(model)?;
-    data.restore(state)?;
-    (0..1000).try_for_each(|_| data.forward())?; // warm up
-    let t0 = Instant::now();
-    (0..n).try_for_each(|_| data.forward())?;
-    Ok(1e6 * t0.elapsed().as_secs_f64() / n as f64)
-}
-
 /// A start in the middle of a swing, where plans are not trivial.
 fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::State> {
     let mut data = Data::new(model)?;
@@ -125,134 +88,136 @@ fn mid_swing(model: &Model, task: &impl Task) -> mpc_core::Result<mpc_core::Stat
     Ok(data.snapshot())
 }
 
-/// A file the Python reference can read the world's model from: the user's, or the
-/// built-in text written out to a temporary file (removed when it drops).
-fn model_file(source: &ModelSource) -> Result<ModelFile, String> {
-    let mjcf = match source {
-        ModelSource::File(path) => return Ok(ModelFile::Given(path.clone())),
-        ModelSource::BuiltIn(task) => task.mjcf(),
-        ModelSource::Shipped(shipped) => shipped.mjcf,
-    };
-    let write = || -> std::io::Result<tempfile::TempPath> {
-        let mut file = tempfile::Builder::new().suffix(".xml").tempfile()?;
-        std::io::Write::write_all(&mut file, mjcf.as_bytes())?;
-        Ok(file.into_temp_path())
-    };
-    write().map(ModelFile::Written).map_err(|e| format!("cannot write the model for the Python reference: {e}"))
-}
-
-/// The model file handed to the Python reference.
-enum ModelFile {
-    Given(PathBuf),
-    Written(tempfile::TempPath),
-}
-
-impl AsRef<Path> for ModelFile {
-    fn as_ref(&self) -> &Path {
-        match self {
-            ModelFile::Given(path) => path,
-            ModelFile::Written(path) => path,
-        }
-    }
-}
-
-fn python_episode_s(args: &BenchArgs, python: &Path, model: &Path, method: Method) -> Result<f64, String> {
-    let out = Command::new(python)
-        .arg(&args.python_peer)
-        .args(["--model", &model.display().to_string(), "--method", method.name(), "--seed", "0"])
-        .args(["--json", "--floor-steps", "0"])
-        .output()
-        .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
-    if !out.status.success() {
-        return Err(format!("the Python reference failed: {}", String::from_utf8_lossy(&out.stderr)));
-    }
-    let text = String::from_utf8_lossy(&out.stdout);
-    let line = text.lines().last().unwrap_or_default();
-    let json: serde_json::Value = serde_json::from_str(line).map_err(|e| format!("reference JSON: {e}"))?;
-    json["wall_s"].as_f64().ok_or_else(|| "the reference printed no wall_s".into())
+/// Where a task file's plan calls start: half-way along the episode's own path, its
+/// actions replayed from the start.
+fn mid_path(model: &Model, task: &impl Task, episode: &Episode) -> mpc_core::Result<State> {
+    let mut data = Data::new(model)?;
+    task.reset(&mut data)?;
+    let half = &episode.steps[..episode.steps.len() / 2];
+    half.iter().try_for_each(|r| step_task(&mut data, task, &r.action))?;
+    Ok(data.snapshot())
 }
 
 pub fn run(args: &BenchArgs) -> Result<(), String> {
-    let choice = TaskChoice::of(&args.task, None)?;
+    let choice = TaskChoice::of(&args.task, args.task_file.as_deref())?;
     let chapter = choice.builtin() == Some(TaskName::Cartpole);
-    let implementation = if chapter { "rust".to_string() } else { format!("rust:{}", args.task) };
-    let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(&args.task));
-    let csv = PendingFile::reserve(&csv_path)?;
-    let Setup { source, model, task, .. } = Setup::load_task(args.model.as_deref(), &choice)?;
     let err = |e: mpc_core::Error| e.to_string();
-    let defaults = choice.defaults(args.model.as_deref())?;
-    let (config, steps) = (defaults.config, defaults.steps);
+    let setup = Setup::load_task(args.model.as_deref(), &choice)?;
+    let defaults = setup.task.defaults().map_err(err)?;
+    let setup = setup.with_plan_physics(args.physics.over(defaults.physics))?;
+    let name = setup.task.label();
+    let implementation = if chapter { "rust".to_string() } else { format!("rust:{name}") };
+    let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(&name));
+    let csv = PendingFile::reserve(&csv_path)?;
+    let (model, task) = (&setup.model, &setup.task);
+    let config = defaults.config;
+    let steps = args.steps.map_or(defaults.steps, |s| s as usize);
     let (h, nu) = (config.horizon, model.nu());
+    let plan_model = setup.planner_model();
+    let period_ms = 1e3 * model.timestep() * task.frame_skip() as f64;
 
     // The loaded release is the built one: the first model load checked it.
     outln!("MuJoCo {}", mpc_core::engine::loaded_version());
-    let floor = (0..3).map(|_| floor_us(&model, &task, 200_000)).collect::<Result<Vec<_>, _>>().map_err(err)?;
+    let floor_n = floor_steps(model).map_err(err)?;
+    let floor = (0..3).map(|_| floor_us(model, task, floor_n)).collect::<Result<Vec<_>, _>>().map_err(err)?;
     let floor = median(&mut floor.clone());
     outln!("floor: mj_step in a C loop                {floor:8.3} us per step");
-    let path = {
-        let (mut env, mut sim) = (Data::new(&model).map_err(err)?, Sim::new(&model, 1).map_err(err)?);
-        run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?
+    // The planner's own model steps at its own cost; without planning physics of its own it is the world's.
+    let plan_floor = if setup.physics.is_none() {
+        floor
+    } else {
+        let n = floor_steps(plan_model).map_err(err)?;
+        let floors = (0..3).map(|_| floor_us(plan_model, task, n)).collect::<Result<Vec<_>, _>>().map_err(err)?;
+        let plan_floor = median(&mut floors.clone());
+        let physics = PlanPhysicsJson::new(&setup.physics).map(|p| p.line()).unwrap_or_default();
+        outln!("{} ({} physics steps a control step)", physics.trim_start(), setup.plan_frame_skip()?);
+        outln!("floor: mj_step of the planner's model     {plan_floor:8.3} us per step");
+        plan_floor
     };
-    let path_floors = (0..3).map(|_| episode_floor_us(&model, &task, &path, 200_000));
+    let path = {
+        let (mut env, mut sim) = (Data::new(model).map_err(err)?, setup.planner_sim(1)?);
+        run_mpc(&mut env, &mut sim, task, &config, steps, 0, &mut ()).map_err(err)?
+    };
+    let path_floors = (0..3).map(|_| episode_floor_us(model, task, &path, floor_n));
     let path_floor = median(&mut path_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
     outln!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
 
-    let start = mid_swing(&model, &task).map_err(err)?;
-    let forward_floors = (0..3).map(|_| forward_floor_us(&model, &start, 200_000));
+    let (start, at) = match choice.builtin() {
+        Some(_) => (mid_swing(model, task).map_err(err)?, "a mid-swing state"),
+        None => (mid_path(model, task, &path).map_err(err)?, "the path's midpoint"),
+    };
+    let forward_floors = (0..3).map(|_| forward_floor_us(plan_model, &start, floor_n));
     let forward_floor = median(&mut forward_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
-    outln!("floor: mj_forward at a mid-swing state    {forward_floor:8.3} us per call");
+    outln!("floor: mj_forward at {at:20} {forward_floor:8.3} us per call");
     let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
-    let mut data = Data::new(&model).map_err(err)?;
-    let reps = 2000;
+    let one = setup.planner_sim(1)?;
+    let planning = one.planning_task(task);
+    let mut data = Data::new(plan_model).map_err(err)?;
+    let mut failed = None;
+    let reps = calls_for(2.0, 50, 2000, || {
+        if let Err(e) = rollout_cost(&mut data, &planning, &start, seq.view()) {
+            failed.get_or_insert(e);
+        }
+    });
+    failed.map_or(Ok(()), Err).map_err(err)?;
     let t0 = Instant::now();
     for _ in 0..reps {
-        rollout_cost(&mut data, &task, &start, seq.view()).map_err(err)?;
+        rollout_cost(&mut data, &planning, &start, seq.view()).map_err(err)?;
     }
     let rollout_s = t0.elapsed().as_secs_f64() / reps as f64;
-    let rollout_steps = (h * task.frame_skip()) as f64;
+    let rollout_steps = (h * planning.frame_skip()) as f64;
     outln!(
         "one rollout (H {h} = {rollout_steps} mj_steps)       {:8.1} us  = {:.3} us per mj_step, {:.2}x floor",
         1e6 * rollout_s,
         1e6 * rollout_s / rollout_steps,
-        1e6 * rollout_s / rollout_steps / floor
+        1e6 * rollout_s / rollout_steps / plan_floor
     );
 
+    let mut one_thread_p50 = None;
     for &threads in &args.threads {
-        let mut sim = Sim::new(&model, threads).map_err(err)?;
+        let mut sim = setup.planner_sim(threads)?;
         let mut noise = mpc_core::SeededNoise::new(0);
         let warm = WarmStart::zeros(h, nu);
         let mut lat = Vec::with_capacity(args.plan_calls as usize);
         for _ in 0..args.plan_calls {
             let t0 = Instant::now();
-            plan(&mut sim, &task, &start, &warm, &config, &mut noise, &mut ()).map_err(err)?;
+            plan(&mut sim, task, &start, &warm, &config, &mut noise, &mut ()).map_err(err)?;
             lat.push(1e3 * t0.elapsed().as_secs_f64());
         }
         lat.sort_by(f64::total_cmp);
+        let p50 = percentile(&lat, 0.5);
         outln!(
-            "plan() call, {threads} thread(s), {} rollouts: p50 {:.2} ms  p99 {:.2} ms  (control period {:.0} ms)",
+            "plan() call, {threads} thread(s), {} rollouts: p50 {p50:.2} ms  p99 {:.2} ms  (control period {period_ms:.0} ms)",
             config.samples * config.iters,
-            percentile(&lat, 0.5),
             percentile(&lat, 0.99),
-            1e3 * model.timestep() * task.frame_skip() as f64
+        );
+        if threads == 1 {
+            one_thread_p50 = Some(p50);
+        }
+    }
+    if let Some(p50) = one_thread_p50.filter(|&p50| p50 > period_ms) {
+        outln!(
+            "real time at these settings needs about {:.1} threads: one thread's plan call over the period, as if threads scaled perfectly",
+            p50 / period_ms
         );
     }
 
     let mut rows = String::from("tier,implementation,method,threads,episode_s,mj_steps,us_per_mj_step\n");
     let mut python_s = Vec::new();
-    for method in [Method::Cem, Method::Mppi] {
+    for method in args.methods.iter().map(|&m| Method::from(m)) {
         let config = PlannerConfig { method, ..config.clone() };
         let mut one_thread_s = None;
         let mut last_s = f64::NAN;
         for &threads in &args.threads {
             let mut times = Vec::new();
-            let (mut mj_steps, mut forwards) = (0, 0);
+            let (mut mj_steps, mut sim_steps, mut forwards) = (0, 0, 0);
             for _ in 0..args.repeats {
-                let mut env = Data::new(&model).map_err(err)?;
-                let mut sim = Sim::new(&model, threads).map_err(err)?;
+                let mut env = Data::new(model).map_err(err)?;
+                let mut sim = setup.planner_sim(threads)?;
                 let t0 = Instant::now();
-                let ep = run_mpc(&mut env, &mut sim, &task, &config, steps, 0, &mut ()).map_err(err)?;
+                let ep = run_mpc(&mut env, &mut sim, task, &config, steps, 0, &mut ()).map_err(err)?;
                 times.push(t0.elapsed().as_secs_f64());
-                mj_steps = ep.sim_mj_steps + ep.env_mj_steps;
+                (mj_steps, sim_steps) = (ep.sim_mj_steps + ep.env_mj_steps, ep.sim_mj_steps);
                 forwards = sim.mj_forwards();
             }
             let s = median(&mut times);
@@ -260,16 +225,20 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             let speedup = one_thread_s.map(|one: f64| format!("  {:.2}x one thread", one / s)).unwrap_or_default();
             one_thread_s.get_or_insert(s);
             last_s = s;
+            // Each physics step at its own model's floor: the planner's and the world's.
+            let floor_s = 1e-6 * (sim_steps as f64 * plan_floor + (mj_steps - sim_steps) as f64 * floor);
+            let path_s = 1e-6 * (sim_steps as f64 * plan_floor + (mj_steps - sim_steps) as f64 * path_floor);
+            let path_s = if setup.physics.is_none() { 1e-6 * mj_steps as f64 * path_floor } else { path_s };
             outln!(
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path, {:.2}x with its {forwards} mj_forwards{speedup}",
-                s / (mj_steps as f64 * floor * 1e-6),
-                s / (mj_steps as f64 * path_floor * 1e-6),
-                s / ((mj_steps as f64 * path_floor + forwards as f64 * forward_floor) * 1e-6)
+                s / floor_s,
+                s / path_s,
+                s / (path_s + forwards as f64 * forward_floor * 1e-6)
             );
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
         }
         if let Some(python) = args.python.as_ref().filter(|_| chapter) {
-            let model_file = model_file(&source)?;
+            let model_file = model_file(&setup.source)?;
             let mut times = (0..args.repeats.min(3))
                 .map(|_| python_episode_s(args, python, model_file.as_ref(), method))
                 .collect::<Result<Vec<_>, _>>()?;
@@ -298,10 +267,10 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let mut times = Vec::new();
     let (mut mj_steps, mut model_steps) = (0, 0);
     for _ in 0..4 * args.repeats {
-        let mut env = Data::new(&model).map_err(err)?;
-        let mut sim = Sim::new(&model, 1).map_err(err)?;
+        let mut env = Data::new(model).map_err(err)?;
+        let mut sim = Sim::new(model, 1).map_err(err)?;
         let t0 = Instant::now();
-        let ep = run_mpc(&mut env, &mut sim, &task, &icem, 120, 0, &mut ()).map_err(err)?;
+        let ep = run_mpc(&mut env, &mut sim, task, &icem, 120, 0, &mut ()).map_err(err)?;
         times.push(t0.elapsed().as_secs_f64());
         (mj_steps, model_steps) = (ep.sim_mj_steps + ep.env_mj_steps, ep.sim_mj_steps);
     }

@@ -1,0 +1,60 @@
+//! `mpc bench` on a task file with the planner's own physics: it times the episode the
+//! run would play (the same `mj_step`s as `mpc --json` counts), writes one CSV row per
+//! method and thread count, and names the planner's physics it timed. Timings are not
+//! checked: they are the benchmark's to report, not a test's to judge.
+
+fn mpc(dir: &std::path::Path, args: &[&str]) -> (Option<i32>, String, String) {
+    let out = mpc_swingup::run_mpc_in(dir, args);
+    (out.status.code(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
+#[test]
+fn bench_times_a_task_files_episode_at_the_planners_own_physics() {
+    let dir = tempfile::tempdir().unwrap();
+    let coarse = ["--plan-timestep", "0.01", "--plan-cone", "pyramidal"];
+    let csv = dir.path().join("walker.csv");
+    let bench = [
+        &["bench", "--task", "walker-file", "--steps", "2", "--repeats", "1", "--plan-calls", "2"][..],
+        &["--threads", "1,2", "--methods", "ps,mppi", "--csv", csv.to_str().unwrap()],
+        &coarse,
+    ]
+    .concat();
+    let (code, out, err) = mpc(dir.path(), &bench);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("plan physics: timestep 0.01 s, pyramidal cone (2 physics steps a control step)"), "{out}");
+    assert!(out.contains("floor: mj_step of the planner's model"), "{out}");
+
+    // the bench's episodes are the run's: the same physics steps, the planner's at 10 ms
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    let rows: Vec<Vec<&str>> = rows.lines().skip(1).map(|l| l.split(',').collect()).collect();
+    let cells: Vec<(&str, &str, &str)> = rows.iter().map(|r| (r[1], r[2], r[3])).collect();
+    assert_eq!(
+        cells,
+        [
+            ("rust:walker-file", "ps", "1"),
+            ("rust:walker-file", "ps", "2"),
+            ("rust:walker-file", "mppi", "1"),
+            ("rust:walker-file", "mppi", "2")
+        ]
+    );
+    for (row, method) in rows.iter().zip(["ps", "ps", "mppi", "mppi"]) {
+        let run = [&["--task", "walker-file", "--steps", "2", "--method", method, "--json", "--no-rrd"][..], &coarse];
+        let (code, json, err) = mpc(dir.path(), &run.concat());
+        assert_eq!(code, Some(0), "{err}");
+        let json: serde_json::Value = serde_json::from_str(&json).unwrap();
+        assert_eq!(row[5], json["mj_steps"].to_string(), "{row:?}");
+        // N 256 x H 30 x 2 steps of 10 ms, 2 plan calls; the world's 4 steps of 5 ms, 2 control steps
+        assert_eq!(json["mj_steps"], 2 * 256 * 30 * 2 + 2 * 4);
+    }
+
+    // a timestep that does not divide the control period: one line, nothing written
+    let bad = dir.path().join("bad.csv");
+    let (code, out, err) = mpc(
+        dir.path(),
+        &["bench", "--task", "walker-file", "--plan-timestep", "0.003", "--csv", bad.to_str().unwrap()],
+    );
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("does not divide the control period"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(out.is_empty() && !bad.exists(), "{out}");
+}
