@@ -72,7 +72,7 @@ fn the_walker_file_costs_what_the_built_in_walker_costs() {
 
 #[test]
 fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
-    for name in ["go1-stand.toml", "go1-walk.toml", "walker.toml"] {
+    for name in ["go1-stand.toml", "go1-walk.toml", "h1-balance.toml", "walker.toml"] {
         let (model, task) = load(name);
         let mut world = Data::new(&model).unwrap();
         let mut rollout = Data::new(&model).unwrap();
@@ -105,7 +105,7 @@ fn the_robots_load_with_menageries_sizes() {
 
 #[test]
 fn a_robot_plans_a_few_steps_with_the_same_bits_on_any_thread_count() {
-    for name in ["go1-stand.toml", "go1-walk.toml"] {
+    for name in ["go1-stand.toml", "go1-walk.toml", "h1-balance.toml"] {
         let (model, task) = load(name);
         let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 6, ..task.defaults().unwrap().config };
         let runs: Vec<_> = [1, 2, 3]
@@ -221,7 +221,10 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
     let tasks = mpc_swingup::run_mpc_in(dir.path(), &["tasks"]);
     let text = String::from_utf8_lossy(&tasks.stdout);
     assert!(
-        text.contains("go1-walk") && text.contains("walker-file") && text.find("cartpole") < text.find("go1-stand"),
+        text.contains("go1-walk")
+            && text.contains("h1-balance")
+            && text.contains("walker-file")
+            && text.find("cartpole") < text.find("go1-stand"),
         "{text}"
     );
 }

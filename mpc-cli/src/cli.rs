@@ -13,8 +13,9 @@ use crate::commands::tasks::TasksArgs;
 
 /// Sampling-based MPC (CEM, MPPI, predictive sampling) over real MuJoCo, for a suite of
 /// tasks: the cartpole swing-up by default, plus acrobot, double-cartpole, particle and
-/// walker, the task files shipped inside it (go1-stand, go1-walk: a Go1-class quadruped),
-/// and your own task file over your own MJCF (`--task-file`); `mpc tasks` lists them.
+/// walker, the task files shipped inside it (go1-stand, go1-walk: a Go1-class quadruped;
+/// h1-balance: an H1-class humanoid), and your own task file over your own MJCF
+/// (`--task-file`); `mpc tasks` lists them.
 ///
 /// Every control step the planner samples action sequences, rolls them through the
 /// task's MuJoCo model and acts on the best, with zero learning. A run prints a table
@@ -80,7 +81,7 @@ mod tests {
         for task in TaskName::ALL {
             assert!(about.contains(task.name()), "{task} is missing from: {about}");
         }
-        for shipped in mpc_core::SHIPPED.iter().filter(|s| s.name.starts_with("go1")) {
+        for shipped in mpc_core::SHIPPED.iter().filter(|s| s.name != "walker-file") {
             assert!(about.contains(shipped.name), "{} is missing from: {about}", shipped.name);
         }
         assert!(about.contains("--task-file"), "{about}");

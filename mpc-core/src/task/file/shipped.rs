@@ -20,7 +20,7 @@ pub struct Shipped {
 }
 
 /// Every shipped task file, in the order `mpc tasks` lists them.
-pub const SHIPPED: [Shipped; 3] = [
+pub const SHIPPED: [Shipped; 4] = [
     Shipped {
         name: "walker-file",
         toml: include_str!("../../../tasks/walker.toml"),
@@ -38,6 +38,12 @@ pub const SHIPPED: [Shipped; 3] = [
         toml: include_str!("../../../tasks/go1-walk.toml"),
         asset: "go1.xml",
         mjcf: include_str!("../../../models/go1.xml"),
+    },
+    Shipped {
+        name: "h1-balance",
+        toml: include_str!("../../../tasks/h1-balance.toml"),
+        asset: "h1.xml",
+        mjcf: include_str!("../../../models/h1.xml"),
     },
 ];
 
