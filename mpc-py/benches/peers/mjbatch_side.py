@@ -78,13 +78,15 @@ def main():
         planner.plan(start_row)
     planner.counting = False
     mj_steps = planner.mj_steps // warmup
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     for _ in range(calls):
         planner.plan(start_row)
     us = (time.perf_counter() - t0) * 1e6 / calls
+    cpu_us = (time.process_time() - c0) * 1e6 / calls
     print(json.dumps({
         "side": "mjbatch", "threads": threads, "calls": calls, "us_per_call": us,
         "mj_steps_per_call": mj_steps, "us_per_mj_step": us / mj_steps,
+        "cpu_us_per_mj_step": cpu_us / mj_steps,
         "versions": {"mjbatch": importlib.metadata.version("mjbatch"), "mujoco": mujoco.__version__},
     }))
 

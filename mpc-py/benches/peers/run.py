@@ -3,8 +3,9 @@ each, through this project's `mpc_py` and through judo and mjbatch, each side in
 interpreter (they link different MuJoCo builds). For each thread count it runs the sides
 in turn, A B C A B C ..., for ROUNDS rounds (the machine is shared and drifts: a round's
 sides run within seconds of each other), then prints, per side, the min/median/max of
-the time per plan call and per mj_step, and the median over rounds of each peer's time
-per call divided by mpc_py's in the same round.
+the time per plan call and per mj_step (wall, and the process's CPU over the same calls),
+and the median over rounds of each peer's time per mj_step divided by mpc_py's in the
+same round.
 
     python run.py [--rounds 5] [--calls 100] [--warmup 10] [--threads 1 2]
                   [--mpc-python P] [--judo-python P] [--mjbatch-python P]
@@ -52,17 +53,19 @@ def main():
             print(json.dumps({"round": r, "threads": threads, "us_per_call": per_call}), flush=True)
         print(f"\n{threads} thread(s), {args.rounds} rounds of {args.calls} calls after {args.warmup} warm-up calls,")
         print("each cell the median over rounds (min-max):")
-        print("| side | versions | mj_steps per call | ms per plan call | us per mj_step | x mpc_py, same round |")
-        print("|---|---|---|---|---|---|")
+        print("| side | versions | mj_steps per call | ms per plan call | us per mj_step | CPU us per mj_step "
+              "| x mpc_py per mj_step, same round |")
+        print("|---|---|---|---|---|---|---|")
         for side in SIDES:
             results = [row[side] for row in rounds]
             ms = [x["us_per_call"] / 1000 for x in results]
             us = [x["us_per_mj_step"] for x in results]
+            cpu = [x["cpu_us_per_mj_step"] for x in results]
             ratios = [row[side]["us_per_mj_step"] / row["mpc_py"]["us_per_mj_step"] for row in rounds]
             versions = ", ".join(f"{k} {v}" for k, v in results[0]["versions"].items())
             steps = sorted({x["mj_steps_per_call"] for x in results})
             cells = [side, versions, ", ".join(map(str, steps))]
-            cells += [spread(ms, "{:.2f}"), spread(us, "{:.2f}"), spread(ratios, "{:.2f}")]
+            cells += [spread(ms, "{:.2f}"), spread(us, "{:.2f}"), spread(cpu, "{:.2f}"), spread(ratios, "{:.2f}")]
             print("| " + " | ".join(cells) + " |")
         print()
 
