@@ -1,6 +1,7 @@
 """judo's side of the peers benchmark: times CALLS plan calls (`Controller.update_action`)
 of judo's own CEM controller on this project's cartpole MJCF, from the hanging-at-rest
-start each time, after WARMUP untimed calls, and prints one JSON line.
+start each time, after WARMUP untimed calls, and prints one JSON line (wall and process
+CPU time).
 
 The same work per call as `mpc_py.Planner(Task("cartpole"))`: 64 rollouts, a 0.5 s
 horizon at the model's 10 ms step (judo rolls out one mj_step per control row: 50 mj_steps,

@@ -2,7 +2,7 @@
 on `mjbatch.Batch` (mjbatch steps batches of simulations in C; it ships no planner, so
 this file holds the one a user would write: numpy for the sampling, the cost and the
 refit), on this project's cartpole MJCF, from the hanging-at-rest start each time, after
-WARMUP untimed calls, and prints one JSON line.
+WARMUP untimed calls, and prints one JSON line (wall and process CPU time).
 
 The same work per call as `mpc_py.Planner(Task("cartpole"))`: a batch of N 64 simulations
 on THREADS threads; each of 2 iterations writes the start state to every row, then for

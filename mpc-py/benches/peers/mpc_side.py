@@ -1,7 +1,8 @@
 """This project's side of the peers benchmark: times CALLS `mpc_py.Planner.plan()` calls
 on the built-in cartpole at its defaults (CEM, N 64, H 25, iters 2, 2 mj_steps per control
 step: 6,400 mj_steps a call), from the hanging-at-rest start each time, after WARMUP
-untimed calls, and prints one JSON line (wall and process CPU time). mj_steps are the planner's own counter's delta.
+untimed calls, and prints one JSON line (wall and process CPU time). mj_steps are the
+planner's own counter's delta.
 
     python mpc_side.py THREADS CALLS WARMUP
 """
