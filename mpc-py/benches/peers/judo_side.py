@@ -1,7 +1,6 @@
-"""judo's side of the peers benchmark: times CALLS plan calls (`Controller.update_action`)
-of judo's own CEM controller on this project's cartpole MJCF, from the hanging-at-rest
-start each time, after WARMUP untimed calls, and prints one JSON line (wall and process
-CPU time).
+"""judo's side of the peers benchmark: plan calls (`Controller.update_action`) of judo's
+own CEM controller on this project's cartpole MJCF, from the hanging-at-rest start each
+time. Makes WARMUP untimed calls, then serves timed batches (serve.py).
 
 The same work per call as `mpc_py.Planner(Task("cartpole"))`: 64 rollouts, a 0.5 s
 horizon at the model's 10 ms step (judo rolls out one mj_step per control row: 50 mj_steps,
@@ -15,13 +14,11 @@ the rollout pool gets THREADS threads (judo starts one per rollout, 64 on 2 core
 with one MjData per thread as `mujoco.rollout` asks. mj_steps are counted in the warm-up
 calls from the rollouts' own clocks (the time column of the states judo drops).
 
-    python judo_side.py THREADS CALLS WARMUP
+    python judo_side.py THREADS WARMUP
 """
 
 import importlib.metadata
-import json
 import sys
-import time
 from pathlib import Path
 
 import mujoco
@@ -35,6 +32,7 @@ judo.tasks.base.download_and_extract_meshes = lambda **_: None  # offline: the c
 from judo.controller.controller import Controller, ControllerConfig  # noqa: E402
 from judo.optimizers.cem import CrossEntropyMethod, CrossEntropyMethodConfig  # noqa: E402
 from judo.tasks.cartpole import Cartpole  # noqa: E402
+from serve import serve  # noqa: E402
 
 MJCF = Path(__file__).resolve().parents[3] / "mpc-core/models/cartpole.xml"
 
@@ -57,7 +55,7 @@ class PoolRollout:
 
 
 def main():
-    threads, calls, warmup = map(int, sys.argv[1:4])
+    threads, warmup = map(int, sys.argv[1:3])
     np.random.seed(0)
     task = Cartpole(model_path=str(MJCF))
     optimizer = CrossEntropyMethod(CrossEntropyMethodConfig(num_rollouts=64, num_elites=6), task.nu)
@@ -79,17 +77,8 @@ def main():
     pool.counting = False
     mj_steps = pool.mj_steps // warmup
 
-    t0, c0 = time.perf_counter(), time.process_time()
-    for _ in range(calls):
-        plan()
-    us = (time.perf_counter() - t0) * 1e6 / calls
-    cpu_us = (time.process_time() - c0) * 1e6 / calls
-    print(json.dumps({
-        "side": "judo", "threads": threads, "calls": calls, "us_per_call": us,
-        "mj_steps_per_call": mj_steps, "us_per_mj_step": us / mj_steps,
-        "cpu_us_per_mj_step": cpu_us / mj_steps,
-        "versions": {"judo-rai": importlib.metadata.version("judo-rai"), "mujoco": mujoco.__version__},
-    }))
+    versions = {"judo-rai": importlib.metadata.version("judo-rai"), "mujoco": mujoco.__version__}
+    serve("judo", threads, versions, plan, mj_steps)
 
 
 if __name__ == "__main__":

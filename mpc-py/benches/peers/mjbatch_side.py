@@ -1,8 +1,8 @@
-"""mjbatch's side of the peers benchmark: times CALLS plan calls of a CEM planner written
-on `mjbatch.Batch` (mjbatch steps batches of simulations in C; it ships no planner, so
-this file holds the one a user would write: numpy for the sampling, the cost and the
-refit), on this project's cartpole MJCF, from the hanging-at-rest start each time, after
-WARMUP untimed calls, and prints one JSON line (wall and process CPU time).
+"""mjbatch's side of the peers benchmark: plan calls of a CEM planner written on
+`mjbatch.Batch` (mjbatch steps batches of simulations in C; it ships no planner, so this
+file holds the one a user would write: numpy for the sampling, the cost and the refit),
+on this project's cartpole MJCF, from the hanging-at-rest start each time. Makes WARMUP
+untimed calls, then serves timed batches (serve.py).
 
 The same work per call as `mpc_py.Planner(Task("cartpole"))`: a batch of N 64 simulations
 on THREADS threads; each of 2 iterations writes the start state to every row, then for
@@ -12,19 +12,18 @@ the mean and std (init std 1, controls clipped to the actuator's [-1, 1]); the m
 then shifted one step for the next call. mj_steps are counted in the warm-up calls from
 the simulations' own clocks (the time in each state row).
 
-    python mjbatch_side.py THREADS CALLS WARMUP
+    python mjbatch_side.py THREADS WARMUP
 """
 
 import importlib.metadata
-import json
 import sys
-import time
 from pathlib import Path
 
 import mujoco
 import numpy as np
 
 import mjbatch
+from serve import serve
 
 MJCF = Path(__file__).resolve().parents[3] / "mpc-core/models/cartpole.xml"
 N, H, ITERS, FRAME_SKIP, ELITES = 64, 25, 2, 2, 6
@@ -65,7 +64,7 @@ class Planner:
 
 
 def main():
-    threads, calls, warmup = map(int, sys.argv[1:4])
+    threads, warmup = map(int, sys.argv[1:3])
     model = mujoco.MjModel.from_xml_path(str(MJCF))
     planner = Planner(model, threads)
     planner.batch.reset()
@@ -78,17 +77,8 @@ def main():
         planner.plan(start_row)
     planner.counting = False
     mj_steps = planner.mj_steps // warmup
-    t0, c0 = time.perf_counter(), time.process_time()
-    for _ in range(calls):
-        planner.plan(start_row)
-    us = (time.perf_counter() - t0) * 1e6 / calls
-    cpu_us = (time.process_time() - c0) * 1e6 / calls
-    print(json.dumps({
-        "side": "mjbatch", "threads": threads, "calls": calls, "us_per_call": us,
-        "mj_steps_per_call": mj_steps, "us_per_mj_step": us / mj_steps,
-        "cpu_us_per_mj_step": cpu_us / mj_steps,
-        "versions": {"mjbatch": importlib.metadata.version("mjbatch"), "mujoco": mujoco.__version__},
-    }))
+    versions = {"mjbatch": importlib.metadata.version("mjbatch"), "mujoco": mujoco.__version__}
+    serve("mjbatch", threads, versions, lambda: planner.plan(start_row), mj_steps)
 
 
 if __name__ == "__main__":

@@ -1,13 +1,14 @@
 """The peers benchmark's driver (stdlib only): the same cartpole plan calls, 6,400 mj_steps
 each, through this project's `mpc_py` and through judo and mjbatch, each side in its own
-interpreter (they link different MuJoCo builds). For each thread count it runs the sides
-in turn, A B C A B C ..., for ROUNDS rounds (the machine is shared and drifts: a round's
-sides run within seconds of each other), then prints, per side, the min/median/max of
+interpreter (they link different MuJoCo builds). For each thread count it starts the three
+sides (each makes its warm-up calls), then asks them in turn, A B C A B C ..., for a batch
+of CALLS timed calls, ROUNDS times (the machine is shared and drifts: a round's three
+batches run within a second or two of each other), then prints, per side, the min/median/max of
 the time per plan call and per mj_step (wall, and the process's CPU over the same calls),
 and the median over rounds of each peer's time per mj_step divided by mpc_py's in the
 same round.
 
-    python run.py [--rounds 5] [--calls 100] [--warmup 10] [--threads 1 2]
+    python run.py [--rounds 30] [--calls 20] [--warmup 10] [--threads 1 2]
                   [--mpc-python P] [--judo-python P] [--mjbatch-python P]
 """
 
@@ -21,10 +22,18 @@ HERE = Path(__file__).resolve().parent
 SIDES = {"mpc_py": "mpc_side.py", "judo": "judo_side.py", "mjbatch": "mjbatch_side.py"}
 
 
-def run_side(python, script, threads, calls, warmup):
-    cmd = [python, str(HERE / script), str(threads), str(calls), str(warmup)]
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True, timeout=600).stdout
-    return json.loads(out.strip().splitlines()[-1])
+def start_side(python, script, threads, warmup):
+    cmd = [python, str(HERE / script), str(threads), str(warmup)]
+    return subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, text=True)
+
+
+def timed_batch(process, calls):
+    process.stdin.write(f"{calls}\n")
+    process.stdin.flush()
+    line = process.stdout.readline()
+    if not line:
+        raise SystemExit(f"a side exited early: {process.args}")
+    return json.loads(line)
 
 
 def spread(values, fmt):
@@ -33,8 +42,8 @@ def spread(values, fmt):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rounds", type=int, default=5)
-    ap.add_argument("--calls", type=int, default=100)
+    ap.add_argument("--rounds", type=int, default=30)
+    ap.add_argument("--calls", type=int, default=20)
     ap.add_argument("--warmup", type=int, default=10)
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--mpc-python", default="/var/tmp/mpc-py-venv/bin/python")
@@ -44,14 +53,20 @@ def main():
     pythons = {"mpc_py": args.mpc_python, "judo": args.judo_python, "mjbatch": args.mjbatch_python}
 
     for threads in args.threads:
+        sides = {side: start_side(pythons[side], script, threads, args.warmup) for side, script in SIDES.items()}
+        for process in sides.values():  # no batch is timed while another side still starts
+            if "ready" not in json.loads(process.stdout.readline() or "{}"):
+                raise SystemExit(f"a side did not start: {process.args}")
         rounds = []
         for r in range(args.rounds):
-            row = {side: run_side(pythons[side], script, threads, args.calls, args.warmup)
-                   for side, script in SIDES.items()}
+            row = {side: timed_batch(process, args.calls) for side, process in sides.items()}
             rounds.append(row)
             per_call = {side: round(row[side]["us_per_call"]) for side in SIDES}
             print(json.dumps({"round": r, "threads": threads, "us_per_call": per_call}), flush=True)
-        print(f"\n{threads} thread(s), {args.rounds} rounds of {args.calls} calls after {args.warmup} warm-up calls,")
+        for process in sides.values():
+            process.stdin.close()
+            process.wait(timeout=60)
+        print(f"\n{threads} thread(s), {args.rounds} rounds of {args.calls} calls (after {args.warmup} warm-up calls),")
         print("each cell the median over rounds (min-max):")
         print("| side | versions | mj_steps per call | ms per plan call | us per mj_step | CPU us per mj_step "
               "| x mpc_py per mj_step, same round |")
