@@ -3,13 +3,13 @@ each, through this project's `mpc_py` and through judo and mjbatch, each side in
 interpreter (they link different MuJoCo builds). For each thread count it starts the three
 sides (each makes its warm-up calls), then asks them in turn, A B C A B C ..., for a batch
 of CALLS timed calls, ROUNDS times (the machine is shared and drifts: a round's three
-batches run within a second or two of each other), then prints, per side, the min/median/max of
-the time per plan call and per mj_step (wall, and the process's CPU over the same calls),
-and the median over rounds of each peer's time per mj_step divided by mpc_py's in the
-same round.
+batches run within a second or two of each other), then prints, per side, the median
+(min-max) over rounds of the time per plan call and per mj_step (wall, and the process's
+CPU over the same calls), and of its time per mj_step over mpc_py's in the same round.
 
-    python run.py [--rounds 30] [--calls 20] [--warmup 10] [--threads 1 2]
-                  [--mpc-python P] [--judo-python P] [--mjbatch-python P]
+    python run.py [--rounds 40] [--calls 20] [--warmup 10] [--threads 1 2]
+                  [--mpc-python py/bin/python] [--judo-python /var/tmp/mpc-judo-venv/bin/python]
+                  [--mjbatch-python /var/tmp/mpc-peers-venv/bin/python]
 """
 
 import argparse
@@ -42,11 +42,11 @@ def spread(values, fmt):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--rounds", type=int, default=30)
+    ap.add_argument("--rounds", type=int, default=40)
     ap.add_argument("--calls", type=int, default=20)
     ap.add_argument("--warmup", type=int, default=10)
     ap.add_argument("--threads", type=int, nargs="+", default=[1, 2])
-    ap.add_argument("--mpc-python", default="/var/tmp/mpc-py-venv/bin/python")
+    ap.add_argument("--mpc-python", default="py/bin/python")
     ap.add_argument("--judo-python", default="/var/tmp/mpc-judo-venv/bin/python")
     ap.add_argument("--mjbatch-python", default="/var/tmp/mpc-peers-venv/bin/python")
     args = ap.parse_args()
