@@ -81,9 +81,17 @@ pub fn sha256_hex(text: &str) -> String {
     hex
 }
 
-/// The workspace root: the parent of this crate's directory.
+/// The workspace root: the parent of this crate's directory. Cargo names that directory
+/// at run time too (`cargo run`, `cargo test`), and that one wins: a target directory
+/// shared with another checkout can hold this crate built there, its compile-time path
+/// that checkout's.
 pub fn workspace_root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR")).parent().expect("xtask/ lives in the workspace root")
+    static ROOT: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    ROOT.get_or_init(|| {
+        let built = || std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+        let dir = std::env::var_os("CARGO_MANIFEST_DIR").map_or_else(built, std::path::PathBuf::from);
+        dir.parent().expect("xtask/ lives in the workspace root").to_path_buf()
+    })
 }
 
 fn marker<'a>(line: &'a str, open: &str, close: &str) -> Option<&'a str> {
