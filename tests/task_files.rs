@@ -247,3 +247,27 @@ fn a_push_moves_the_world_and_never_the_planners_model() {
     }
     assert!(world.qvel() != model_copy.qvel(), "the push never reached the world");
 }
+
+#[test]
+fn a_task_file_names_its_own_method_and_the_flag_still_wins() {
+    let small = ["--steps", "1", "--samples", "2", "--horizon", "3", "--no-rrd"];
+    let method = |args: &[&str]| mpc_swingup::run_json(&[args, &small].concat())["method"].clone();
+    assert_eq!(method(&["--task", "h1-balance"]), "ps", "the file's own");
+    assert_eq!(method(&["--task", "h1-balance", "--method", "mppi"]), "mppi", "the flag wins");
+    assert_eq!(method(&["--task", "go1-stand"]), "cem", "a file that names none: the chapter's");
+    assert_eq!(method(&["--task", "acrobot"]), "cem", "every built-in task: the chapter's");
+
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("dance.toml");
+    let walker = std::fs::read_to_string(task_file("walker.toml")).unwrap();
+    let model = task_file("../models/walker.xml");
+    let text = walker
+        .replace("../models/walker.xml", model.to_str().unwrap())
+        .replace("[planner]", "[planner]\nmethod = \"dance\"");
+    std::fs::write(&path, text).unwrap();
+    let out = mpc_swingup::run_mpc_in(dir.path(), &["--task-file", path.to_str().unwrap(), "--steps", "1"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("dance.toml:11: planner.method") && err.contains("unknown method `dance`"), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+}

@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use mpc_core::{run_mpc, run_random, Data, Method, Sim};
+use mpc_core::{run_mpc, run_random, Data, Sim};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -81,7 +81,7 @@ pub fn episode<'py>(
 ) -> PyResult<Bound<'py, PyDict>> {
     let task = task.task(py)?;
     let loaded = &*task.loaded;
-    let settings = Settings::resolve(&loaded.defaults, Method::Cem, settings, &EPISODE_ARGS)?;
+    let settings = Settings::resolve(&loaded.defaults, loaded.defaults.config.method, settings, &EPISODE_ARGS)?;
     let run = Run { settings, seed, steps: steps_of(loaded, steps)?, threads: threads_of(threads)? };
     let played = py.detach(|| play(loaded, &run))?;
     let out = report(py, loaded, &played)?;

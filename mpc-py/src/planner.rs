@@ -4,7 +4,7 @@
 
 use std::sync::{Arc, Mutex};
 
-use mpc_core::{Controller, Method, Model, NoiseSource, Plan, PlannerConfig, Sim, WarmStart};
+use mpc_core::{Controller, Model, NoiseSource, Plan, PlannerConfig, Sim, WarmStart};
 use numpy::{PyArray1, PyArray2, PyArray3, PyReadonlyArray1, ToPyArray};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -57,7 +57,8 @@ impl Planner {
     #[pyo3(signature = (task, *, seed = 0, threads = None, **settings))]
     fn new(task: &Task, seed: u64, threads: Option<usize>, settings: Option<&Bound<'_, PyDict>>) -> PyResult<Planner> {
         let loaded = task.loaded.clone();
-        let settings = Settings::resolve(&loaded.defaults, Method::Cem, settings, &["seed", "threads"])?;
+        let settings =
+            Settings::resolve(&loaded.defaults, loaded.defaults.config.method, settings, &["seed", "threads"])?;
         let config = settings.config.clone();
         let threads = threads_of(threads)?;
         lib(|| config.validate_for(loaded.model.nu(), loaded.model.nq()))?;

@@ -90,3 +90,9 @@ def test_std_scale_is_the_clis_flag_on_a_robot():
     assert ours["std_scale"] == "ctrl-range"
     plain = mpc_py.episode("go1-stand", seed=1, method="mppi", steps=2, threads=1, samples=4, horizon=3, init_std=0.2)
     assert "std_scale" not in plain and results(plain) != results(ours)
+
+
+def test_a_task_files_own_method_is_the_default():
+    assert mpc_py.Planner(mpc_py.Task("h1-balance")).settings["method"] == "ps"
+    assert mpc_py.Planner(mpc_py.Task("go1-stand")).settings["method"] == "cem"
+    assert mpc_py.Planner(mpc_py.Task("h1-balance"), method="mppi").settings["method"] == "mppi"

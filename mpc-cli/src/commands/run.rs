@@ -37,9 +37,9 @@ pub struct RunArgs {
     /// Seed of the planner's noise (the baseline uses its own stream of the same seed).
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
-    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean, PS keeps the best.
-    #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
-    pub method: MethodArg,
+    /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean, PS keeps the best [default: the task's; cem].
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
     #[command(flatten)]
     pub episode: EpisodeArgs,
     /// Print one JSON object instead of the table.
@@ -87,7 +87,8 @@ fn reserve_recording(args: &RunArgs) -> Result<Option<PendingFile>, String> {
 
 pub fn run(args: &RunArgs) -> Result<(), String> {
     let episode = &args.episode;
-    validated_config(episode, args.method.into())?;
+    let method = episode.method(args.method)?;
+    validated_config(episode, method)?;
     if args.plot.is_some() && episode.realtime {
         return Err("--plot draws the planner's fan-out, which a --realtime run does not record".into());
     }
@@ -133,7 +134,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         }
         None => observer,
     };
-    let played = play(&setup, episode, args.method.into(), args.seed, observer)?;
+    let played = play(&setup, episode, method, args.seed, observer)?;
     #[cfg(feature = "rerun")]
     let sent = live.map(|live| {
         let (sent, error) = live.finish();

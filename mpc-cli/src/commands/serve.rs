@@ -32,9 +32,9 @@ pub struct ServeArgs {
     /// Address to listen on (port 0 picks a free one; the bound address is printed first).
     #[arg(long, default_value = "127.0.0.1:7878")]
     pub listen: String,
-    /// How scores update the sampling mean.
-    #[arg(long, value_enum, default_value_t = MethodArg::Cem)]
-    pub method: MethodArg,
+    /// How scores update the sampling mean [default: the task's; cem].
+    #[arg(long, value_enum)]
+    pub method: Option<MethodArg>,
     /// Seed of every client's planner noise.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,
@@ -68,7 +68,7 @@ struct Request {
 }
 
 pub fn run(args: &ServeArgs) -> Result<(), String> {
-    let method: Method = args.method.into();
+    let method: Method = args.episode.method(args.method)?;
     let config = validated_config(&args.episode, method)?;
     if config.compensate_latency {
         return Err(

@@ -207,6 +207,15 @@ impl EpisodeArgs {
         Ok(self.physics.over(self.task_defaults()?.physics))
     }
 
+    /// The method `--method` names, else the task's own (a task file's `[planner] method`;
+    /// CEM, the chapter's, for every built-in task).
+    pub fn method(&self, given: Option<MethodArg>) -> Result<Method, String> {
+        Ok(match given {
+            Some(method) => method.into(),
+            None => self.task_defaults()?.config.method,
+        })
+    }
+
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
     pub fn planner_config(&self, method: Method) -> PlannerConfig {
         self.planner_config_with(method, self.preset.map(Preset::from))

@@ -63,7 +63,8 @@ impl TaskName {
 }
 
 /// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 17] = [
+pub const TASK_FILE_PLANNER_KEYS: [&str; 18] = [
+    "method",
     "horizon",
     "samples",
     "iters",
@@ -111,6 +112,7 @@ impl FileTask {
                 |x: f64| if x.is_finite() && x > 0.0 { Ok(x) } else { Err(fail(format!("a number > 0, got {x}"))) };
             let word = || value.as_str().ok_or_else(|| fail(format!("a string, got {}", shown(value))));
             match key.as_str() {
+                "method" => config.method = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "horizon" => config.horizon = count()?,
                 "samples" => config.samples = count()?,
                 "iters" => config.iters = count()?,
