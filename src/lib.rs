@@ -57,6 +57,12 @@ pub fn run_mpc_in(dir: &Path, args: &[&str]) -> Output {
     Command::new(&bin).current_dir(dir).args(args).output().expect("the mpc binary runs")
 }
 
+/// [`run_mpc_in`], its exit code, stdout and stderr as text.
+pub fn run_mpc_text(dir: &Path, args: &[&str]) -> (Option<i32>, String, String) {
+    let out = run_mpc_in(dir, args);
+    (out.status.code(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
+}
+
 /// Runs `mpc` with `args` in a fresh temporary directory (so its default recording,
 /// `outputs/ch3.9-mpc/mpc.rrd`, lands there) and returns its output.
 pub fn run_mpc(args: &[&str]) -> Output {

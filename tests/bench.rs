@@ -3,10 +3,7 @@
 //! method and thread count, and names the planner's physics it timed. Timings are not
 //! checked: they are the benchmark's to report, not a test's to judge.
 
-fn mpc(dir: &std::path::Path, args: &[&str]) -> (Option<i32>, String, String) {
-    let out = mpc_swingup::run_mpc_in(dir, args);
-    (out.status.code(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
-}
+use mpc_swingup::run_mpc_text as mpc;
 
 #[test]
 fn bench_times_a_task_files_episode_at_the_planners_own_physics() {

@@ -6,6 +6,7 @@
 use mpc_core::{
     rollout_cost, run_mpc, Cone, Data, Method, Model, PlanPhysics, PlannerConfig, Sim, Task, TaskFile, TaskName,
 };
+use mpc_swingup::run_mpc_text as mpc;
 use ndarray::Array2;
 
 fn go1_stand() -> (Model, mpc_core::FileTask) {
@@ -74,11 +75,6 @@ fn a_coarse_planner_keeps_its_bits_on_any_thread_count() {
 fn a_frame_skip_of_zero_is_refused() {
     let model = TaskName::Cartpole.model().unwrap();
     assert!(Sim::new(&model, 1).unwrap().with_frame_skip(0).is_err());
-}
-
-fn mpc(dir: &std::path::Path, args: &[&str]) -> (Option<i32>, String, String) {
-    let out = mpc_swingup::run_mpc_in(dir, args);
-    (out.status.code(), String::from_utf8_lossy(&out.stdout).into(), String::from_utf8_lossy(&out.stderr).into())
 }
 
 #[test]

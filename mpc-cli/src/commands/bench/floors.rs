@@ -16,32 +16,38 @@ pub fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((p * (sorted.len() - 1) as f64).round() as usize).min(sorted.len() - 1)]
 }
 
-/// How many calls of `call` fill about `target_s` seconds, between `min` and `max`:
-/// a heavy model is timed over fewer steps than the cartpole, which keeps its `max`.
-pub fn calls_for(target_s: f64, min: usize, max: usize, mut call: impl FnMut()) -> usize {
-    let t0 = Instant::now();
-    for _ in 0..10 {
-        call();
-    }
-    let per_call = t0.elapsed().as_secs_f64() / 10.0;
-    ((target_s / per_call.max(1e-12)) as usize).clamp(min, max)
+/// The median of three runs of `measure` (each a floor, us), the first error if any.
+pub fn median_of_three(mut measure: impl FnMut() -> mpc_core::Result<f64>) -> mpc_core::Result<f64> {
+    let mut runs = [measure()?, measure()?, measure()?];
+    Ok(median(&mut runs))
 }
 
-/// The most `mj_step`s a floor is timed over, and about how long it runs at most.
+/// How many calls of `call` fill about `target_s` seconds, between `min` and `max`:
+/// a heavy model is timed over fewer steps than the cartpole, which keeps its `max`.
+pub fn calls_for(
+    target_s: f64,
+    min: usize,
+    max: usize,
+    mut call: impl FnMut() -> mpc_core::Result<()>,
+) -> mpc_core::Result<usize> {
+    let t0 = Instant::now();
+    for _ in 0..10 {
+        call()?;
+    }
+    let per_call = t0.elapsed().as_secs_f64() / 10.0;
+    Ok(((target_s / per_call.max(1e-12)) as usize).clamp(min, max))
+}
+
+/// The most `mj_step`s a floor is timed over.
 pub const FLOOR_STEPS: usize = 200_000;
+/// About how long a floor runs at most, seconds.
 const FLOOR_SECONDS: f64 = 3.0;
 
 /// `mj_step`s to time a floor of `model` over: [`FLOOR_STEPS`], or fewer for a model
 /// whose step takes long enough that those would run past a few seconds.
 pub fn floor_steps(model: &Model) -> mpc_core::Result<usize> {
     let mut data = Data::new(model)?;
-    let mut failed = None;
-    let n = calls_for(FLOOR_SECONDS, 5_000, FLOOR_STEPS, || {
-        if let Err(e) = data.step(10) {
-            failed.get_or_insert(e);
-        }
-    });
-    failed.map_or(Ok(n), Err)
+    calls_for(FLOOR_SECONDS, 5_000, FLOOR_STEPS, || data.step(10))
 }
 
 /// The floor: `n` `mj_step`s on one data in MuJoCo's own C loop, us per step.

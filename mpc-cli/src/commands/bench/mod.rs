@@ -16,7 +16,9 @@ use ndarray::Array2;
 
 mod floors;
 mod python_reference;
-use floors::{calls_for, episode_floor_us, floor_steps, floor_us, forward_floor_us, median, percentile};
+use floors::{
+    calls_for, episode_floor_us, floor_steps, floor_us, forward_floor_us, median, median_of_three, percentile,
+};
 use python_reference::{model_file, python_episode_s};
 
 use crate::episode_args::{MethodArg, PlanPhysicsArgs};
@@ -119,16 +121,14 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     // The loaded release is the built one: the first model load checked it.
     outln!("MuJoCo {}", mpc_core::engine::loaded_version());
     let floor_n = floor_steps(model).map_err(err)?;
-    let floor = (0..3).map(|_| floor_us(model, task, floor_n)).collect::<Result<Vec<_>, _>>().map_err(err)?;
-    let floor = median(&mut floor.clone());
+    let floor = median_of_three(|| floor_us(model, task, floor_n)).map_err(err)?;
     outln!("floor: mj_step in a C loop                {floor:8.3} us per step");
     // The planner's own model steps at its own cost; without planning physics of its own it is the world's.
     let plan_floor = if setup.physics.is_none() {
         floor
     } else {
         let n = floor_steps(plan_model).map_err(err)?;
-        let floors = (0..3).map(|_| floor_us(plan_model, task, n)).collect::<Result<Vec<_>, _>>().map_err(err)?;
-        let plan_floor = median(&mut floors.clone());
+        let plan_floor = median_of_three(|| floor_us(plan_model, task, n)).map_err(err)?;
         let physics = PlanPhysicsJson::new(&setup.physics).map(|p| p.line()).unwrap_or_default();
         outln!("{} ({} physics steps a control step)", physics.trim_start(), setup.plan_frame_skip()?);
         outln!("floor: mj_step of the planner's model     {plan_floor:8.3} us per step");
@@ -138,28 +138,24 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         let (mut env, mut sim) = (Data::new(model).map_err(err)?, setup.planner_sim(1)?);
         run_mpc(&mut env, &mut sim, task, &config, steps, 0, &mut ()).map_err(err)?
     };
-    let path_floors = (0..3).map(|_| episode_floor_us(model, task, &path, floor_n));
-    let path_floor = median(&mut path_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
+    let path_floor = median_of_three(|| episode_floor_us(model, task, &path, floor_n)).map_err(err)?;
     outln!("floor along the episode's own path        {path_floor:8.3} us per step  (its actions replayed)");
+    // The planner's rollouts along the path: the world's own model's path floor, or a
+    // model of its own (which has no path of its own) at its C loop's floor.
+    let plan_path_floor = if setup.physics.is_none() { path_floor } else { plan_floor };
 
     let (start, at) = match choice.builtin() {
         Some(_) => (mid_swing(model, task).map_err(err)?, "a mid-swing state"),
         None => (mid_path(model, task, &path).map_err(err)?, "the path's midpoint"),
     };
-    let forward_floors = (0..3).map(|_| forward_floor_us(plan_model, &start, floor_n));
-    let forward_floor = median(&mut forward_floors.collect::<Result<Vec<_>, _>>().map_err(err)?);
+    let forward_floor = median_of_three(|| forward_floor_us(plan_model, &start, floor_n)).map_err(err)?;
     outln!("floor: mj_forward at {at:20} {forward_floor:8.3} us per call");
     let seq = Array2::from_shape_fn((h, nu), |(t, _)| (0.4 * t as f64).sin());
     let one = setup.planner_sim(1)?;
     let planning = one.planning_task(task);
     let mut data = Data::new(plan_model).map_err(err)?;
-    let mut failed = None;
-    let reps = calls_for(2.0, 50, 2000, || {
-        if let Err(e) = rollout_cost(&mut data, &planning, &start, seq.view()) {
-            failed.get_or_insert(e);
-        }
-    });
-    failed.map_or(Ok(()), Err).map_err(err)?;
+    let reps =
+        calls_for(2.0, 50, 2000, || rollout_cost(&mut data, &planning, &start, seq.view()).map(drop)).map_err(err)?;
     let t0 = Instant::now();
     for _ in 0..reps {
         rollout_cost(&mut data, &planning, &start, seq.view()).map_err(err)?;
@@ -227,8 +223,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
             last_s = s;
             // Each physics step at its own model's floor: the planner's and the world's.
             let floor_s = 1e-6 * (sim_steps as f64 * plan_floor + (mj_steps - sim_steps) as f64 * floor);
-            let path_s = 1e-6 * (sim_steps as f64 * plan_floor + (mj_steps - sim_steps) as f64 * path_floor);
-            let path_s = if setup.physics.is_none() { 1e-6 * mj_steps as f64 * path_floor } else { path_s };
+            let path_s = 1e-6 * (sim_steps as f64 * plan_path_floor + (mj_steps - sim_steps) as f64 * path_floor);
             outln!(
                 "episode {method:4} {threads} thread(s): {s:.3} s  {mj_steps} mj_steps  {us:.3} us per mj_step  {:.2}x (mj_steps x floor), {:.2}x along the path, {:.2}x with its {forwards} mj_forwards{speedup}",
                 s / floor_s,
