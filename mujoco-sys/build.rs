@@ -89,6 +89,10 @@ fn main() {
     if declares("mjmodel.h", "nactuator;") {
         shim.define("MJSHIM_NACTUATOR", None);
     }
+    // Texture roles (3.x and 4.x): mjtype.h declares them in 3.17 and 4.0.1.
+    if declares("mjtype.h", "mjNTEXROLE") || declares("mjmodel.h", "mjNTEXROLE") {
+        shim.define("MJSHIM_TEXTURE_ROLES", None);
+    }
     shim.compile("mujoco_shim");
 
     // bindgen loads libclang at run time and panics when it is missing: turn that into

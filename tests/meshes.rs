@@ -45,3 +45,33 @@ fn a_mesh_geom_names_its_mesh_and_a_geom_its_group() {
 fn a_mesh_the_model_does_not_have_is_a_panic() {
     Model::from_xml_str("mesh_cart.xml", CART).unwrap().mesh(2);
 }
+
+/// Materials colour geoms as MuJoCo's own viewer colours them: Menagerie's robots give
+/// their visual meshes a material and no `rgba` of their own. Checked on every MuJoCo the
+/// suite runs, whose materials keep their texture ids in two layouts.
+#[test]
+fn a_geom_takes_its_materials_colour_unless_it_sets_its_own() {
+    let xml = r#"<mujoco>
+      <asset>
+        <material name="dark" rgba="0.2 0.2 0.2 1"/>
+        <texture name="grid" type="2d" builtin="checker" rgb1="1 1 1" rgb2="0 0 0" width="8" height="8"/>
+        <material name="gridded" texture="grid" rgba="0.9 0.8 0.7 1"/>
+      </asset>
+      <worldbody>
+        <geom name="plain" type="sphere" size="0.1"/>
+        <geom name="own" type="sphere" size="0.1" rgba="1 0 0 1"/>
+        <geom name="dressed" type="sphere" size="0.1" material="dark"/>
+        <geom name="dressed but red" type="sphere" size="0.1" material="dark" rgba="1 0 0 1"/>
+        <geom name="textured" type="sphere" size="0.1" material="gridded"/>
+      </worldbody>
+    </mujoco>"#;
+    let model = Model::from_xml_str("materials.xml", xml).unwrap();
+    let geoms = model.geoms();
+    let rgba = |name: &str| geoms.iter().find(|g| g.name.as_deref() == Some(name)).unwrap().rgba;
+    assert_eq!(rgba("plain"), [0.5, 0.5, 0.5, 1.0]);
+    assert_eq!(rgba("own"), [1.0, 0.0, 0.0, 1.0]);
+    assert_eq!(rgba("dressed"), [0.2, 0.2, 0.2, 1.0]);
+    assert_eq!(rgba("dressed but red"), [1.0, 0.0, 0.0, 1.0]);
+    // Textures are not drawn: a textured material's geom keeps its own colour.
+    assert_eq!(rgba("textured"), [0.5, 0.5, 0.5, 1.0]);
+}

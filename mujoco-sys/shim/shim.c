@@ -113,6 +113,19 @@ long long mjshim_actuator_count(const mjModel* m) {
 #endif
 }
 
+int mjshim_material_has_texture(const mjModel* m, int mat) {
+#ifdef MJSHIM_TEXTURE_ROLES
+  for (int role = 0; role < mjNTEXROLE; role++) {
+    if (m->mat_texid[mat * mjNTEXROLE + role] >= 0) {
+      return 1;
+    }
+  }
+  return 0;
+#else
+  return m->mat_texid[mat] >= 0;
+#endif
+}
+
 int mjshim_copy_model(const mjModel* m, mjModel** out) {
   *out = NULL;
   GUARDED(*out = mj_copyModel(NULL, m), (void)0);

@@ -41,4 +41,8 @@ int mjshim_set_const(mjModel* m, mjData* d);
 // scalar controls), else `nu`.
 long long mjshim_actuator_count(const mjModel* m);
 
+// Whether material `mat` (0 <= mat < nmat) has a texture: 2.x keeps one texture id a
+// material, 3.x and 4.x one for each texture role (mjNTEXROLE of them).
+int mjshim_material_has_texture(const mjModel* m, int mat);
+
 #endif

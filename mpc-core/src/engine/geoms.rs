@@ -39,7 +39,10 @@ pub struct Geom {
     pub shape: GeomShape,
     /// Its size parameters (see [`GeomShape`]).
     pub size: [f64; 3],
-    /// Its colour, red, green, blue and alpha in [0, 1].
+    /// Its colour, red, green, blue and alpha in [0, 1], as MuJoCo's own viewer picks it:
+    /// its material's colour when it has a material and leaves its own `rgba` at the
+    /// default (0.5, 0.5, 0.5, 1), else its own. Textures are not drawn, so a geom whose
+    /// material has a texture (a checkered floor) keeps its own colour.
     pub rgba: [f32; 4],
     /// The body it is fixed to; 0 is the world (the geom never moves).
     pub body: usize,
@@ -61,18 +64,50 @@ impl Model {
         let data_ids = self.int_slice(self.raw().geom_dataid, n);
         let groups = self.int_slice(self.raw().geom_group, n);
         let sizes = self.num_slice(self.raw().geom_size, 3 * n);
-        // SAFETY: geom_rgba holds 4 x ngeom floats, allocated with the model.
-        let rgba = unsafe { slice_or_empty(self.raw().geom_rgba, 4 * n as usize) };
+        let materials = self.int_slice(self.raw().geom_matid, n);
+        let untextured = |m: usize| !self.material_has_texture(m);
+        // SAFETY: geom_rgba holds 4 x ngeom floats and mat_rgba 4 x nmat, allocated with the model.
+        let (rgba, material_rgba) = unsafe {
+            (
+                slice_or_empty(self.raw().geom_rgba, 4 * n as usize),
+                slice_or_empty(self.raw().mat_rgba, 4 * self.raw().nmat as usize),
+            )
+        };
         (0..n as usize)
             .map(|i| Geom {
                 name: self.id_to_name(sys::mjOBJ_GEOM, i),
                 shape: shape_of(kinds[i], data_ids[i]),
                 size: std::array::from_fn(|k| sizes[3 * i + k]),
-                rgba: std::array::from_fn(|k| rgba[4 * i + k]),
+                rgba: shown_rgba(&rgba[4 * i..4 * i + 4], materials[i], material_rgba, untextured),
                 body: bodies[i] as usize,
                 group: groups[i],
             })
             .collect()
+    }
+}
+
+/// MuJoCo's viewer's rule (`setMaterial` in its visualizer): the geom's own colour when it
+/// differs from the default or it has no material, else the material's; here also its own
+/// when the material has a texture, which is not drawn.
+fn shown_rgba(own: &[f32], material: i32, material_rgba: &[f32], untextured: impl Fn(usize) -> bool) -> [f32; 4] {
+    let own: [f32; 4] = std::array::from_fn(|k| own[k]);
+    match usize::try_from(material) {
+        Ok(m) if own == DEFAULT_GEOM_RGBA && untextured(m) => std::array::from_fn(|k| material_rgba[4 * m + k]),
+        _ => own,
+    }
+}
+
+/// A geom's `rgba` when its MJCF sets none.
+const DEFAULT_GEOM_RGBA: [f32; 4] = [0.5, 0.5, 0.5, 1.0];
+
+impl Model {
+    /// Whether material `m` has a texture (of any role, on 3.x and 4.x).
+    fn material_has_texture(&self, m: usize) -> bool {
+        let n = self.raw().nmat as usize;
+        assert!(m < n, "material {m} out of range ({n} of them)");
+        // SAFETY: m is a material of this model, which outlives the call; the shim reads
+        // only that material's texture ids.
+        unsafe { sys::mjshim_material_has_texture(self.raw(), m as i32) != 0 }
     }
 }
 
