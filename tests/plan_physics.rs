@@ -145,7 +145,7 @@ fn a_task_file_sets_the_planners_physics_and_a_bad_one_is_named() {
         ("plan-timestep = 0.003", "stand.toml:12: planner.plan-timestep: "),
         (
             "plan-cone = \"round\"",
-            "stand.toml:12: planner.plan-cone: invalid configuration: `round` is not a friction cone",
+            "stand.toml:12: planner.plan-cone: invalid configuration: unknown friction cone `round` (expected pyramidal or elliptic)",
         ),
         ("plan-impratio = 0", "stand.toml:12: planner.plan-impratio: a number > 0, got 0"),
     ] {

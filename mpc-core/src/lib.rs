@@ -46,6 +46,7 @@
 pub mod control;
 pub mod engine;
 pub mod error;
+mod named;
 pub mod planner;
 pub mod task;
 

@@ -10,7 +10,8 @@ use super::model::Model;
 use crate::error::{Error, Result};
 
 /// MuJoCo's friction cone (`opt.cone`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, strum::IntoStaticStr, strum::VariantArray)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Cone {
     /// Pyramidal: cheaper, the contact forces a little less exact.
     Pyramidal,
@@ -21,21 +22,14 @@ pub enum Cone {
 impl Cone {
     /// The name the CLI and task files use: `pyramidal` or `elliptic`.
     pub fn name(self) -> &'static str {
-        match self {
-            Cone::Pyramidal => "pyramidal",
-            Cone::Elliptic => "elliptic",
-        }
+        self.into()
     }
 }
 
 impl std::str::FromStr for Cone {
     type Err = Error;
     fn from_str(s: &str) -> Result<Cone> {
-        match s {
-            "pyramidal" => Ok(Cone::Pyramidal),
-            "elliptic" => Ok(Cone::Elliptic),
-            other => Err(Error::InvalidConfig(format!("`{other}` is not a friction cone (pyramidal or elliptic)"))),
-        }
+        crate::named::parse_named(s, "friction cone")
     }
 }
 

@@ -1,14 +1,15 @@
 //! The planner's settings: the chapter's defaults, and validation before any work.
 
-use std::fmt;
 use std::str::FromStr;
 
 use crate::error::{Error, Result};
+use crate::named::parse_named;
 use crate::planner::noise::kind::NoiseKind;
 use crate::planner::spline::{Interp, Spline};
 
 /// How the scores update the sampling distribution: the one place CEM and MPPI differ.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Method {
     /// Cross-entropy method: refit a Gaussian to the elite fraction.
     #[default]
@@ -22,34 +23,20 @@ pub enum Method {
 impl Method {
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
-        match self {
-            Method::Cem => "cem",
-            Method::Mppi => "mppi",
-            Method::Ps => "ps",
-        }
-    }
-}
-
-impl fmt::Display for Method {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        self.into()
     }
 }
 
 impl FromStr for Method {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "cem" => Ok(Method::Cem),
-            "mppi" => Ok(Method::Mppi),
-            "ps" => Ok(Method::Ps),
-            _ => Err(Error::InvalidConfig(format!("unknown method `{s}` (expected cem, mppi or ps)"))),
-        }
+        parse_named(s, "method")
     }
 }
 
 /// What [`PlannerConfig::init_std`] is measured in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
 pub enum StdScale {
     /// In each actuator's own units, the same for all (the chapter's).
     #[default]
@@ -63,27 +50,14 @@ pub enum StdScale {
 impl StdScale {
     /// The name used on the command line, in task files and in JSON.
     pub fn name(self) -> &'static str {
-        match self {
-            StdScale::Uniform => "uniform",
-            StdScale::CtrlRange => "ctrl-range",
-        }
-    }
-}
-
-impl fmt::Display for StdScale {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        self.into()
     }
 }
 
 impl FromStr for StdScale {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "uniform" => Ok(StdScale::Uniform),
-            "ctrl-range" => Ok(StdScale::CtrlRange),
-            _ => Err(Error::InvalidConfig(format!("unknown std scale `{s}` (expected uniform or ctrl-range)"))),
-        }
+        parse_named(s, "std scale")
     }
 }
 

@@ -1,16 +1,17 @@
 //! Named bundles of planner settings: the chapter's, and the few-rollout ones measured
 //! by `mpc budget` (see docs/fewer-rollouts.md).
 
-use std::fmt;
 use std::str::FromStr;
 
 use crate::error::{Error, Result};
+use crate::named::parse_named;
 use crate::planner::config::{Method, PlannerConfig};
 use crate::planner::noise::kind::NoiseKind;
 use crate::planner::spline::Interp;
 
 /// A named configuration; [`Preset::config`] gives it for a method.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Preset {
     /// The chapter's defaults: N 64, H 25, iters 2, white noise, no memory.
     Chapter,
@@ -23,16 +24,9 @@ pub enum Preset {
 }
 
 impl Preset {
-    /// Every preset, in the order `mpc budget` lists them.
-    pub const ALL: [Preset; 3] = [Preset::Chapter, Preset::Spline, Preset::Icem];
-
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
-        match self {
-            Preset::Chapter => "chapter",
-            Preset::Spline => "spline",
-            Preset::Icem => "icem",
-        }
+        self.into()
     }
 
     /// The preset's settings for `method`.
@@ -59,19 +53,10 @@ impl Preset {
     }
 }
 
-impl fmt::Display for Preset {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 impl FromStr for Preset {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        Preset::ALL
-            .into_iter()
-            .find(|p| p.name() == s)
-            .ok_or_else(|| Error::InvalidConfig(format!("unknown preset `{s}` (expected chapter, spline or icem)")))
+        parse_named(s, "preset")
     }
 }
 
@@ -82,7 +67,7 @@ mod tests {
     #[test]
     fn presets_are_valid_and_the_chapters_is_the_default() {
         assert_eq!(Preset::Chapter.config(Method::Cem), PlannerConfig::default());
-        for preset in Preset::ALL {
+        for &preset in <Preset as strum::VariantArray>::VARIANTS {
             for method in [Method::Cem, Method::Mppi, Method::Ps] {
                 let c = preset.config(method);
                 c.validate().unwrap();

@@ -2,15 +2,16 @@
 //! held (`zero`) or joined by straight lines (`linear`) in between. The search then looks
 //! for K x nu numbers instead of H x nu, and every plan it tries is smooth.
 
-use std::fmt;
 use std::str::FromStr;
 
 use ndarray::{Array2, Array3, ArrayView2, ArrayView3, Axis};
 
 use crate::error::{Error, Result};
+use crate::named::parse_named;
 
 /// How the actions between two knots are filled in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
 pub enum Interp {
     /// Zero-order hold: a knot's value holds until the next knot.
     Zero,
@@ -22,27 +23,14 @@ pub enum Interp {
 impl Interp {
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
-        match self {
-            Interp::Zero => "zero",
-            Interp::Linear => "linear",
-        }
-    }
-}
-
-impl fmt::Display for Interp {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
+        self.into()
     }
 }
 
 impl FromStr for Interp {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "zero" => Ok(Interp::Zero),
-            "linear" => Ok(Interp::Linear),
-            _ => Err(Error::InvalidConfig(format!("unknown interpolation `{s}` (expected zero or linear)"))),
-        }
+        parse_named(s, "interpolation")
     }
 }
 

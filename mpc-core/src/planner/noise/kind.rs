@@ -1,15 +1,16 @@
 //! Which seeded source a run draws from, by name: the chapter's white noise, or colored.
 
-use std::fmt;
 use std::str::FromStr;
 
 use crate::error::{Error, Result};
+use crate::named::parse_named;
 use crate::planner::noise::colored::ColoredNoise;
 use crate::planner::noise::source::NoiseSource;
 use crate::planner::noise::white::SeededNoise;
 
 /// Which seeded source [`crate::run_mpc`] draws from (`PlannerConfig::noise`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
 pub enum NoiseKind {
     /// Independent standard normals, [`SeededNoise`]: the chapter's.
     #[default]
@@ -21,10 +22,7 @@ pub enum NoiseKind {
 impl NoiseKind {
     /// The lower-case name used on the command line and in JSON.
     pub fn name(self) -> &'static str {
-        match self {
-            NoiseKind::White => "white",
-            NoiseKind::Colored => "colored",
-        }
+        self.into()
     }
 
     /// The source of this kind for `seed` (`beta` is the colored spectrum's exponent).
@@ -36,19 +34,9 @@ impl NoiseKind {
     }
 }
 
-impl fmt::Display for NoiseKind {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str(self.name())
-    }
-}
-
 impl FromStr for NoiseKind {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self> {
-        match s {
-            "white" => Ok(NoiseKind::White),
-            "colored" => Ok(NoiseKind::Colored),
-            _ => Err(Error::InvalidConfig(format!("unknown noise `{s}` (expected white or colored)"))),
-        }
+        parse_named(s, "noise")
     }
 }
