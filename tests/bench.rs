@@ -1,7 +1,8 @@
 //! `mpc bench` on a task file with the planner's own physics: it times the episode the
 //! run would play (the same `mj_step`s as `mpc --json` counts), writes one CSV row per
 //! method and thread count, and names the planner's physics it timed. Timings are not
-//! checked: they are the benchmark's to report, not a test's to judge.
+//! checked: they are the benchmark's to report, not a test's to judge; only that an
+//! episode takes at least the time it spent inside MuJoCo.
 
 use mpc_swingup::run_mpc_text as mpc;
 
@@ -20,6 +21,14 @@ fn bench_times_a_task_files_episode_at_the_planners_own_physics() {
     assert_eq!(code, Some(0), "{err}");
     assert!(out.contains("plan physics: timestep 0.01 s, pyramidal cone (2 physics steps a control step)"), "{out}");
     assert!(out.contains("floor: mj_step of the planner's model"), "{out}");
+    // every timed episode weighed against its own time inside MuJoCo: never less than it
+    let inside: Vec<f64> = out
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("measured inside the same episodes: "))
+        .map(|l| l.split('x').next().unwrap().parse().unwrap())
+        .collect();
+    assert_eq!(inside.len(), 4, "{out}");
+    assert!(inside.iter().all(|r| (1.0..100.0).contains(r)), "{inside:?}");
 
     // the bench's episodes are the run's: the same physics steps, the planner's at 10 ms
     let rows = std::fs::read_to_string(&csv).unwrap();

@@ -230,3 +230,28 @@ fn an_observer_sees_every_iteration_with_the_planners_own_numbers() {
     assert!(seen.iterations.iter().all(|i| i.2), "every reported mean is the update of what was reported");
     assert_eq!(seen.iterations[2].1, planned.mean, "the last iteration's mean is the plan");
 }
+
+#[test]
+fn timing_the_engine_changes_no_bit_and_counts_only_once_asked() {
+    let model = cartpole();
+    let task = Cartpole::new(&model).unwrap();
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let start = world.snapshot();
+    let seq = sequence(25, 0.5);
+
+    let mut plain = Data::new(&model).unwrap();
+    let plain_cost = rollout_cost(&mut plain, &task, &start, seq.view()).unwrap();
+    assert_eq!(plain.engine_time(), None);
+
+    let mut timed = Data::new(&model).unwrap();
+    timed.time_engine();
+    let timed_cost = rollout_cost(&mut timed, &task, &start, seq.view()).unwrap();
+    assert_eq!(plain_cost.to_bits(), timed_cost.to_bits());
+    assert_eq!(plain.snapshot(), timed.snapshot());
+    // 25 control steps of 2 mj_steps, and the restore's one mj_forward, each timed
+    let time = timed.engine_time().expect("asked for");
+    assert!(time.step > std::time::Duration::ZERO && time.forward > std::time::Duration::ZERO, "{time:?}");
+    timed.step(1).unwrap();
+    assert!(timed.engine_time().unwrap().step > time.step, "another step adds its time");
+}

@@ -59,7 +59,7 @@ pub use control::episode::{advance_world, run_mpc, run_mpc_with, run_random, Epi
 pub use control::identify::{run_mpc_identifying, Identified, Identify};
 pub use control::latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
-pub use engine::{Cone, Data, Geom, GeomShape, Mesh, Mocap, Model, Parameter, Sensor, State};
+pub use engine::{Cone, Data, EngineTime, Geom, GeomShape, Mesh, Mocap, Model, Parameter, Sensor, State};
 pub use error::{Error, Result};
 pub use planner::config::{Method, PlannerConfig, StdScale};
 pub use planner::ensemble::Risk;

@@ -3,6 +3,7 @@
 
 use std::ops::Deref;
 use std::ptr::NonNull;
+use std::time::{Duration, Instant};
 
 use mujoco_sys as sys;
 
@@ -35,6 +36,32 @@ pub struct Data<M: Deref<Target = Model>> {
     ptr: NonNull<sys::mjData>,
     mj_steps: u64,
     mj_forwards: u64,
+    /// Time inside MuJoCo's `mj_step` and `mj_forward`, once [`Data::time_engine`] asks.
+    engine_time: Option<EngineTime>,
+}
+
+/// Wall time spent inside MuJoCo by one [`Data`] (or summed over several), measured
+/// around each call: what a benchmark weighs the rest of the work against, on the very
+/// states the work visited.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EngineTime {
+    /// Inside `mj_step` calls.
+    pub step: Duration,
+    /// Inside `mj_forward` calls (a rollout's restore runs one).
+    pub forward: Duration,
+}
+
+impl std::iter::Sum for EngineTime {
+    fn sum<I: Iterator<Item = EngineTime>>(times: I) -> EngineTime {
+        times.fold(EngineTime::default(), |a, b| a + b)
+    }
+}
+
+impl std::ops::Add for EngineTime {
+    type Output = EngineTime;
+    fn add(self, other: EngineTime) -> EngineTime {
+        EngineTime { step: self.step + other.step, forward: self.forward + other.forward }
+    }
 }
 
 // SAFETY: the mjData is owned exclusively by this value; moving it to another thread
@@ -65,7 +92,7 @@ impl<M: Deref<Target = Model>> Data<M> {
         // catches an allocation error raised by mj_makeData.
         let rc = unsafe { sys::mjshim_make_data(model.ptr.as_ptr(), &mut raw) };
         match NonNull::new(raw) {
-            Some(ptr) if rc == 0 => Ok(Data { model, ptr, mj_steps: 0, mj_forwards: 0 }),
+            Some(ptr) if rc == 0 => Ok(Data { model, ptr, mj_steps: 0, mj_forwards: 0, engine_time: None }),
             _ => Err(Error::Mujoco(last_error())),
         }
     }
@@ -99,6 +126,17 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// [`Data::forward`] and [`Data::restore`] (the ones inside `mj_step` are its own).
     pub fn mj_forwards(&self) -> u64 {
         self.mj_forwards
+    }
+
+    /// From now on, times every `mj_step` and `mj_forward` call (off by default: two
+    /// clock reads a call, nothing else changes; the states are the same bits).
+    pub fn time_engine(&mut self) {
+        self.engine_time.get_or_insert_with(EngineTime::default);
+    }
+
+    /// The time spent inside MuJoCo since [`Data::time_engine`]; `None` if never asked.
+    pub fn engine_time(&self) -> Option<EngineTime> {
+        self.engine_time
     }
 
     /// Positions, length `nq`.
@@ -178,9 +216,13 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// Advances the physics `nstep` times with the current controls.
     pub fn step(&mut self, nstep: usize) -> Result<()> {
         let n = i32::try_from(nstep).map_err(|_| Error::InvalidConfig(format!("{nstep} steps in one call")))?;
+        let t0 = self.engine_time.map(|_| Instant::now());
         // SAFETY: model and data are valid and belong together (the data holds its
         // model); the guard turns a MuJoCo error into rc = 1 and resets the data.
         let rc = unsafe { sys::mjshim_step(self.model.ptr.as_ptr(), self.ptr.as_ptr(), n) };
+        if let (Some(t0), Some(time)) = (t0, &mut self.engine_time) {
+            time.step += t0.elapsed();
+        }
         self.mj_steps += nstep as u64;
         if rc == 0 {
             Ok(())
@@ -191,8 +233,12 @@ impl<M: Deref<Target = Model>> Data<M> {
 
     /// Recomputes every derived quantity (positions of bodies, sites, ...) from the state.
     pub fn forward(&mut self) -> Result<()> {
+        let t0 = self.engine_time.map(|_| Instant::now());
         // SAFETY: as in step.
         let rc = unsafe { sys::mjshim_forward(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
+        if let (Some(t0), Some(time)) = (t0, &mut self.engine_time) {
+            time.forward += t0.elapsed();
+        }
         self.mj_forwards += 1;
         if rc == 0 {
             Ok(())

@@ -24,7 +24,7 @@ pub mod options;
 pub mod readouts;
 pub mod tangent;
 
-pub use data::{Data, State};
+pub use data::{Data, EngineTime, State};
 pub use ffi::{built_version, loaded_version};
 pub use geoms::{Geom, GeomShape};
 pub use meshes::Mesh;

@@ -13,7 +13,7 @@ use std::sync::Mutex;
 
 use ndarray::{ArrayView2, ArrayView3, Axis};
 
-use crate::engine::data::{Data, State};
+use crate::engine::data::{Data, EngineTime, State};
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
 use crate::planner::ensemble::Risk;
@@ -165,6 +165,17 @@ impl<M: Deref<Target = Model>> Sim<M> {
     /// gradient step's finite differences of the cost).
     pub fn mj_forwards(&self) -> u64 {
         self.workers.iter().flatten().map(Data::mj_forwards).sum()
+    }
+
+    /// Times every worker's `mj_step` and `mj_forward` calls from now on ([`Data::time_engine`]).
+    pub fn time_engine(&mut self) {
+        self.workers.iter_mut().flatten().for_each(Data::time_engine);
+    }
+
+    /// The time all workers spent inside MuJoCo, summed over them (so up to `threads`
+    /// times the wall time); `None` unless [`Sim::time_engine`] was called.
+    pub fn engine_time(&self) -> Option<EngineTime> {
+        self.workers.iter().flatten().map(Data::engine_time).sum()
     }
 
     /// The first worker's data (of the first member): the sim of a single-threaded planner.

@@ -14,8 +14,10 @@ use mpc_core::{
 };
 use ndarray::Array2;
 
+mod engine_share;
 mod floors;
 mod python_reference;
+use engine_share::EngineShare;
 use floors::{
     calls_for, episode_floor_us, floor_steps, floor_us, forward_floor_us, median, median_of_three, percentile,
 };
@@ -207,14 +209,23 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
         for &threads in &args.threads {
             let mut times = Vec::new();
             let (mut mj_steps, mut sim_steps, mut forwards) = (0, 0, 0);
+            let mut inside = Vec::new();
             for _ in 0..args.repeats {
                 let mut env = Data::new(model).map_err(err)?;
                 let mut sim = setup.planner_sim(threads)?;
+                if !chapter {
+                    env.time_engine();
+                    sim.time_engine();
+                }
                 let t0 = Instant::now();
                 let ep = run_mpc(&mut env, &mut sim, task, &config, steps, 0, &mut ()).map_err(err)?;
-                times.push(t0.elapsed().as_secs_f64());
+                let s = t0.elapsed().as_secs_f64();
+                times.push(s);
                 (mj_steps, sim_steps) = (ep.sim_mj_steps + ep.env_mj_steps, ep.sim_mj_steps);
                 forwards = sim.mj_forwards();
+                if let (Some(world), Some(planner)) = (env.engine_time(), sim.engine_time()) {
+                    inside.push(EngineShare::of(s, world, planner, threads));
+                }
             }
             let s = median(&mut times);
             let us = 1e6 * s / mj_steps as f64;
@@ -231,6 +242,13 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
                 s / (path_s + forwards as f64 * forward_floor * 1e-6)
             );
             rows += &format!("{},{implementation},{method},{threads},{s:.6},{mj_steps},{us:.4}\n", args.tier);
+            if let Some(share) = EngineShare::median(inside) {
+                outln!(
+                    "  measured inside the same episodes: {:.2}x the time in its mj_steps, {:.2}x with its mj_forwards (each thread's share)",
+                    share.over_steps,
+                    share.over_engine
+                );
+            }
         }
         if let Some(python) = args.python.as_ref().filter(|_| chapter) {
             let model_file = model_file(&setup.source)?;
