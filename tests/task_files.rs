@@ -254,7 +254,8 @@ fn a_task_file_names_its_own_method_and_the_flag_still_wins() {
     let method = |args: &[&str]| mpc_swingup::run_json(&[args, &small].concat())["method"].clone();
     assert_eq!(method(&["--task", "h1-balance"]), "ps", "the file's own");
     assert_eq!(method(&["--task", "h1-balance", "--method", "mppi"]), "mppi", "the flag wins");
-    assert_eq!(method(&["--task", "go1-stand"]), "cem", "a file that names none: the chapter's");
+    assert_eq!(method(&["--task", "go1-stand"]), "ps", "the file's own");
+    assert_eq!(method(&["--task", "walker-file", "--knots", "2"]), "cem", "a file that names none: the chapter's");
     assert_eq!(method(&["--task", "acrobot"]), "cem", "every built-in task: the chapter's");
 
     let dir = tempfile::tempdir().unwrap();

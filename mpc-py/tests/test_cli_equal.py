@@ -94,5 +94,6 @@ def test_std_scale_is_the_clis_flag_on_a_robot():
 
 def test_a_task_files_own_method_is_the_default():
     assert mpc_py.Planner(mpc_py.Task("h1-balance")).settings["method"] == "ps"
-    assert mpc_py.Planner(mpc_py.Task("go1-stand")).settings["method"] == "cem"
+    assert mpc_py.Planner(mpc_py.Task("go1-stand")).settings["method"] == "ps"
+    assert mpc_py.Planner(mpc_py.Task("walker-file")).settings["method"] == "cem"
     assert mpc_py.Planner(mpc_py.Task("h1-balance"), method="mppi").settings["method"] == "mppi"
