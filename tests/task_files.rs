@@ -227,6 +227,10 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
             && text.find("cartpole") < text.find("go1-stand"),
         "{text}"
     );
+    // a task that plans with another method than the chapter's CEM says so
+    let says_ps = |name: &str| text.lines().find(|l| l.starts_with(&format!("{name} "))).unwrap().contains("  ps  ");
+    assert!(says_ps("h1-balance") && says_ps("go1-stand"), "{text}");
+    assert!(!says_ps("walker-file") && !says_ps("cartpole"), "{text}");
 }
 
 #[test]

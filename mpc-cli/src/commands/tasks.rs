@@ -27,11 +27,15 @@ pub fn run(_: &TasksArgs) -> Result<(), String> {
     Ok(())
 }
 
-/// One task's line: its name, episode length, horizon, knots and gradient steps, and summary.
+/// One task's line: its name, episode length, horizon, knots, gradient steps and method
+/// (where it is not the chapter's CEM), and summary.
 fn line(name: &str, d: &mpc_core::TaskDefaults, summary: &str, width: usize) -> String {
     let knots = if d.config.knots > 0 { format!(" knots {}", d.config.knots) } else { String::new() };
-    let gradient =
+    let mut tail =
         if d.config.gradient_iters > 0 { format!(" iLQR {}", d.config.gradient_iters) } else { String::new() };
+    if d.config.method != mpc_core::Method::Cem {
+        tail += &format!(" {}", d.config.method);
+    }
     let (steps, h) = (d.steps, d.config.horizon);
-    format!("{name:width$}  steps {steps:3}  H {h:3}{knots:9}{gradient:7}  {summary}")
+    format!("{name:width$}  steps {steps:3}  H {h:3}{knots:9}{tail:7}  {summary}")
 }
