@@ -3,10 +3,11 @@
 
 use std::ops::Deref;
 use std::ptr::NonNull;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 use mujoco_sys as sys;
 
+use super::engine_time::EngineTime;
 use super::ffi::{ensure_handlers, last_error, slice_mut_or_empty, slice_or_empty};
 use super::model::Model;
 use crate::error::{Error, Result};
@@ -38,30 +39,6 @@ pub struct Data<M: Deref<Target = Model>> {
     mj_forwards: u64,
     /// Time inside MuJoCo's `mj_step` and `mj_forward`, once [`Data::time_engine`] asks.
     engine_time: Option<EngineTime>,
-}
-
-/// Wall time spent inside MuJoCo by one [`Data`] (or summed over several), measured
-/// around each call: what a benchmark weighs the rest of the work against, on the very
-/// states the work visited.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
-pub struct EngineTime {
-    /// Inside `mj_step` calls.
-    pub step: Duration,
-    /// Inside `mj_forward` calls (a rollout's restore runs one).
-    pub forward: Duration,
-}
-
-impl std::iter::Sum for EngineTime {
-    fn sum<I: Iterator<Item = EngineTime>>(times: I) -> EngineTime {
-        times.fold(EngineTime::default(), |a, b| a + b)
-    }
-}
-
-impl std::ops::Add for EngineTime {
-    type Output = EngineTime;
-    fn add(self, other: EngineTime) -> EngineTime {
-        EngineTime { step: self.step + other.step, forward: self.forward + other.forward }
-    }
 }
 
 // SAFETY: the mjData is owned exclusively by this value; moving it to another thread

@@ -7,7 +7,7 @@
 //! stdin, a `MUJOCO_LOG.TXT` or an exit.
 //!
 //! The files: [`model`] (the compiled MJCF), [`data`] (a simulation state that holds its
-//! model), [`names`] (what the model names, listed and resolved), [`options`] (the
+//! model), [`engine_time`] (how long a data spent inside MuJoCo, when asked), [`names`] (what the model names, listed and resolved), [`options`] (the
 //! timestep and contact options a planner's copy may change), [`readouts`] (poses,
 //! velocities, sensors and mocap bodies), [`geoms`] (shapes for drawing), [`meshes`] (the
 //! vertices and triangles of mesh geoms), [`tangent`] (moving and comparing positions on a
@@ -15,6 +15,7 @@
 //! `ffi` (the error handlers and raw slices every other file goes through).
 
 pub mod data;
+pub mod engine_time;
 mod ffi;
 pub mod geoms;
 pub mod meshes;
@@ -24,7 +25,8 @@ pub mod options;
 pub mod readouts;
 pub mod tangent;
 
-pub use data::{Data, EngineTime, State};
+pub use data::{Data, State};
+pub use engine_time::EngineTime;
 pub use ffi::{built_version, loaded_version};
 pub use geoms::{Geom, GeomShape};
 pub use meshes::Mesh;

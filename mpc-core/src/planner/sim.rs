@@ -13,7 +13,8 @@ use std::sync::Mutex;
 
 use ndarray::{ArrayView2, ArrayView3, Axis};
 
-use crate::engine::data::{Data, EngineTime, State};
+use crate::engine::data::{Data, State};
+use crate::engine::engine_time::EngineTime;
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
 use crate::planner::ensemble::Risk;
