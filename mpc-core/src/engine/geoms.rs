@@ -84,6 +84,15 @@ impl Model {
             })
             .collect()
     }
+
+    /// Whether material `m` has a texture (of any role, on 3.x and 4.x).
+    fn material_has_texture(&self, m: usize) -> bool {
+        let n = self.raw().nmat as usize;
+        assert!(m < n, "material {m} out of range ({n} of them)");
+        // SAFETY: m is a material of this model, which outlives the call; the shim reads
+        // only that material's texture ids.
+        unsafe { sys::mjshim_material_has_texture(self.raw(), m as i32) != 0 }
+    }
 }
 
 /// MuJoCo's viewer's rule (`setMaterial` in its visualizer): the geom's own colour when it
@@ -99,17 +108,6 @@ fn shown_rgba(own: &[f32], material: i32, material_rgba: &[f32], untextured: imp
 
 /// A geom's `rgba` when its MJCF sets none.
 const DEFAULT_GEOM_RGBA: [f32; 4] = [0.5, 0.5, 0.5, 1.0];
-
-impl Model {
-    /// Whether material `m` has a texture (of any role, on 3.x and 4.x).
-    fn material_has_texture(&self, m: usize) -> bool {
-        let n = self.raw().nmat as usize;
-        assert!(m < n, "material {m} out of range ({n} of them)");
-        // SAFETY: m is a material of this model, which outlives the call; the shim reads
-        // only that material's texture ids.
-        unsafe { sys::mjshim_material_has_texture(self.raw(), m as i32) != 0 }
-    }
-}
 
 fn shape_of(kind: i32, data_id: i32) -> GeomShape {
     match kind as sys::mjtGeom {

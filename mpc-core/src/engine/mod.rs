@@ -7,12 +7,13 @@
 //! stdin, a `MUJOCO_LOG.TXT` or an exit.
 //!
 //! The files: [`model`] (the compiled MJCF), [`data`] (a simulation state that holds its
-//! model), [`engine_time`] (how long a data spent inside MuJoCo, when asked), [`names`] (what the model names, listed and resolved), [`options`] (the
-//! timestep and contact options a planner's copy may change), [`readouts`] (poses,
-//! velocities, sensors and mocap bodies), [`geoms`] (shapes for drawing), [`meshes`] (the
-//! vertices and triangles of mesh geoms), [`tangent`] (moving and comparing positions on a
-//! free joint's manifold), and
-//! `ffi` (the error handlers and raw slices every other file goes through).
+//! model), [`engine_time`] (how long a data spent inside MuJoCo, when asked), [`names`]
+//! (what the model names, listed and resolved), [`options`] (the timestep and contact
+//! options a planner's copy may change), [`readouts`] (poses, velocities, sensors and
+//! mocap bodies), [`geoms`] (shapes for drawing), [`meshes`] (the vertices and triangles
+//! of mesh geoms), [`tangent`] (moving and comparing positions on a free joint's
+//! manifold), and `ffi` (the error handlers and raw slices every other file goes
+//! through).
 
 pub mod data;
 pub mod engine_time;
