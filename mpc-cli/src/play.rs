@@ -11,7 +11,7 @@ use mpc_core::{
 };
 
 use crate::episode_args::{EpisodeArgs, ModelError};
-use crate::task_choice::{ModelSource, TaskChoice};
+use crate::task_choice::{LoadedTask, ModelSource, TaskChoice};
 
 /// The loaded model and task, shared by every episode of a command.
 #[derive(Debug)]
@@ -44,15 +44,27 @@ fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
 }
 
 impl Setup {
-    /// Loads the model of `run` (`--model`, or the task's own) and builds its task.
+    /// Loads the model of `run` (`--model`, or the task's own) and builds its task; a
+    /// task file's, loaded already to read its defaults, is copied, not parsed again.
     pub fn load(run: &EpisodeArgs) -> Result<Setup, String> {
-        Setup::load_task(run.model.as_deref(), &run.task_choice()?)
+        match &run.loaded {
+            Some(loaded) => {
+                let model = loaded.model.try_clone().map_err(|e| e.to_string())?;
+                Ok(Setup::of(loaded.source.clone(), model, loaded.task.clone()))
+            }
+            None => Setup::load_task(run.model.as_deref(), &run.task_choice()?),
+        }
     }
 
     /// Loads `model` (or the task's own) and builds the task over it.
     pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> Result<Setup, String> {
-        let (source, model, task) = task.load(model)?;
-        Ok(Setup { source, model, task, plan_model: None, members: Vec::new(), physics: PlanPhysics::default() })
+        let LoadedTask { source, model, task } = task.load(model)?;
+        Ok(Setup::of(source, model, task))
+    }
+
+    /// The world's model and its task, the planner planning through the world's model.
+    fn of(source: ModelSource, model: Model, task: AnyTask) -> Setup {
+        Setup { source, model, task, plan_model: None, members: Vec::new(), physics: PlanPhysics::default() }
     }
 
     /// Gives the planner its own model when `--plan-model` or `--model-error` ask for one:
@@ -86,7 +98,10 @@ impl Setup {
     /// The model the planner believes: `--plan-model` (or the world's) with `--model-error` applied.
     fn believed_model(&self, run: &EpisodeArgs) -> Result<Model, String> {
         let source = run.plan_model.as_ref().map_or(self.source.clone(), |path| ModelSource::File(path.clone()));
-        let mut plan_model = source.load()?;
+        let mut plan_model = match &run.plan_model {
+            Some(_) => source.load()?,
+            None => self.model.try_clone().map_err(|e| e.to_string())?, // the world's, copied
+        };
         let same_shape =
             (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
         let same_task = match &self.task {
@@ -109,7 +124,7 @@ impl Setup {
         self.physics = physics;
         self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
         if !self.physics.is_none() {
-            let mut plan_model = self.source.load()?;
+            let mut plan_model = self.model.try_clone().map_err(|e| e.to_string())?;
             self.physics.apply(&mut plan_model).map_err(|e| e.to_string())?;
             self.plan_model = Some(plan_model);
         }

@@ -71,7 +71,7 @@ impl TaskChoice {
     }
 
     /// Loads the model (`--model`, or the task's own) and builds the task over it.
-    pub fn load(&self, model: Option<&Path>) -> Result<(ModelSource, Model, AnyTask), String> {
+    pub fn load(&self, model: Option<&Path>) -> Result<LoadedTask, String> {
         let file = self.file()?;
         let source = self.source(model, file.as_ref());
         let world = source.load()?;
@@ -80,7 +80,7 @@ impl TaskChoice {
             (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world).map_err(|e| e.to_string())?)),
             (_, None) => unreachable!("a file task has its file"),
         };
-        Ok((source, world, task))
+        Ok(LoadedTask { source, model: world, task })
     }
 
     /// The task's defaults (episode length and planner settings), reading its file and
@@ -88,9 +88,20 @@ impl TaskChoice {
     pub fn defaults(&self, model: Option<&Path>) -> Result<TaskDefaults, String> {
         match self {
             TaskChoice::Builtin(name) => Ok(name.defaults()),
-            _ => self.load(model)?.2.defaults().map_err(|e| e.to_string()),
+            _ => self.load(model)?.task.defaults().map_err(|e| e.to_string()),
         }
     }
+}
+
+/// A task's model, compiled, and the task built over it: what [`TaskChoice::load`] gives.
+#[derive(Debug)]
+pub struct LoadedTask {
+    /// Where the model came from.
+    pub source: ModelSource,
+    /// The world's model.
+    pub model: Model,
+    /// The task, built over `model`.
+    pub task: AnyTask,
 }
 
 /// Where the world's model comes from: the task's own, built into the binary, unless

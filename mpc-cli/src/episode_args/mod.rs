@@ -3,12 +3,13 @@
 //! identification, and how a task's own defaults and a preset yield to the flags given.
 
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use clap::parser::ValueSource;
 use clap::ArgMatches;
 use mpc_core::{Method, PlanPhysics, PlannerConfig, Preset, TaskDefaults, TaskName};
 
-use crate::task_choice::TaskChoice;
+use crate::task_choice::{LoadedTask, TaskChoice};
 
 mod plan_physics_args;
 #[cfg(test)]
@@ -135,6 +136,10 @@ pub struct EpisodeArgs {
     /// The task's defaults, resolved once when the flags are read ([`EpisodeArgs::note_given`]).
     #[arg(skip)]
     pub defaults: Option<Result<TaskDefaults, String>>,
+    /// A task file's model and task, loaded once to read its defaults and kept for the
+    /// episodes ([`crate::play::Setup::load`] copies the model instead of parsing it again).
+    #[arg(skip)]
+    pub loaded: Option<Arc<LoadedTask>>,
     /// The flags given on the command line (filled in by [`EpisodeArgs::note_given`]); a preset yields to them.
     #[arg(skip)]
     pub given: Vec<String>,
@@ -170,7 +175,16 @@ impl EpisodeArgs {
 
     /// Resolves the task's defaults, and gives its own episode length where `--steps` was not given.
     fn resolve_defaults(&mut self) {
-        let defaults = self.task_choice().and_then(|task| task.defaults(self.model.as_deref()));
+        self.loaded = None;
+        let defaults = self.task_choice().and_then(|task| match task.builtin() {
+            Some(name) => Ok(name.defaults()),
+            None => {
+                let loaded = task.load(self.model.as_deref())?;
+                let defaults = loaded.task.defaults().map_err(|e| e.to_string());
+                self.loaded = Some(Arc::new(loaded));
+                defaults
+            }
+        });
         if let Ok(defaults) = &defaults {
             if !self.given.iter().any(|g| g == "steps") {
                 self.steps = defaults.steps;
