@@ -4,6 +4,7 @@
 //! reads it (CommonMark with GitHub's tables), so nothing inside code is taken for a
 //! link or a heading.
 
+use std::collections::HashMap;
 use std::fs;
 use std::path::Path;
 
@@ -96,6 +97,8 @@ fn normalise(path: &str) -> Option<String> {
 /// from `docs` where it is one of them, else from disk.
 pub fn check_links(root: &Path, docs: &[Doc]) -> Vec<String> {
     let mut problems = Vec::new();
+    // each linked markdown file's anchors, read and parsed once however many links name it
+    let mut headings: HashMap<String, Result<Vec<String>, String>> = HashMap::new();
     for doc in docs {
         let folder = doc.path.rsplit_once('/').map_or("", |(folder, _)| folder);
         for (line, target) in links(&doc.text) {
@@ -132,18 +135,18 @@ pub fn check_links(root: &Path, docs: &[Doc]) -> Vec<String> {
             if !resolved.ends_with(".md") {
                 continue; // an anchor into source or an image: GitHub's own, not checked
             }
-            let text = match docs.iter().find(|d| d.path == resolved) {
-                Some(d) => d.text.clone(),
-                None => match fs::read_to_string(root.join(&resolved)) {
-                    Ok(text) => text,
-                    Err(e) => {
-                        problems.push(format!("{place}: cannot read {resolved}: {e}"));
-                        continue;
+            let known =
+                headings.entry(resolved.clone()).or_insert_with(|| match docs.iter().find(|d| d.path == resolved) {
+                    Some(d) => Ok(anchors(&d.text)),
+                    None => {
+                        fs::read_to_string(root.join(&resolved)).map(|text| anchors(&text)).map_err(|e| e.to_string())
                     }
-                },
-            };
-            if !anchors(&text).iter().any(|a| a == anchor) {
-                problems.push(format!("{place} names no heading of {resolved}: no heading has the anchor `#{anchor}`"));
+                });
+            match known {
+                Err(e) => problems.push(format!("{place}: cannot read {resolved}: {e}")),
+                Ok(known) if !known.iter().any(|a| a == anchor) => problems
+                    .push(format!("{place} names no heading of {resolved}: no heading has the anchor `#{anchor}`")),
+                Ok(_) => {}
             }
         }
     }
