@@ -131,6 +131,10 @@ int mjshim_copy_model(const mjModel* m, mjModel** out) {
   GUARDED(*out = mj_copyModel(NULL, m), (void)0);
 }
 
+int mjshim_save_model(const mjModel* m, void* buffer, int size) {
+  GUARDED(mj_saveModel(m, NULL, buffer, size), (void)0);
+}
+
 int mjshim_make_data(const mjModel* m, mjData** out) {
   *out = NULL;
   GUARDED(*out = mj_makeData(m), (void)0);
@@ -142,6 +146,10 @@ int mjshim_step(const mjModel* m, mjData* d, int nstep) {
 
 int mjshim_forward(const mjModel* m, mjData* d) {
   GUARDED(mj_forward(m, d), mj_resetData(m, d));
+}
+
+int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B) {
+  GUARDED(mjd_transitionFD(m, d, eps, (mjtByte)(centered != 0), A, B, NULL, NULL), mj_resetData(m, d));
 }
 
 int mjshim_reset_data(const mjModel* m, mjData* d) {

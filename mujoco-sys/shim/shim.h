@@ -31,9 +31,14 @@ int mjshim_load_xml_string(const char* name, const char* xml, int len, char* err
 int mjshim_make_data(const mjModel* m, mjData** out);
 // A deep copy of the model (its own memory), or 1 if MuJoCo could not allocate it.
 int mjshim_copy_model(const mjModel* m, mjModel** out);
+// The model as MuJoCo's binary MJB, into buffer (size bytes: mj_sizeModel's), or 1 on an error.
+int mjshim_save_model(const mjModel* m, void* buffer, int size);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);
+// MuJoCo's finite-differenced transition of one mj_step from d's state and controls:
+// A (nx x nx) and B (nx x nu), row-major, nx = 2 nv + na; d's state is left as it was.
+int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B);
 // Recomputes the model's derived constants (subtree masses, ...) after a parameter change.
 int mjshim_set_const(mjModel* m, mjData* d);
 

@@ -33,12 +33,12 @@ pub struct State {
 
 /// Simulation data of one [`Model`]; `M` holds the model (`&Model`, `Arc<Model>`, ...).
 pub struct Data<M: Deref<Target = Model>> {
-    model: M,
-    ptr: NonNull<sys::mjData>,
-    mj_steps: u64,
+    pub(super) model: M,
+    pub(super) ptr: NonNull<sys::mjData>,
+    pub(super) mj_steps: u64,
     mj_forwards: u64,
     /// Time inside MuJoCo's `mj_step` and `mj_forward`, once [`Data::time_engine`] asks.
-    engine_time: Option<EngineTime>,
+    pub(super) engine_time: Option<EngineTime>,
 }
 
 // SAFETY: the mjData is owned exclusively by this value; moving it to another thread

@@ -7,7 +7,8 @@
 //! stdin, a `MUJOCO_LOG.TXT` or an exit.
 //!
 //! The files: [`model`] (the compiled MJCF), [`data`] (a simulation state that holds its
-//! model), [`engine_time`] (how long a data spent inside MuJoCo, when asked), [`names`]
+//! model), [`derivatives`] (MuJoCo's finite-differenced transition of a step),
+//! [`engine_time`] (how long a data spent inside MuJoCo, when asked), [`names`]
 //! (what the model names, listed and resolved), [`options`] (the timestep and contact
 //! options a planner's copy may change), [`readouts`] (poses, velocities, sensors and
 //! mocap bodies), [`geoms`] (shapes for drawing), [`meshes`] (the vertices and triangles
@@ -16,6 +17,7 @@
 //! through).
 
 pub mod data;
+pub mod derivatives;
 pub mod engine_time;
 mod ffi;
 pub mod geoms;

@@ -133,6 +133,23 @@ impl Model {
         }
     }
 
+    /// The compiled model as MuJoCo's binary format (MJB, what `mj_saveModel` writes):
+    /// every number and name it holds and no address, so two processes that compiled
+    /// the same files get the same bytes (on the same MuJoCo release).
+    pub fn to_mjb(&self) -> Result<Vec<u8>> {
+        ensure_handlers()?;
+        // SAFETY: the model is valid and only read.
+        let size = unsafe { sys::mj_sizeModel(self.ptr.as_ptr()) };
+        let mut bytes = vec![0u8; count(size)];
+        // SAFETY: the model is valid and only read; bytes is writable for `size` bytes,
+        // what mj_sizeModel says mj_saveModel writes; the guard catches a MuJoCo error.
+        let rc = unsafe { sys::mjshim_save_model(self.ptr.as_ptr(), bytes.as_mut_ptr().cast(), size) };
+        if rc != 0 {
+            return Err(Error::Mujoco(last_error()));
+        }
+        Ok(bytes)
+    }
+
     pub(super) fn raw(&self) -> &sys::mjModel {
         // SAFETY: the pointer is valid for the model's lifetime and only read here.
         unsafe { self.ptr.as_ref() }
