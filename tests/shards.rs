@@ -87,6 +87,53 @@ fn the_merge_of_the_shards_is_the_sweep() {
     assert_eq!(without_wall(&ok(merge(dir.path(), &["--json"]))), without_wall(&local));
 }
 
+/// A task file's grid is what its file and model say: two processes of the same sweep
+/// agree on its identity (the loaded model's address once leaked into it), so its shards
+/// merge into the one-machine sweep; another file, or the same file over another model,
+/// is another grid.
+#[test]
+fn a_task_files_shards_merge_into_its_sweep() {
+    let grid = |extra: &[&str]| {
+        let mut args = vec!["sweep", "--task", "walker-file", "--methods", "ps", "--seeds", "0..3", "--steps", "2"];
+        args.extend(["--threads", "1"]);
+        args.extend(extra);
+        args.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let id = |text: &str| serde_json::from_str::<Value>(text.lines().next().unwrap()).unwrap()["grid"].clone();
+    let once = ok(mpc(&grid(&["--shard", "0/1"])));
+    assert_eq!(id(&once), id(&ok(mpc(&grid(&["--shard", "0/1"])))), "one grid in two processes");
+
+    let dir = tempfile::tempdir().unwrap();
+    for i in 0..2 {
+        let out = dir.path().join(format!("shard-{i}.jsonl")).display().to_string();
+        ok(mpc(&grid(&["--shard", &format!("{i}/2"), "--out", &out])));
+    }
+    assert_eq!(ok(merge(dir.path(), &[])), ok(mpc(&grid(&[]))), "the merged table is the sweep's");
+
+    // The same task as a file on disk over an edited model: another grid.
+    let copy = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core");
+    let toml = std::fs::read_to_string(root.join("tasks/walker.toml")).unwrap();
+    std::fs::create_dir(copy.path().join("models")).unwrap();
+    std::fs::create_dir(copy.path().join("tasks")).unwrap();
+    let task_file = copy.path().join("tasks/walker.toml");
+    std::fs::write(&task_file, &toml).unwrap();
+    let model = std::fs::read_to_string(root.join("models/walker.xml")).unwrap();
+    std::fs::write(copy.path().join("models/walker.xml"), &model).unwrap();
+    let file_grid = |extra: &[&str]| {
+        let mut args = vec!["sweep", "--task-file", task_file.to_str().unwrap(), "--methods", "ps", "--seeds", "0"];
+        args.extend(["--steps", "1", "--threads", "1"]);
+        args.extend(extra);
+        args.iter().map(|s| s.to_string()).collect::<Vec<_>>()
+    };
+    let before = id(&ok(mpc(&file_grid(&["--shard", "0/1"]))));
+    assert_eq!(before, id(&ok(mpc(&file_grid(&["--shard", "0/1"])))), "a user's file: one grid in two processes");
+    let heavier = model.replacen("<option", "<option gravity=\"0 0 -9.7\"", 1);
+    assert_ne!(heavier, model, "the walker's MJCF has an <option> to edit");
+    std::fs::write(copy.path().join("models/walker.xml"), heavier).unwrap();
+    assert_ne!(before, id(&ok(mpc(&file_grid(&["--shard", "0/1"])))), "another model, another grid");
+}
+
 #[test]
 fn one_task_in_tasks_is_the_plain_sweep() {
     let plain = ["sweep", "--task", "particle", "--seeds", "0,1", "--steps", "6", "--threads", "1"];

@@ -58,7 +58,7 @@ impl Setup {
 
     /// Loads `model` (or the task's own) and builds the task over it.
     pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> Result<Setup, String> {
-        let LoadedTask { source, model, task } = task.load(model)?;
+        let LoadedTask { source, model, task, .. } = task.load(model)?;
         Ok(Setup::of(source, model, task))
     }
 

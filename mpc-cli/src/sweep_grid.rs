@@ -37,7 +37,8 @@ impl SweepGrid {
             }
         }
         let setups = runs.iter().map(|run| Setup::load(run)?.with_plan_model(run)).collect::<Result<_, _>>()?;
-        Ok(SweepGrid { grid: Grid::new(names, runs, methods, seeds), setups })
+        let grid = Grid::new(names, runs, methods, seeds).map_err(|e| e.to_string())?;
+        Ok(SweepGrid { grid, setups })
     }
 
     /// Plays cell `i`: its episode and report, and the table's row for it.

@@ -80,7 +80,8 @@ impl TaskChoice {
             (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world).map_err(|e| e.to_string())?)),
             (_, None) => unreachable!("a file task has its file"),
         };
-        Ok(LoadedTask { source, model: world, task })
+        let file_text = file.as_ref().map(|f| f.text().to_string());
+        Ok(LoadedTask { source, model: world, task, file_text })
     }
 
     /// The task's defaults (episode length and planner settings), reading its file and
@@ -102,6 +103,8 @@ pub struct LoadedTask {
     pub model: Model,
     /// The task, built over `model`.
     pub task: AnyTask,
+    /// A file task's TOML, as read.
+    pub file_text: Option<String>,
 }
 
 /// Where the world's model comes from: the task's own, built into the binary, unless

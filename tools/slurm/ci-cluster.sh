@@ -3,7 +3,8 @@
 # sharded sweep: an array of 4 over a grid of 8 cells (two tasks x two methods x two
 # seeds), merged and compared byte for byte (wall time aside) with a local `mpc sweep` of
 # the same grid; then one array task cancelled midway, `mpc merge` refusing the
-# incomplete grid, the array submitted again (it resumes) and the result identical again.
+# incomplete grid, the array submitted again (it resumes) and the result identical again;
+# last, a grid of task files as an array of 2, merged and compared the same way.
 # Stops every daemon it started, by pid, also when a step fails.
 #
 #   MPC=target/release/mpc tools/slurm/ci-cluster.sh     (as root; .ci/run installs Slurm and munge)
@@ -141,5 +142,15 @@ grep -q "cells missing" "$root/refused.err"
 rm -f "$root"/logs/*
 submit --wait --array=0-3 tools/slurm/sweep.sbatch "${grid[@]}" >/dev/null
 grep -h "already complete" "$root"/logs/*
+same
+
+echo "== a task file's grid (walker-file, go1-stand) as an array of 2: its shards merge too"
+# Each array task is its own process that loads the files itself: the grid's identity
+# must not depend on where a process holds the model (it once hashed an address).
+grid=(--tasks walker-file,go1-stand --methods ps --seeds 0,1 --steps 3)
+rm -f "$shards"/*.jsonl "$root"/logs/*
+"$mpc" sweep "${grid[@]}" --threads 1 >"$root/local.txt"
+"$mpc" sweep "${grid[@]}" --threads 1 --json >"$root/local.jsonl"
+submit --wait --array=0-1 tools/slurm/sweep.sbatch "${grid[@]}" >/dev/null
 same
 echo "ci-cluster: passed"

@@ -67,13 +67,20 @@ pub struct Grid {
     pub methods: Vec<MethodArg>,
     /// The episode flags of each task, in `spec.tasks`' order.
     pub runs: Vec<EpisodeArgs>,
-    /// sha256 over every flag of every task (threads aside) and every cell.
+    /// sha256 over every flag of every task (threads aside), every cell, and each file
+    /// task's text and compiled model.
     pub id: String,
 }
 
 impl Grid {
-    /// The grid of `runs` (one per task, named `tasks`) x `methods` x `seeds`.
-    pub fn new(tasks: Vec<String>, runs: Vec<EpisodeArgs>, methods: &[MethodArg], seeds: &[u64]) -> Grid {
+    /// The grid of `runs` (one per task, named `tasks`) x `methods` x `seeds`; an error
+    /// only if MuJoCo cannot write a file task's model out to be hashed.
+    pub fn new(
+        tasks: Vec<String>,
+        runs: Vec<EpisodeArgs>,
+        methods: &[MethodArg],
+        seeds: &[u64],
+    ) -> mpc_core::Result<Grid> {
         let spec =
             GridSpec { tasks, methods: methods.iter().map(|&m| method_name(m)).collect(), seeds: seeds.to_vec() };
         let mut hasher = Sha256::new();
@@ -81,9 +88,16 @@ impl Grid {
         hasher.update(serde_json::to_string(&spec).expect("names and numbers serialise"));
         for run in &runs {
             hasher.update(format!("\n{:?}", identity_of(run)));
+            // a file task is what its file and its model say, not where they were loaded
+            if let Some(loaded) = &run.loaded {
+                hasher.update(b"\ntask file\n");
+                hasher.update(loaded.file_text.as_deref().unwrap_or_default());
+                hasher.update(b"\nmodel\n");
+                hasher.update(loaded.model.to_mjb()?);
+            }
         }
         let id = format!("{:x}", hasher.finalize());
-        Grid { spec, methods: methods.to_vec(), runs, id }
+        Ok(Grid { spec, methods: methods.to_vec(), runs, id })
     }
 
     /// Which task (in `spec.tasks`' order) the `i`-th cell plays.
@@ -121,7 +135,8 @@ impl Grid {
 }
 
 /// The flags that make a task's episodes what they are: all of them but the thread
-/// count (any count gives the same bits), with the flags given in one order.
+/// count (any count gives the same bits), with the flags given in one order, and
+/// without what was loaded (its model holds an address: [`Grid::new`] hashes its bytes).
 fn identity_of(run: &EpisodeArgs) -> EpisodeArgs {
     let episode_ids: Vec<String> = EpisodeArgs::augment_args(clap::Command::new("episode"))
         .get_arguments()
@@ -130,5 +145,5 @@ fn identity_of(run: &EpisodeArgs) -> EpisodeArgs {
         .collect();
     let mut given: Vec<String> = run.given.iter().filter(|g| episode_ids.contains(g)).cloned().collect();
     given.sort();
-    EpisodeArgs { threads: None, given, ..run.clone() }
+    EpisodeArgs { threads: None, given, loaded: None, ..run.clone() }
 }
