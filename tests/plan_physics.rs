@@ -141,15 +141,17 @@ fn a_task_file_sets_the_planners_physics_and_a_bad_one_is_named() {
     };
     let physics = with("plan-timestep = 0.004\nplan-cone = \"pyramidal\"\nplan-impratio = 2").unwrap().physics;
     assert_eq!(physics, PlanPhysics { timestep: Some(0.004), cone: Some(Cone::Pyramidal), impratio: Some(2.0) });
+    // the line inserted right after `[planner]`
+    let at = text.lines().position(|l| l == "[planner]").unwrap() + 2;
     for (line, says) in [
-        ("plan-timestep = 0.003", "stand.toml:12: planner.plan-timestep: "),
+        ("plan-timestep = 0.003", format!("stand.toml:{at}: planner.plan-timestep: ")),
         (
             "plan-cone = \"round\"",
-            "stand.toml:12: planner.plan-cone: invalid configuration: unknown friction cone `round` (expected pyramidal or elliptic)",
+            format!("stand.toml:{at}: planner.plan-cone: invalid configuration: unknown friction cone `round` (expected pyramidal or elliptic)"),
         ),
-        ("plan-impratio = 0", "stand.toml:12: planner.plan-impratio: a number > 0, got 0"),
+        ("plan-impratio = 0", format!("stand.toml:{at}: planner.plan-impratio: a number > 0, got 0")),
     ] {
         let err = with(line).unwrap_err().to_string();
-        assert!(err.contains(says), "{line}: {err}");
+        assert!(err.contains(&says), "{line}: {err}");
     }
 }

@@ -48,6 +48,11 @@ impl TaskFile {
         }
     }
 
+    /// The file's text, as read.
+    pub fn text(&self) -> &str {
+        &self.text
+    }
+
     /// The file's path.
     pub fn path(&self) -> &Path {
         &self.path
@@ -166,16 +171,18 @@ impl TaskFile {
         let Some(raw) = &self.raw.start else { return Ok(start) };
         let s = raw.get_ref();
         if let Some(key) = &s.keyframe {
-            if s.qpos.is_some() || s.qvel.is_some() {
-                return self.error(key.span(), "start", "give a keyframe or qpos/qvel, not both");
+            if s.qpos.is_some() || s.qvel.is_some() || s.ctrl.is_some() {
+                return self.error(key.span(), "start", "give a keyframe or qpos/qvel/ctrl, not both");
             }
             let frame =
                 model.keyframe(key.get_ref()).or_else(|e| self.error(key.span(), "start.keyframe", e.to_string()))?;
             return Ok(Start { qpos: frame.qpos, qvel: frame.qvel, ctrl: frame.ctrl, time: frame.time });
         }
-        for (values, len, key, what) in
-            [(&s.qpos, model.nq(), "start.qpos", "nq"), (&s.qvel, model.nv(), "start.qvel", "nv")]
-        {
+        for (values, len, key, what) in [
+            (&s.qpos, model.nq(), "start.qpos", "nq"),
+            (&s.qvel, model.nv(), "start.qvel", "nv"),
+            (&s.ctrl, model.nu(), "start.ctrl", "nu"),
+        ] {
             if let Some(v) = values {
                 if v.get_ref().len() != len {
                     return self.error(
@@ -191,6 +198,9 @@ impl TaskFile {
         }
         if let Some(v) = &s.qvel {
             start.qvel = v.get_ref().clone();
+        }
+        if let Some(u) = &s.ctrl {
+            start.ctrl = u.get_ref().clone();
         }
         Ok(start)
     }

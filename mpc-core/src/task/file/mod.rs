@@ -7,7 +7,7 @@
 //! model = "../models/walker.xml"   # relative to this file; `--model` overrides it
 //! frame_skip = 4                   # physics steps per control step
 //! steps = 500                      # control steps per episode
-//! start = { keyframe = "home" }    # or { qpos = [...], qvel = [...] }; the model's own when left out
+//! start = { keyframe = "home" }    # or { qpos = [...], qvel = [...], ctrl = [...] }; the model's own when left out
 //!
 //! [planner]                        # the planner's defaults, by the CLI's flag names; flags still win
 //! horizon = 30

@@ -28,13 +28,15 @@ pub struct RawTaskFile {
     pub push: Vec<Spanned<RawPush>>,
 }
 
-/// `[start]`: a keyframe by name, or positions and velocities (the model's own where left out).
+/// `[start]`: a keyframe by name, or positions, velocities and the controls held at the
+/// start (the model's own where left out; zero controls).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawStart {
     pub keyframe: Option<Spanned<String>>,
     pub qpos: Option<Spanned<Vec<f64>>>,
     pub qvel: Option<Spanned<Vec<f64>>>,
+    pub ctrl: Option<Spanned<Vec<f64>>>,
 }
 
 /// A quantity read from the engine by name: exactly one of the sources, a `quantity` for
