@@ -5,7 +5,7 @@
 use std::ops::Deref;
 
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
-use mpc_core::{Interp, NoiseKind, SeededNoise, StdScale, WarmStart};
+use mpc_core::{Derivatives, Interp, NoiseKind, SeededNoise, StdScale, WarmStart};
 use mpc_swingup::{asset, small_stack, stack_overflow_words};
 use proptest::prelude::*;
 
@@ -112,14 +112,16 @@ proptest! {
         keep_elites in prop_oneof![-0.5f64..1.5, Just(f64::NAN)],
         knots in 0usize..14,
         gradient_iters in 0usize..2,
-        (nominal, colored, linear, ranged) in any::<(bool, bool, bool, bool)>(),
+        (nominal, colored, linear, ranged, mujocos) in any::<(bool, bool, bool, bool, bool)>(),
     ) {
         let noise = if colored { NoiseKind::Colored } else { NoiseKind::White };
         let interp = if linear { Interp::Linear } else { Interp::Zero };
         let std_scale = if ranged { StdScale::CtrlRange } else { StdScale::Uniform };
+        let derivatives = if mujocos { Derivatives::Mujoco } else { Derivatives::TaskStep };
         let config = PlannerConfig {
             method, horizon, samples, iters, init_std, elite_frac, temperature,
             noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency: false, std_scale,
+            derivatives,
         };
         let model = cartpole();
         let task = Cartpole::new(&model).unwrap();

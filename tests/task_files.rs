@@ -123,6 +123,63 @@ fn a_robot_plans_a_few_steps_with_the_same_bits_on_any_thread_count() {
     }
 }
 
+/// go1-stand starts where go1.xml's keyframe `back` puts the robot, written out in the
+/// file, so that a model without that keyframe (Menagerie's `unitree_go1`) runs it too:
+/// the same start, and the same first steps, as from the keyframe.
+/// The gradient step's derivatives fan out over the planner's threads: a robot planning
+/// with it gives the same bits on 1, 2 and 3 threads, and the step changes the plan.
+#[test]
+fn a_robot_with_the_gradient_step_gives_the_same_bits_on_any_thread_count() {
+    let (model, task) = load("go1-stand.toml");
+    let sampling = PlannerConfig { method: Method::Ps, samples: 8, horizon: 5, ..task.defaults().unwrap().config };
+    let config = PlannerConfig { gradient_iters: 1, ..sampling.clone() };
+    let play = |config: &PlannerConfig, threads| {
+        let mut env = Data::new(&model).unwrap();
+        let mut sim = Sim::new(&model, threads).unwrap();
+        run_mpc(&mut env, &mut sim, &task, config, 3, 7, &mut ()).unwrap()
+    };
+    let one = play(&config, 1);
+    assert_eq!(one, play(&config, 2), "1 and 2 threads");
+    assert_eq!(one, play(&config, 3), "1 and 3 threads");
+    assert_ne!(one.steps, play(&sampling, 1).steps, "the gradient step moved the plan");
+}
+
+#[test]
+fn go1_stand_starts_from_its_keyframe_written_out_and_needs_no_keyframe() {
+    let (model, task) = load("go1-stand.toml");
+    let frame = model.keyframe("back").unwrap();
+    assert_eq!((&task.start.qpos, &task.start.qvel, &task.start.ctrl), (&frame.qpos, &frame.qvel, &frame.ctrl));
+    let text = std::fs::read_to_string(task_file("go1-stand.toml")).unwrap();
+    let start = text.find("start.qpos").unwrap();
+    let end = start + text[start..].find("start.ctrl").unwrap();
+    let end = end + text[end..].find('\n').unwrap();
+    let by_keyframe = format!("{}start = {{ keyframe = \"back\" }}{}", &text[..start], &text[end..]);
+    let keyed = TaskFile::parse(task_file("go1-stand.toml"), by_keyframe).unwrap().build(&model).unwrap();
+    let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 6, ..task.defaults().unwrap().config };
+    let play = |task: &FileTask| {
+        let mut env = Data::new(&model).unwrap();
+        let mut sim = Sim::new(&model, 1).unwrap();
+        run_mpc(&mut env, &mut sim, task, &config, 3, 7, &mut ()).unwrap()
+    };
+    assert_eq!(play(&task), play(&keyed), "the written-out start plays as the keyframe does");
+
+    let xml = std::fs::read_to_string(mpc_swingup::asset("go1.xml")).unwrap();
+    let (from, to) = (xml.find("<key name=\"back\"").unwrap(), xml.find("</keyframe>").unwrap());
+    let without_back = format!("{}{}", &xml[..from], &xml[to..]);
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("go1.xml"), without_back).unwrap();
+    let menagerie_like = Model::from_xml(dir.path().join("go1.xml")).unwrap();
+    assert!(menagerie_like.keyframe("back").is_err(), "the keyframe is gone");
+    let file = TaskFile::read(task_file("go1-stand.toml")).unwrap();
+    assert_eq!(file.build(&menagerie_like).unwrap().start, task.start, "it starts on its back all the same");
+    let bad = text.replace("start.ctrl = [0, 0.9,", "start.ctrl = [0.9,");
+    let e = TaskFile::parse(task_file("go1-stand.toml"), bad).unwrap().build(&model).unwrap_err().to_string();
+    assert!(
+        e.contains("go1-stand.toml:") && e.contains("start.ctrl") && e.contains("11 values") && e.contains("nu = 12"),
+        "{e}"
+    );
+}
+
 #[test]
 fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
     assert!(error_of("").contains("missing field"), "an empty file is refused");

@@ -61,7 +61,7 @@ pub use control::latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
 pub use engine::{Cone, Data, EngineTime, Geom, GeomShape, Mesh, Mocap, Model, Parameter, Sensor, State};
 pub use error::{Error, Result};
-pub use planner::config::{Method, PlannerConfig, StdScale};
+pub use planner::config::{Derivatives, Method, PlannerConfig, StdScale};
 pub use planner::ensemble::Risk;
 pub use planner::noise::{ColoredNoise, NoiseKind, NoiseSource, RecordedNoise, Recorder, SeededNoise};
 pub use planner::observer::{Both, Iteration, Observer};

@@ -17,7 +17,9 @@ mod tests;
 mod values;
 pub use plan_physics_args::PlanPhysicsArgs;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
-pub use values::{Break, ConeArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg, StdScaleArg};
+pub use values::{
+    Break, ConeArg, DerivativesArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg, StdScaleArg,
+};
 
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
@@ -98,6 +100,9 @@ pub struct EpisodeArgs {
     /// iLQR iterations on the sampled plan at every control step (finite differences through the model); 0 samples only [default: the task's; the cartpole's is 0].
     #[arg(long, default_value_t = 0, hide_default_value = true)]
     pub gradient_iters: usize,
+    /// How the gradient step differentiates: finite differences through the task's step and of its cost (task-step), or MuJoCo's own (mjd_transitionFD) with a Gauss-Newton fit of a task file's residuals, about 12x less work on the Go1 (mujoco) [default: the task's; task-step].
+    #[arg(long, value_enum, default_value_t = DerivativesArg::TaskStep, hide_default_value = true)]
+    pub derivatives: DerivativesArg,
     /// Plan over an ensemble: a parameter of the planner's model and the range of factors
     /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
     #[arg(long, value_name = "NAME=LO..HI", value_parser = parse_ensemble)]
@@ -257,6 +262,7 @@ impl EpisodeArgs {
             interp: self.interp.into(),
             gradient_iters: self.gradient_iters,
             compensate_latency: self.compensate_latency,
+            derivatives: self.derivatives.into(),
         };
         let defaults = self.task_defaults().unwrap_or_else(|_| TaskName::default().defaults());
         let base = PlannerConfig { method, ..defaults.config };
@@ -269,7 +275,7 @@ impl EpisodeArgs {
             )*};
         }
         given_wins!(horizon, samples, iters, init_std, std_scale, elite_frac, temperature);
-        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency);
+        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency, derivatives);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

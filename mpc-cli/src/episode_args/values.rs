@@ -3,7 +3,7 @@
 //! values have a shape of their own (NAME=FACTOR, NAME=LO..HI, LO..HI, a risk measure).
 
 use clap::ValueEnum;
-use mpc_core::{Cone, Interp, Method, NoiseKind, Preset, StdScale};
+use mpc_core::{Cone, Derivatives, Interp, Method, NoiseKind, Preset, StdScale};
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum MethodArg {
@@ -128,6 +128,21 @@ impl From<ConeArg> for Cone {
         match c {
             ConeArg::Pyramidal => Cone::Pyramidal,
             ConeArg::Elliptic => Cone::Elliptic,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DerivativesArg {
+    TaskStep,
+    Mujoco,
+}
+
+impl From<DerivativesArg> for Derivatives {
+    fn from(d: DerivativesArg) -> Derivatives {
+        match d {
+            DerivativesArg::TaskStep => Derivatives::TaskStep,
+            DerivativesArg::Mujoco => Derivatives::Mujoco,
         }
     }
 }

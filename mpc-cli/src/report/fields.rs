@@ -36,6 +36,9 @@ pub struct Report {
     pub interp: &'static str,
     /// iLQR iterations after the sampling ones, per control step (0: sampling only).
     pub gradient_iters: usize,
+    /// How the gradient step differentiates, when not through the task's step (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivatives: Option<&'static str>,
     /// Whether plans that take time start from the state predicted for their use.
     pub compensate_latency: bool,
     pub steps: usize,
@@ -101,6 +104,7 @@ impl Report {
             knots: config.knots,
             interp: config.interp.name(),
             gradient_iters: config.gradient_iters,
+            derivatives: (config.derivatives != mpc_core::Derivatives::TaskStep).then(|| config.derivatives.name()),
             compensate_latency: config.compensate_latency,
             steps: run.steps,
             model: model.to_string(),

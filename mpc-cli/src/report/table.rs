@@ -52,6 +52,9 @@ impl Report {
         if self.gradient_iters > 0 {
             let _ = write!(s, " gradient_iters={}", self.gradient_iters);
         }
+        if let Some(derivatives) = self.derivatives {
+            let _ = write!(s, " derivatives={derivatives}");
+        }
         if self.compensate_latency {
             s += " compensate_latency";
         }

@@ -61,6 +61,36 @@ impl FromStr for StdScale {
     }
 }
 
+/// How the gradient step ([`PlannerConfig::gradient_iters`]) differentiates the model
+/// and the cost.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[strum(serialize_all = "kebab-case")]
+pub enum Derivatives {
+    /// Finite differences through the task's whole control step, a restore a column,
+    /// and of the cost's number itself (1 + 2 nz + nz (nz - 1) / 2 evaluations): the
+    /// gradient step every row measured before 2026-12-20 used.
+    #[default]
+    TaskStep,
+    /// MuJoCo's own (`mjd_transitionFD` on every physics step, chained), and the cost by
+    /// Gauss-Newton on its residuals where the task gives them (a task file does); about
+    /// 12 times less work a horizon step on the Go1.
+    Mujoco,
+}
+
+impl Derivatives {
+    /// The name used on the command line, in task files and in JSON.
+    pub fn name(self) -> &'static str {
+        self.into()
+    }
+}
+
+impl FromStr for Derivatives {
+    type Err = Error;
+    fn from_str(s: &str) -> Result<Self> {
+        parse_named(s, "derivatives")
+    }
+}
+
 /// The largest number of actions (N x H x nu) one iteration may sample: 2^24 f64s is
 /// 128 MiB per array (the planner holds a few). Past it, the configuration is rejected
 /// before anything is allocated.
@@ -112,6 +142,8 @@ pub struct PlannerConfig {
     /// What `init_std` is measured in: the actuators' own units, or a share of each
     /// one's half range.
     pub std_scale: StdScale,
+    /// How the gradient step differentiates: through the task's step, or MuJoCo's own.
+    pub derivatives: Derivatives,
 }
 
 impl Default for PlannerConfig {
@@ -133,6 +165,7 @@ impl Default for PlannerConfig {
             gradient_iters: 0,
             compensate_latency: false,
             std_scale: StdScale::Uniform,
+            derivatives: Derivatives::TaskStep,
         }
     }
 }

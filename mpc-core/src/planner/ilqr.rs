@@ -4,17 +4,23 @@
 //! the motor barely outweighs gravity (the acrobot at its top: docs/tasks.md and
 //! docs/experiments.md). A gradient step can. Around the plan it
 //!
-//! 1. **linearises** each control step of the model, `dx' = A dx + B du`, by finite
-//!    differences through `mj_step` (positions in the tangent space, so any joint works);
-//! 2. **fits a quadratic** to the task's cost after each step, its Hessian made convex;
+//! 1. **linearises** each control step of the model, `dx' = A dx + B du`, with MuJoCo's
+//!    own finite differences (`mjd_transitionFD`, one per physics step of the control
+//!    step, chained; positions in the tangent space, so any joint works);
+//! 2. **fits a quadratic** to the task's cost after each step: by Gauss-Newton where the
+//!    task writes its cost as residuals (a task file does: the residuals' Jacobian
+//!    through each norm's own curvature), else by differencing the cost itself, its
+//!    Hessian made convex;
 //! 3. **solves backward** (the Riccati recursion) for a change of every action and a
 //!    feedback gain on the state, clamped where an action would leave its range;
 //! 4. **keeps** the change only if the plan rolled out with that feedback costs less,
 //!    trying shorter steps (a line search) when it does not.
 //!
 //! The result is the applied actions of the accepted rollout: a plan like any other,
-//! executed and shifted as the sampler's is. It runs on one data, in order, so its bits
-//! do not depend on the thread count. Opt-in: [`crate::PlannerConfig::gradient_iters`]
+//! executed and shifted as the sampler's is. Steps 1 and 2 of every horizon step are
+//! independent of each other and fan out over the planner's threads, each from a
+//! restored state and gathered by index; the rollouts run on one data, in order; so its
+//! bits do not depend on the thread count. Opt-in: [`crate::PlannerConfig::gradient_iters`]
 //! is 0 by default, and [`crate::plan`] then never calls it.
 
 use std::ops::Deref;
@@ -25,6 +31,9 @@ use ndarray::{Array2, ArrayView2};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::Result;
+use crate::planner::config::Derivatives;
+use crate::planner::sim::Sim;
+use crate::task::cost::Residuals;
 use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
@@ -40,29 +49,32 @@ const MAX_REGULARISATION: f64 = 1e8;
 /// The line search's step lengths, longest first.
 const STEP_LENGTHS: [f64; 6] = [1.0, 0.5, 0.25, 0.1, 0.03, 0.01];
 
-/// `iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `data` (the
-/// planner's model) for `task`. Returns the improved plan, within the actuators'
+/// `iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `sim` (the
+/// planner's model: the rollouts on its first data, the derivatives on all of them)
+/// for `task`. Returns the improved plan, within the actuators'
 /// ranges; an iteration that finds no cheaper plan ends the refinement early, and a
 /// plan whose rollout diverges is returned clipped but otherwise unchanged.
 pub fn refine<M, T>(
-    data: &mut Data<M>,
+    sim: &mut Sim<M>,
     task: &T,
     start: &State,
     plan: ArrayView2<f64>,
     iters: usize,
+    derivatives: Derivatives,
 ) -> Result<Array2<f64>>
 where
-    M: Deref<Target = Model>,
-    T: Task,
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
 {
-    let mut nominal = rollout(data, task, start, plan, None)?;
+    let mut nominal = rollout(sim.data_mut(), task, start, plan, None)?;
     for _ in 0..iters {
         if !nominal.cost.is_finite() {
             break;
         }
-        let Some(policy) = backward(data, task, &nominal)? else { break };
+        let Some(policy) = backward(sim, task, &nominal, derivatives)? else { break };
         let mut better = None;
         for alpha in STEP_LENGTHS {
+            let data = sim.data_mut();
             let candidate = rollout(data, task, start, nominal.actions.view(), Some((&nominal, &policy, alpha)))?;
             if candidate.cost < nominal.cost {
                 better = Some(candidate);
@@ -136,20 +148,26 @@ where
 
 /// The Riccati recursion over the nominal rollout's linearisation and cost fit, or
 /// `None` if the actions' Hessian stays singular however it is regularised.
-fn backward<M, T>(data: &mut Data<M>, task: &T, nominal: &Rollout) -> Result<Option<Policy>>
+fn backward<M, T>(sim: &mut Sim<M>, task: &T, nominal: &Rollout, derivatives: Derivatives) -> Result<Option<Policy>>
 where
-    M: Deref<Target = Model>,
-    T: Task,
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
 {
     let (h, nu) = nominal.actions.dim();
-    let nx = state_len(data.model());
-    let ranges = data.model().ctrl_ranges().to_vec();
-    let mut steps = Vec::with_capacity(h);
-    for t in 0..h {
-        let (a, b) = linearise(data, task, &nominal.states[t], &nominal.actions.row(t).to_vec())?;
-        let (gradient, hessian) = fit_cost(data, task, &nominal.states[t + 1], &nominal.actions.row(t).to_vec())?;
-        steps.push((a, b, gradient, hessian));
-    }
+    let nx = state_len(sim.model());
+    let ranges = sim.model().ctrl_ranges().to_vec();
+    // every horizon step's linearisation and cost fit, on whichever thread is free
+    let steps = sim.map_indices(h, |data, t| {
+        let action = nominal.actions.row(t).to_vec();
+        let (state, after) = (&nominal.states[t], &nominal.states[t + 1]);
+        let ((a, b), (gradient, hessian)) = match derivatives {
+            Derivatives::TaskStep => {
+                (linearise_by_steps(data, task, state, &action)?, fit_by_differences(data, task, after, &action)?)
+            }
+            Derivatives::Mujoco => (linearise(data, task, state, &action)?, fit_cost(data, task, after, &action)?),
+        };
+        Ok((a, b, gradient, hessian))
+    })?;
     let mut mu = REGULARISATION;
     'regularise: while mu <= MAX_REGULARISATION {
         let (mut vx, mut vxx) = (DVector::zeros(nx), DMatrix::zeros(nx, nx));
@@ -195,9 +213,39 @@ where
     Ok(None)
 }
 
-/// `A` `(nx, nx)` and `B` `(nx, nu)` of one control step from `state` under `action`,
-/// by forward differences through the task's step.
+/// `A` `(nx, nx)` and `B` `(nx, nu)` of one control step from `state` under `action`:
+/// MuJoCo's transition of each of its physics steps (`mjd_transitionFD`, forward
+/// differences), chained along the step as the action is held, `A = A_k ... A_1` and
+/// `B = sum_i A_k ... A_(i+1) B_i`.
 fn linearise<M, T>(data: &mut Data<M>, task: &T, state: &State, action: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let (nx, nu) = (state_len(data.model()), action.len());
+    data.restore(state)?;
+    task.before_step(data);
+    data.set_ctrl_clipped(action);
+    let (mut a, mut b) = (DMatrix::identity(nx, nx), DMatrix::zeros(nx, nu));
+    let (mut a_step, mut b_step) = (vec![0.0; nx * nx], vec![0.0; nx * nu]);
+    for _ in 0..task.frame_skip() {
+        data.transition_derivatives(DYNAMICS_EPS, false, &mut a_step, &mut b_step)?;
+        let a_i = DMatrix::from_row_slice(nx, nx, &a_step);
+        b = &a_i * b + DMatrix::from_row_slice(nx, nu, &b_step);
+        a = a_i * a;
+        data.step(1)?;
+    }
+    Ok((a, b))
+}
+
+/// [`linearise`] by forward differences through the task's whole control step: a
+/// restore and a step of the task for every state and action dimension.
+fn linearise_by_steps<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    state: &State,
+    action: &[f64],
+) -> Result<(DMatrix<f64>, DMatrix<f64>)>
 where
     M: Deref<Target = Model>,
     T: Task,
@@ -237,13 +285,31 @@ where
 }
 
 /// Gradient and convex Hessian of the cost after a step, `state_cost(y, u)`, in
-/// `z = (dy, du)` around the state `after` and `action`: central differences for the
+/// `z = (dy, du)` around the state `after` and `action`: by Gauss-Newton where the task
+/// gives residuals ([`fit_residuals`]), else central differences of the cost for the
 /// gradient and the Hessian's diagonal, forward ones across it (1 + 2 nz + nz(nz - 1)/2
 /// evaluations, each a restore of a moved state). A restore recomputes what the cost
 /// reads (`mj_forward`) at the moved state itself, where a rollout scores the data as
 /// `mj_step` leaves it, its derived quantities (site positions, energy) one physics step
 /// old: the fit is of the cost at the state, and the line search judges by the rollout's.
 fn fit_cost<M, T>(data: &mut Data<M>, task: &T, after: &State, action: &[f64]) -> Result<(DVector<f64>, DMatrix<f64>)>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    match fit_residuals(data, task, after, action)? {
+        Some(fit) => Ok(fit),
+        None => fit_by_differences(data, task, after, action),
+    }
+}
+
+/// [`fit_cost`] of a cost that is a number only: its own finite differences.
+fn fit_by_differences<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    after: &State,
+    action: &[f64],
+) -> Result<(DVector<f64>, DMatrix<f64>)>
 where
     M: Deref<Target = Model>,
     T: Task,
@@ -279,6 +345,71 @@ where
         }
     }
     Ok((gradient, convex(hessian)))
+}
+
+/// The Gauss-Newton fit of a cost written as residuals, `c = sum_i w_i n_i(r_i(z))`:
+/// gradient `J^T g` and Hessian `J^T H J`, with `g` and `H` each norm's own ([`crate::cost::Norm::add_derivatives`],
+/// positive semi-definite) and `J` the residuals' Jacobian in `z = (dy, du)` by central
+/// differences: two restores a state dimension, none for the actions (the state does
+/// not move with them). `None` when the task's cost is a number only.
+fn fit_residuals<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    after: &State,
+    action: &[f64],
+) -> Result<Option<(DVector<f64>, DMatrix<f64>)>>
+where
+    M: Deref<Target = Model>,
+    T: Task,
+{
+    let nx = state_len(data.model());
+    let nz = nx + action.len();
+    let mut centre = Residuals::default();
+    // whether the cost is residuals does not depend on the state: ask before restoring
+    if !task.residuals(data, action, &mut centre) {
+        return Ok(None);
+    }
+    data.restore(after)?;
+    task.residuals(data, action, &mut centre);
+    let nr = centre.values.len();
+    let h = COST_EPS;
+    let mut jacobian = DMatrix::zeros(nr, nz);
+    let (mut up, mut down) = (Residuals::default(), Residuals::default());
+    let mut difference = |column: usize, up: &Residuals, down: &Residuals| {
+        let pairs = up.values.iter().zip(&down.values);
+        jacobian.column_mut(column).iter_mut().zip(pairs).for_each(|(j, (u, d))| *j = (u - d) / (2.0 * h));
+    };
+    // the actions first, at the state restored above: they move only what the cost reads of them
+    let mut pushed = action.to_vec();
+    for i in 0..action.len() {
+        for (sign, out) in [(1.0, &mut up), (-1.0, &mut down)] {
+            pushed[i] = action[i] + sign * h;
+            task.residuals(data, &pushed, out);
+        }
+        pushed[i] = action[i];
+        difference(nx + i, &up, &down);
+    }
+    let mut tangent = vec![0.0; nx];
+    for i in 0..nx {
+        for (sign, out) in [(1.0, &mut up), (-1.0, &mut down)] {
+            tangent[i] = sign * h;
+            data.restore(&perturbed(data.model(), after, &tangent)?)?;
+            task.residuals(data, action, out);
+        }
+        tangent[i] = 0.0;
+        difference(i, &up, &down);
+    }
+    let (mut gradient, mut hessian) = (DVector::zeros(nz), DMatrix::zeros(nz, nz));
+    let mut at = 0;
+    for term in &centre.terms {
+        let (mut g, mut hh) = (vec![0.0; term.len], vec![0.0; term.len * term.len]);
+        term.norm.add_derivatives(&centre.values[at..at + term.len], term.weight, &mut g, &mut hh);
+        let j = jacobian.rows(at, term.len);
+        gradient += j.transpose() * DVector::from_column_slice(&g);
+        hessian += j.transpose() * DMatrix::from_row_slice(term.len, term.len, &hh) * j;
+        at += term.len;
+    }
+    Ok(Some((gradient, (&hessian + hessian.transpose()) * 0.5)))
 }
 
 /// The nearest positive semi-definite matrix: negative eigenvalues set to 0.
@@ -344,13 +475,21 @@ mod tests {
         let mut data = Data::new(&model).unwrap();
         let zero = Array2::zeros((50, 1));
         let before = rollout_cost(&mut data, &task, &start, zero.view()).unwrap();
-        let once = refine(&mut data, &task, &start, zero.view(), 1).unwrap();
-        let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
-        assert!(after < 0.99 * before, "one step: {before} -> {after}");
-        assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
-        assert_eq!(refine(&mut data, &task, &start, zero.view(), 1).unwrap(), once, "the same bits again");
-        let thrice = refine(&mut data, &task, &start, zero.view(), 3).unwrap();
-        assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after);
+        let mut plans = Vec::new();
+        for d in [Derivatives::TaskStep, Derivatives::Mujoco] {
+            let mut sim = crate::Sim::new(&model, 1).unwrap();
+            let once = refine(&mut sim, &task, &start, zero.view(), 1, d).unwrap();
+            let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
+            assert!(after < 0.99 * before, "{d}, one step: {before} -> {after}");
+            assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
+            assert_eq!(refine(&mut sim, &task, &start, zero.view(), 1, d).unwrap(), once, "{d}: the same bits again");
+            let mut three = crate::Sim::new(&model, 3).unwrap();
+            assert_eq!(refine(&mut three, &task, &start, zero.view(), 1, d).unwrap(), once, "{d}: bits on 3 threads");
+            let thrice = refine(&mut sim, &task, &start, zero.view(), 3, d).unwrap();
+            assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after, "{d}");
+            plans.push(once);
+        }
+        assert_ne!(plans[0], plans[1], "two ways to differentiate, two plans");
     }
 
     #[test]
@@ -364,7 +503,8 @@ mod tests {
             data.qvel_mut().iter_mut().enumerate().for_each(|(i, v)| *v = 0.5 - 0.4 * i as f64);
             data.forward().unwrap();
             let (state, action) = (data.snapshot(), vec![0.3; model.nu()]);
-            let (a, b) = linearise(&mut data, &task, &state, &action).unwrap();
+            let ours = linearise_by_steps(&mut data, &task, &state, &action).unwrap();
+            let mujocos = linearise(&mut data, &task, &state, &action).unwrap();
             let nx = state_len(&model);
             data.restore(&state).unwrap();
             step_task(&mut data, &task, &action).unwrap();
@@ -376,17 +516,25 @@ mod tests {
             step_task(&mut data, &task, &pushed).unwrap();
             let mut moved = vec![0.0; nx];
             difference(&model, &next, &data.snapshot(), &mut moved).unwrap();
-            let predicted = &a * DVector::from_column_slice(&dx) + &b * DVector::from_column_slice(&du);
             let moved = DVector::from_column_slice(&moved);
-            assert!((&moved - &predicted).norm() < 1e-3 * moved.norm(), "{task_name}: {moved} vs {predicted}");
-            // a wrong column would show: the prediction without B misses by far more
-            assert!((&moved - &a * DVector::from_column_slice(&dx)).norm() > 1e-2 * moved.norm(), "{task_name}");
+            for (how, (a, b)) in [("through the task's step", ours), ("MuJoCo's", mujocos)] {
+                let predicted = &a * DVector::from_column_slice(&dx) + &b * DVector::from_column_slice(&du);
+                assert!(
+                    (&moved - &predicted).norm() < 1e-3 * moved.norm(),
+                    "{task_name}, {how}: {moved} vs {predicted}"
+                );
+                // a wrong column would show: the prediction without B misses by far more
+                let without_b = (&moved - &a * DVector::from_column_slice(&dx)).norm();
+                assert!(without_b > 1e-2 * moved.norm(), "{task_name}, {how}");
+            }
         }
     }
 
-    /// The count in docs/tasks.md (the gradient step): per horizon step, nx + nu + 1 restores for the dynamics and
-    /// 1 + 2 nz + nz (nz - 1) / 2 for the cost (acrobot: 6 + 21), one for the nominal
-    /// rollout and one per line-search try; a sampling rollout restores once.
+    /// The count in docs/tasks.md (the gradient step): per horizon step, nx + nu + 1
+    /// restores for the dynamics through the task's step (one with MuJoCo's, which steps
+    /// inside and restores nothing) and 1 + 2 nz + nz (nz - 1) / 2 for a cost that is a
+    /// number only (acrobot: 6 + 21, or 1 + 21), one for the nominal rollout and one per
+    /// line-search try; a sampling rollout restores once.
     #[test]
     fn the_planners_forwards_are_counted_as_the_readme_counts_them() {
         let model = TaskName::Acrobot.model().unwrap();
@@ -402,6 +550,42 @@ mod tests {
         let spent = sim.mj_forwards() - 16 - 16;
         let tries = spent - 1 - 20 * (6 + 21);
         assert!((1..=STEP_LENGTHS.len() as u64).contains(&tries), "{spent} forwards: {tries} line-search tries");
+        let mujoco = crate::PlannerConfig { derivatives: Derivatives::Mujoco, ..with_gradient };
+        let before = sim.mj_forwards();
+        crate::plan(&mut sim, &task, &start, &warm, &mujoco, &mut noise, &mut ()).unwrap();
+        let tries = sim.mj_forwards() - before - 16 - 1 - 20 * (1 + 21);
+        assert!((1..=STEP_LENGTHS.len() as u64).contains(&tries), "MuJoCo's derivatives: {tries} line-search tries");
+    }
+
+    /// A task file's cost is residuals: its Gauss-Newton fit has the cost's own gradient
+    /// (what differencing the number gives) and a positive semi-definite Hessian, from
+    /// 1 + 2 nx restores where differencing the number takes 1 + 2 nz + nz (nz - 1) / 2.
+    #[test]
+    fn the_gauss_newton_fit_of_a_task_file_has_the_costs_own_gradient() {
+        let shipped = crate::Shipped::find("walker-file").unwrap();
+        let model = shipped.model().unwrap();
+        let task = shipped.file().unwrap().build(&model).unwrap();
+        let mut data = Data::new(&model).unwrap();
+        task.reset(&mut data).unwrap();
+        let action = vec![0.3; model.nu()];
+        for _ in 0..10 {
+            step_task(&mut data, &task, &action).unwrap();
+        }
+        let after = data.snapshot();
+        let forwards = data.mj_forwards();
+        let (g, hessian) =
+            fit_residuals(&mut data, &task, &after, &action).unwrap().expect("a task file has residuals");
+        let nx = state_len(&model);
+        assert_eq!(data.mj_forwards() - forwards, 1 + 2 * nx as u64);
+        let (fd, _) = fit_by_differences(&mut data, &task, &after, &action).unwrap();
+        assert!(g.norm() > 1e-3, "a cost that moves: {g}");
+        assert!((&g - &fd).norm() < 1e-4 * fd.norm(), "Gauss-Newton {g} vs differences {fd}");
+        let lowest = hessian.clone().symmetric_eigen().eigenvalues.min();
+        assert!(lowest > -1e-9 * hessian.norm(), "positive semi-definite: lowest eigenvalue {lowest}");
+        let mut residuals = Residuals::default();
+        data.restore(&after).unwrap();
+        assert!(task.residuals(&data, &action, &mut residuals));
+        assert_eq!(residuals.cost(), task.state_cost(&data, &action), "the residuals make the very cost");
     }
 
     #[test]

@@ -92,9 +92,11 @@ where
     }
     let first_samples = first_samples.expect("validate() guarantees iters >= 1");
     if config.gradient_iters > 0 {
-        // opt-in: iLQR steps from where the sampling ended (one data, so thread-count free)
-        let task = &sim.planning_task(task);
-        mean = crate::planner::ilqr::refine(sim.data_mut(), task, start, mean.view(), config.gradient_iters)?;
+        // opt-in: iLQR steps from where the sampling ended (its derivatives across the
+        // threads, gathered by index, so thread-count free)
+        let task = sim.planning_task(task);
+        let (iters, derivatives) = (config.gradient_iters, config.derivatives);
+        mean = crate::planner::ilqr::refine(sim, &task, start, mean.view(), iters, derivatives)?;
     }
     Ok(Plan { mean, elites: kept, first_samples, diverged })
 }

@@ -252,4 +252,41 @@ impl<M: Deref<Target = Model>> Sim<M> {
         }
         Ok(())
     }
+
+    /// `f(data, i)` for every `i` in `0..count`, across the worker threads (the first
+    /// member's data of each), gathered by index: as with the rollouts, whichever worker
+    /// is free claims the next index, so the results' bits do not depend on the thread
+    /// count as long as each call starts by restoring a state. The first error wins.
+    pub fn map_indices<R, F>(&mut self, count: usize, f: F) -> Result<Vec<R>>
+    where
+        M: Send,
+        R: Send,
+        F: Fn(&mut Data<M>, usize) -> Result<R> + Sync,
+    {
+        let slots: Vec<Mutex<Option<Result<R>>>> = (0..count).map(|_| Mutex::new(None)).collect();
+        let next = AtomicUsize::new(0);
+        let work = |data: &mut Data<M>| loop {
+            let i = next.fetch_add(1, Ordering::Relaxed);
+            let Some(slot) = slots.get(i) else { return };
+            let result = f(data, i);
+            *slot.lock().expect("no call panics holding a slot") = Some(result);
+        };
+        let (own, others) = self.workers.split_first_mut().expect("at least one worker");
+        match &self.pool {
+            Some(pool) => {
+                let work = &work;
+                pool.in_place_scope(|scope| {
+                    for data in others.iter_mut() {
+                        scope.spawn(move |_| work(&mut data[0]));
+                    }
+                    work(&mut own[0])
+                });
+            }
+            None => work(&mut own[0]),
+        }
+        slots
+            .into_iter()
+            .map(|slot| slot.into_inner().expect("no call panics holding a slot").expect("every index is claimed"))
+            .collect()
+    }
 }

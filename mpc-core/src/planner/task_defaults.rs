@@ -63,7 +63,7 @@ impl TaskName {
 }
 
 /// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 18] = [
+pub const TASK_FILE_PLANNER_KEYS: [&str; 19] = [
     "method",
     "horizon",
     "samples",
@@ -79,6 +79,7 @@ pub const TASK_FILE_PLANNER_KEYS: [&str; 18] = [
     "knots",
     "interp",
     "gradient-iters",
+    "derivatives",
     "plan-timestep",
     "plan-cone",
     "plan-impratio",
@@ -130,6 +131,7 @@ impl FileTask {
                 "knots" => config.knots = count()?,
                 "interp" => config.interp = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "gradient-iters" => config.gradient_iters = count()?,
+                "derivatives" => config.derivatives = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "plan-timestep" => physics.timestep = Some(positive(number()?)?),
                 "plan-cone" => physics.cone = Some(word()?.parse::<Cone>().map_err(|e| fail(e.to_string()))?),
                 "plan-impratio" => physics.impratio = Some(positive(number()?)?),

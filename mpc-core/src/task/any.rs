@@ -6,6 +6,7 @@ use std::sync::Arc;
 use crate::engine::{Data, Model};
 use crate::error::Result;
 use crate::task::builtin::{BuiltinTask, TaskName};
+use crate::task::cost::Residuals;
 use crate::task::file::file_task::FileTask;
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
@@ -65,6 +66,9 @@ impl Task for AnyTask {
     }
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         forward!(self, t => t.state_cost(data, action))
+    }
+    fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+        forward!(self, t => t.residuals(data, action, out))
     }
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
         forward!(self, t => t.progress(data))

@@ -8,6 +8,7 @@ use std::ops::Deref;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::Result;
+use crate::task::cost::Residuals;
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
@@ -34,6 +35,9 @@ impl<T: Task> Task for Retimed<'_, T> {
     }
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         self.task.state_cost(data, action)
+    }
+    fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+        self.task.residuals(data, action, out)
     }
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
         self.task.progress(data)

@@ -6,6 +6,7 @@ use std::ops::Deref;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::Result;
+use crate::task::cost::Residuals;
 use crate::task::record::{Metrics, StepRecord};
 
 /// A control task over some MuJoCo model.
@@ -21,6 +22,17 @@ pub trait Task {
 
     /// Cost of the state `data` is in after applying `action` for one control step.
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64;
+
+    /// The cost of [`Task::state_cost`] written as residuals, where the task can say so:
+    /// fills `out` (its values and terms, cleared first) so that [`Residuals::cost`] is
+    /// the state cost, and returns `true`. The gradient step then fits the cost by
+    /// Gauss-Newton, differencing the residuals (about twice per state dimension)
+    /// instead of the cost itself (about once per pair of dimensions: 1,225 evaluations
+    /// a step on the Go1). The default returns `false`: the cost is a number only.
+    fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+        let _ = (data, action, out);
+        false
+    }
 
     /// A scalar that says how well the task is going, recorded every realised step
     /// (the cartpole's upright cos). Success means `progress >= success_threshold()`.

@@ -25,6 +25,7 @@ pub use walker::Walker;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
+use crate::task::cost::Residuals;
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
@@ -199,6 +200,9 @@ impl Task for BuiltinTask {
     }
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         forward!(self, t => t.state_cost(data, action))
+    }
+    fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+        forward!(self, t => t.residuals(data, action, out))
     }
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
         forward!(self, t => t.progress(data))

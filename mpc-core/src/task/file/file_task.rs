@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::engine::{Data, Model};
 use crate::error::{Error, Result};
-use crate::task::cost::Norm;
+use crate::task::cost::{Norm, ResidualTerm, Residuals};
 use crate::task::file::quantity::{Goal, Quantity};
 use crate::task::record::{Metrics, StepRecord};
 use crate::task::task_trait::Task;
@@ -152,9 +152,21 @@ pub struct FileTask {
 impl FileTask {
     /// `sum weight * norm(residual - target)` over the terms.
     fn cost_of<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
+        let mut total = 0.0;
+        self.each_residual(data, action, |term, value| total += term.weight * term.norm.of(value));
+        total
+    }
+
+    /// Calls `f` with every term and its residual, `residual - target` kept to the
+    /// term's side, in the file's order.
+    fn each_residual<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        mut f: impl FnMut(&FileTerm, &[f64]),
+    ) {
         let mut value = Vec::new();
         let mut target = Vec::new();
-        let mut total = 0.0;
         for term in &self.terms {
             value.clear();
             target.clear();
@@ -168,9 +180,8 @@ impl FileTask {
                     Side::Above => v.max(0.0),
                 };
             }
-            total += term.weight * term.norm.of(&value);
+            f(term, &value);
         }
-        total
     }
 
     /// The progress readout of the state `data` is in.
@@ -249,6 +260,16 @@ impl Task for FileTask {
 
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         self.cost_of(data, action)
+    }
+
+    fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+        out.values.clear();
+        out.terms.clear();
+        self.each_residual(data, action, |term, value| {
+            out.values.extend_from_slice(value);
+            out.terms.push(ResidualTerm { len: value.len(), weight: term.weight, norm: term.norm });
+        });
+        true
     }
 
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
