@@ -4,7 +4,7 @@
 
 use std::time::Instant;
 
-use mpc_core::{run_mpc, run_random, Data, Sim};
+use mpc_core::{run_mpc, run_random, Data};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
@@ -46,7 +46,7 @@ fn play(loaded: &Loaded, run: &Run) -> PyResult<Played> {
     lib(|| {
         let config = &run.settings.config;
         let mut env = Data::new(loaded.model.clone())?;
-        let mut sim = Sim::new(loaded.model.clone(), run.threads)?;
+        let mut sim = loaded.sim(run.threads)?;
         let t0 = Instant::now();
         let mpc = run_mpc(&mut env, &mut sim, &loaded.task, config, run.steps, run.seed, &mut ())?;
         let wall_s = t0.elapsed().as_secs_f64();

@@ -62,7 +62,7 @@ impl Planner {
         let config = settings.config.clone();
         let threads = threads_of(threads)?;
         lib(|| config.validate_for(loaded.model.nu(), loaded.model.nq()))?;
-        let sim = lib(|| Sim::new(loaded.model.clone(), threads))?;
+        let sim = lib(|| loaded.sim(threads))?;
         let noise = config.noise.seeded(seed, config.beta);
         let warm = WarmStart::zeros(config.horizon, loaded.model.nu());
         let running = Mutex::new(Running { sim, noise, warm, last: None });

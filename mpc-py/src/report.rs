@@ -27,6 +27,7 @@ pub fn settings_dict<'py>(py: Python<'py>, c: &PlannerConfig, preset: Option<Pre
     out.set_item("knots", c.knots)?;
     out.set_item("interp", c.interp.name())?;
     out.set_item("gradient_iters", c.gradient_iters)?;
+    out.set_item("derivatives", c.derivatives.name())?;
     out.set_item("compensate_latency", c.compensate_latency)?;
     Ok(out)
 }
@@ -72,13 +73,26 @@ pub fn report<'py>(py: Python<'py>, loaded: &Loaded, played: &Played) -> PyResul
     for key in ["elite_frac", "temperature", "preset", "noise", "beta"] {
         out.set_item(key, settings.get_item(key)?)?;
     }
-    for key in ["keep_elites", "nominal", "knots", "interp", "gradient_iters", "compensate_latency"] {
+    for key in ["keep_elites", "nominal", "knots", "interp", "gradient_iters"] {
         out.set_item(key, settings.get_item(key)?)?;
     }
+    if c.derivatives != mpc_core::Derivatives::TaskStep {
+        out.set_item("derivatives", c.derivatives.name())?; // as the CLI: only when it is not the default
+    }
+    out.set_item("compensate_latency", settings.get_item("compensate_latency")?)?;
     out.set_item("steps", played.steps)?;
     out.set_item("model", &loaded.source)?;
     out.set_item("mujoco", mpc_core::engine::loaded_version())?;
     out.set_item("plan_model", py.None())?;
+    let physics = loaded.defaults.physics;
+    if !physics.is_none() {
+        // as the CLI's JSON: present only when set, each part null where the world's is kept
+        let p = PyDict::new(py);
+        p.set_item("timestep", physics.timestep)?;
+        p.set_item("cone", physics.cone.map(|c| c.name()))?;
+        p.set_item("impratio", physics.impratio)?;
+        out.set_item("plan_physics", p)?;
+    }
     out.set_item("model_error", PyList::empty(py))?;
     out.set_item("ensemble", PyList::empty(py))?;
     out.set_item("members", py.None())?;

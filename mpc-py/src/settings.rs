@@ -10,7 +10,7 @@ use pyo3::types::{PyBool, PyDict};
 use crate::errors::{to_py, value_error};
 
 /// Every planner setting a keyword argument takes, in the CLI's order.
-pub const PLANNER_SETTINGS: [&str; 16] = [
+pub const PLANNER_SETTINGS: [&str; 17] = [
     "method",
     "preset",
     "horizon",
@@ -27,6 +27,7 @@ pub const PLANNER_SETTINGS: [&str; 16] = [
     "knots",
     "interp",
     "gradient_iters",
+    "derivatives",
 ];
 
 /// The planner's settings that keyword arguments asked for, resolved against a task's defaults.
@@ -106,7 +107,7 @@ impl Settings {
         }
         given!(horizon: count, samples: count, iters: count, init_std: number, elite_frac: number);
         given!(temperature: number, noise: word, beta: number, keep_elites: number, knots: count);
-        given!(interp: word, gradient_iters: count, std_scale: word);
+        given!(interp: word, gradient_iters: count, std_scale: word, derivatives: word);
         if let Some(v) = get("nominal") {
             config.nominal =
                 v.extract::<bool>().map_err(|_| value_error(format!("nominal must be True or False, got {v}")))?;

@@ -5,7 +5,7 @@
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use mpc_core::{AnyTask, Model, Shipped, Task as _, TaskDefaults, TaskFile, TaskName, SHIPPED};
+use mpc_core::{AnyTask, Model, Shipped, Sim, Task as _, TaskDefaults, TaskFile, TaskName, SHIPPED};
 use pyo3::prelude::*;
 
 use crate::errors::{lib, value_error};
@@ -28,6 +28,11 @@ pub struct Loaded {
     pub source: String,
     /// The model's MJCF text where it is built in (for `mujoco.MjModel.from_xml_string`).
     pub mjcf: Option<&'static str>,
+    /// The planner's copy of the model, where the task file sets a planning physics of
+    /// its own (`plan-timestep`, `plan-cone`, `plan-impratio`); else it plans through `model`.
+    pub plan_model: Option<Arc<Model>>,
+    /// Physics steps per control step in the planner's model.
+    pub plan_frame_skip: usize,
 }
 
 impl Loaded {
@@ -69,15 +74,27 @@ impl Loaded {
             Some(t) => t.defaults(),
             None => lib(|| task.defaults())?,
         };
-        if !defaults.physics.is_none() {
-            // the CLI's planner would step a coarser copy of the model: planning at the
-            // world's here would give other bits without a word
-            return Err(crate::errors::value_error(
-                "this task file sets a planning physics of its own (plan-timestep, plan-cone, \
-                 plan-impratio), which mpc_py does not plan with yet: run it with the mpc CLI",
-            ));
+        // a task file's planning physics of its own, set in the planner's copy, as the CLI's
+        let physics = defaults.physics;
+        let plan_frame_skip = lib(|| physics.frame_skip(world.timestep(), task.frame_skip()))?;
+        let plan_model = match physics.is_none() {
+            true => None,
+            false => {
+                let mut copy = lib(|| world.try_clone())?;
+                lib(|| physics.apply(&mut copy))?;
+                Some(Arc::new(copy))
+            }
+        };
+        Ok(Loaded { model: Arc::new(world), task, defaults, source, mjcf, plan_model, plan_frame_skip })
+    }
+
+    /// The planner's rollouts on `threads` threads: through the world's model, or through
+    /// the copy with the task file's planning physics, stepping its own frame skip.
+    pub fn sim(&self, threads: usize) -> mpc_core::Result<Sim<Arc<Model>>> {
+        match &self.plan_model {
+            None => Sim::new(self.model.clone(), threads),
+            Some(model) => Sim::new(model.clone(), threads)?.with_frame_skip(self.plan_frame_skip),
         }
-        Ok(Loaded { model: Arc::new(world), task, defaults, source, mjcf })
     }
 }
 

@@ -89,19 +89,3 @@ def test_another_mujoco_at_run_time_is_one_import_error():
     last = out.stderr.strip().splitlines()[-1]
     assert last.startswith("ImportError: mpc_py: the MuJoCo library loaded at run time is"), out.stderr
     assert f"built against {mpc_py.MUJOCO_VERSION}" in last
-
-
-def test_a_task_file_with_a_planning_physics_of_its_own_is_refused_not_planned_otherwise():
-    # the CLI would plan through a coarser copy of the model; the package plans at the
-    # world's physics only, so it says so instead of giving other bits
-    repo = Path(__file__).resolve().parents[2]
-    text = (repo / "mpc-core/tasks/go1-stand.toml").read_text()
-    models = repo / "mpc-core/models/go1.xml"
-    text = text.replace('model = "../models/go1.xml"', f'model = "{models}"')
-    text = text.replace("[planner]\n", "[planner]\nplan-timestep = 0.01\n")
-    with tempfile.TemporaryDirectory() as tmp:
-        path = Path(tmp) / "stand.toml"
-        path.write_text(text)
-        with pytest.raises(ValueError) as raised:
-            mpc_py.Task(file=str(path))
-    assert "planning physics of its own" in str(raised.value)

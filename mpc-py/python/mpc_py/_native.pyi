@@ -52,7 +52,8 @@ class Planner:
     ("chapter", "spline", "icem"), horizon, samples, iters, init_std, std_scale ("uniform",
     "ctrl-range": init_std as a share of each actuator's half range), elite_frac, temperature,
     noise ("white", "colored"), beta, keep_elites, nominal, knots, interp ("zero", "linear"),
-    gradient_iters. Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
+    gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates).
+    Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
     """
 
@@ -78,6 +79,7 @@ class Planner:
         knots: int = ...,
         interp: str = ...,
         gradient_iters: int = ...,
+        derivatives: str = ...,
     ) -> None: ...
     def plan(
         self,
