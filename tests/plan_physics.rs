@@ -9,6 +9,23 @@ use mpc_core::{
 use mpc_swingup::run_mpc_text as mpc;
 use ndarray::Array2;
 
+/// go1-stand's file as it was until 2026-12-20, planning at the world's physics with no
+/// gradient step, written into `dir` over the shipped model.
+fn go1_stand_at_the_worlds_physics(dir: &std::path::Path) -> std::path::PathBuf {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("mpc-core/tasks/go1-stand.toml")).unwrap();
+    let model = root.join("mpc-core/models/go1.xml");
+    let text = text.replace("model = \"../models/go1.xml\"", &format!("model = {:?}", model.to_str().unwrap()));
+    let kept: String = text
+        .lines()
+        .filter(|l| !["plan-", "gradient-iters", "derivatives"].iter().any(|k| l.starts_with(k)))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let path = dir.join("stand-at-the-worlds.toml");
+    std::fs::write(&path, kept).unwrap();
+    path
+}
+
 fn go1_stand() -> (Model, mpc_core::FileTask) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks/go1-stand.toml");
     let file = TaskFile::read(path).unwrap();
@@ -56,7 +73,8 @@ fn a_coarse_planner_keeps_its_bits_on_any_thread_count() {
     let mut coarse = world.try_clone().unwrap();
     let physics = PlanPhysics { timestep: Some(0.01), ..PlanPhysics::default() };
     physics.apply(&mut coarse).unwrap();
-    let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 6, ..task.defaults().unwrap().config };
+    let sampling = PlannerConfig { gradient_iters: 0, ..task.defaults().unwrap().config };
+    let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 6, ..sampling };
     let runs: Vec<_> = [1, 2, 3]
         .into_iter()
         .map(|threads| {
@@ -81,8 +99,10 @@ fn a_frame_skip_of_zero_is_refused() {
 fn the_cli_plans_coarser_when_asked_and_refuses_what_cannot_be() {
     let dir = tempfile::tempdir().unwrap();
     // MPPI: its plan weighs every cost, so another model gives another trajectory
+    let file = go1_stand_at_the_worlds_physics(dir.path());
+    let file = file.to_str().unwrap();
     let small =
-        ["--task", "go1-stand", "--method", "mppi", "--samples", "4", "--horizon", "4", "--steps", "3", "--no-rrd"];
+        ["--task-file", file, "--method", "mppi", "--samples", "4", "--horizon", "4", "--steps", "3", "--no-rrd"];
     let run = |extra: &[&str]| {
         let csv = dir.path().join(format!("t{}.csv", extra.len()));
         let args = [&small[..], extra, &["--json", "--trajectory", csv.to_str().unwrap()]].concat();
@@ -130,7 +150,11 @@ fn a_task_file_sets_the_planners_physics_and_a_bad_one_is_named() {
     let text =
         std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks/go1-stand.toml"))
             .unwrap()
-            .replace("model = \"../models/go1.xml\"", &format!("model = {:?}", models.to_str().unwrap()));
+            .replace("model = \"../models/go1.xml\"", &format!("model = {:?}", models.to_str().unwrap()))
+            .lines()
+            .filter(|l| !l.starts_with("plan-")) // the file's own planning physics, given again below
+            .map(|l| format!("{l}\n"))
+            .collect::<String>();
     let with = |planner: &str| {
         let path = dir.path().join("stand.toml");
         std::fs::write(&path, text.replace("[planner]\n", &format!("[planner]\n{planner}\n"))).unwrap();

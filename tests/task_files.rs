@@ -131,8 +131,10 @@ fn a_robot_plans_a_few_steps_with_the_same_bits_on_any_thread_count() {
 #[test]
 fn a_robot_with_the_gradient_step_gives_the_same_bits_on_any_thread_count() {
     let (model, task) = load("go1-stand.toml");
-    let sampling = PlannerConfig { method: Method::Ps, samples: 8, horizon: 5, ..task.defaults().unwrap().config };
-    let config = PlannerConfig { gradient_iters: 1, ..sampling.clone() };
+    let defaults = task.defaults().unwrap().config;
+    assert_eq!((defaults.gradient_iters, defaults.derivatives), (1, mpc_core::Derivatives::Mujoco), "go1-stand's own");
+    let config = PlannerConfig { method: Method::Ps, samples: 8, horizon: 5, ..defaults };
+    let sampling = PlannerConfig { gradient_iters: 0, ..config.clone() };
     let play = |config: &PlannerConfig, threads| {
         let mut env = Data::new(&model).unwrap();
         let mut sim = Sim::new(&model, threads).unwrap();
@@ -285,7 +287,10 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
         "{text}"
     );
     // a task that plans with another method than the chapter's CEM says so
-    let says_ps = |name: &str| text.lines().find(|l| l.starts_with(&format!("{name} "))).unwrap().contains("  ps  ");
+    let says_ps = |name: &str| {
+        let line = text.lines().find(|l| l.starts_with(&format!("{name} "))).unwrap();
+        line.split_whitespace().take(10).any(|word| word == "ps")
+    };
     assert!(says_ps("h1-balance") && says_ps("go1-stand"), "{text}");
     assert!(!says_ps("walker-file") && !says_ps("cartpole"), "{text}");
 }

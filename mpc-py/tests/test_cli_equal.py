@@ -100,19 +100,25 @@ def test_a_task_files_own_method_is_the_default():
 
 
 def test_a_task_file_with_a_planning_physics_of_its_own_plans_as_the_cli(tmp_path):
-    # the planner steps a coarser, cheaper copy of the model, as the CLI's does; with the
-    # gradient step, whose derivatives fan out over the threads
+    # go1-stand's planner steps a coarser, cheaper copy of the model (its [planner] sets
+    # plan-timestep, plan-cone and plan-impratio), as the CLI's does; with its gradient
+    # step, whose derivatives fan out over the threads
     text = (REPO / "mpc-core/tasks/go1-stand.toml").read_text()
     text = text.replace('model = "../models/go1.xml"', f'model = "{REPO / "mpc-core/models/go1.xml"}"')
-    text = text.replace("[planner]\n", "[planner]\nplan-timestep = 0.01\nplan-cone = \"pyramidal\"\nplan-impratio = 1\n")
+    assert "plan-timestep = 0.01" in text
     path = tmp_path / "stand.toml"
     path.write_text(text)
-    settings = dict(steps=3, samples=4, horizon=5, gradient_iters=1)
+    settings = dict(steps=3, samples=4, horizon=5)
     ours = mpc_py.episode(mpc_py.Task(file=str(path)), seed=0, threads=2, **settings)
     flags = [f"--{k.replace('_', '-')}={v}" for k, v in settings.items()]
     theirs = cli_json("--task-file", str(path), "--threads", "1", *flags)
     assert list(ours) == list(theirs), "the same keys, in the same order"
     assert results(ours) == results(theirs)
     assert ours["plan_physics"] == {"timestep": 0.01, "cone": "pyramidal", "impratio": 1.0}
-    world = mpc_py.episode(mpc_py.Task("go1-stand"), seed=0, threads=1, **settings)
-    assert world["sim_mj_steps"] > ours["sim_mj_steps"], "the coarse planner takes fewer physics steps"
+    assert ours["gradient_iters"] == 1 and ours["derivatives"] == "mujoco"
+    assert results(mpc_py.episode("go1-stand", seed=0, threads=1, **settings)) == results(ours), "the shipped file"
+    world = tmp_path / "world.toml"
+    world.write_text("".join(line for line in text.splitlines(True) if not line.startswith("plan-")))
+    at_worlds = mpc_py.episode(mpc_py.Task(file=str(world)), seed=0, threads=1, **settings)
+    assert "plan_physics" not in at_worlds
+    assert at_worlds["sim_mj_steps"] > ours["sim_mj_steps"], "the coarse planner takes fewer physics steps"

@@ -131,7 +131,9 @@ int mjshim_copy_model(const mjModel* m, mjModel** out) {
   GUARDED(*out = mj_copyModel(NULL, m), (void)0);
 }
 
-int mjshim_save_model(const mjModel* m, void* buffer, int size) {
+long long mjshim_size_model(const mjModel* m) { return (long long)mj_sizeModel(m); }
+
+int mjshim_save_model(const mjModel* m, void* buffer, long long size) {
   GUARDED(mj_saveModel(m, NULL, buffer, size), (void)0);
 }
 
@@ -149,7 +151,7 @@ int mjshim_forward(const mjModel* m, mjData* d) {
 }
 
 int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B) {
-  GUARDED(mjd_transitionFD(m, d, eps, (mjtByte)(centered != 0), A, B, NULL, NULL), mj_resetData(m, d));
+  GUARDED(mjd_transitionFD(m, d, eps, centered != 0, A, B, NULL, NULL), mj_resetData(m, d));
 }
 
 int mjshim_reset_data(const mjModel* m, mjData* d) {

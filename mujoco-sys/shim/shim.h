@@ -31,8 +31,10 @@ int mjshim_load_xml_string(const char* name, const char* xml, int len, char* err
 int mjshim_make_data(const mjModel* m, mjData** out);
 // A deep copy of the model (its own memory), or 1 if MuJoCo could not allocate it.
 int mjshim_copy_model(const mjModel* m, mjModel** out);
-// The model as MuJoCo's binary MJB, into buffer (size bytes: mj_sizeModel's), or 1 on an error.
-int mjshim_save_model(const mjModel* m, void* buffer, int size);
+// The size of the model as MuJoCo's binary MJB (mj_sizeModel: an int in 2.2, an mjtSize
+// from 3.x), and the model written into buffer (size bytes), or 1 on an error.
+long long mjshim_size_model(const mjModel* m);
+int mjshim_save_model(const mjModel* m, void* buffer, long long size);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);

@@ -37,5 +37,5 @@ fn line(name: &str, d: &mpc_core::TaskDefaults, summary: &str, width: usize) -> 
         tail += &format!(" {}", d.config.method);
     }
     let (steps, h) = (d.steps, d.config.horizon);
-    format!("{name:width$}  steps {steps:3}  H {h:3}{knots:9}{tail:7}  {summary}")
+    format!("{name:width$}  steps {steps:3}  H {h:3}{knots:9}{tail:10}  {summary}")
 }

@@ -139,7 +139,7 @@ impl Model {
     pub fn to_mjb(&self) -> Result<Vec<u8>> {
         ensure_handlers()?;
         // SAFETY: the model is valid and only read.
-        let size = unsafe { sys::mj_sizeModel(self.ptr.as_ptr()) };
+        let size = unsafe { sys::mjshim_size_model(self.ptr.as_ptr()) };
         let mut bytes = vec![0u8; count(size)];
         // SAFETY: the model is valid and only read; bytes is writable for `size` bytes,
         // what mj_sizeModel says mj_saveModel writes; the guard catches a MuJoCo error.
