@@ -4,13 +4,14 @@
 //! the motor barely outweighs gravity (the acrobot at its top: docs/tasks.md and
 //! docs/experiments.md). A gradient step can. Around the plan it
 //!
-//! 1. **linearises** each control step of the model, `dx' = A dx + B du`, with MuJoCo's
-//!    own finite differences (`mjd_transitionFD`, one per physics step of the control
-//!    step, chained; positions in the tangent space, so any joint works);
-//! 2. **fits a quadratic** to the task's cost after each step: by Gauss-Newton where the
-//!    task writes its cost as residuals (a task file does: the residuals' Jacobian
-//!    through each norm's own curvature), else by differencing the cost itself, its
-//!    Hessian made convex;
+//! 1. **linearises** each control step of the model, `dx' = A dx + B du`, by forward
+//!    differences through the task's step, or with [`Derivatives::Mujoco`] MuJoCo's own
+//!    (`mjd_transitionFD`, one per physics step of the control step, chained); positions
+//!    in the tangent space, so any joint works;
+//! 2. **fits a quadratic** to the task's cost after each step: by differencing the cost
+//!    itself, its Hessian made convex, or with [`Derivatives::Mujoco`] and a cost written
+//!    as residuals (a task file's) by Gauss-Newton, the residuals' Jacobian through each
+//!    norm's own curvature;
 //! 3. **solves backward** (the Riccati recursion) for a change of every action and a
 //!    feedback gain on the state, clamped where an action would leave its range;
 //! 4. **keeps** the change only if the plan rolled out with that feedback costs less,
@@ -164,7 +165,9 @@ where
             Derivatives::TaskStep => {
                 (linearise_by_steps(data, task, state, &action)?, fit_by_differences(data, task, after, &action)?)
             }
-            Derivatives::Mujoco => (linearise(data, task, state, &action)?, fit_cost(data, task, after, &action)?),
+            Derivatives::Mujoco => {
+                (linearise_with_mujoco(data, task, state, &action)?, fit_cost(data, task, after, &action)?)
+            }
         };
         Ok((a, b, gradient, hessian))
     })?;
@@ -217,7 +220,12 @@ where
 /// MuJoCo's transition of each of its physics steps (`mjd_transitionFD`, forward
 /// differences), chained along the step as the action is held, `A = A_k ... A_1` and
 /// `B = sum_i A_k ... A_(i+1) B_i`.
-fn linearise<M, T>(data: &mut Data<M>, task: &T, state: &State, action: &[f64]) -> Result<(DMatrix<f64>, DMatrix<f64>)>
+fn linearise_with_mujoco<M, T>(
+    data: &mut Data<M>,
+    task: &T,
+    state: &State,
+    action: &[f64],
+) -> Result<(DMatrix<f64>, DMatrix<f64>)>
 where
     M: Deref<Target = Model>,
     T: Task,
@@ -238,7 +246,7 @@ where
     Ok((a, b))
 }
 
-/// [`linearise`] by forward differences through the task's whole control step: a
+/// [`linearise_with_mujoco`] by forward differences through the task's whole control step: a
 /// restore and a step of the task for every state and action dimension.
 fn linearise_by_steps<M, T>(
     data: &mut Data<M>,
@@ -504,7 +512,7 @@ mod tests {
             data.forward().unwrap();
             let (state, action) = (data.snapshot(), vec![0.3; model.nu()]);
             let ours = linearise_by_steps(&mut data, &task, &state, &action).unwrap();
-            let mujocos = linearise(&mut data, &task, &state, &action).unwrap();
+            let mujocos = linearise_with_mujoco(&mut data, &task, &state, &action).unwrap();
             let nx = state_len(&model);
             data.restore(&state).unwrap();
             step_task(&mut data, &task, &action).unwrap();
