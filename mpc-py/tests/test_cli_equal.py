@@ -116,7 +116,9 @@ def test_a_task_file_with_a_planning_physics_of_its_own_plans_as_the_cli(tmp_pat
     assert results(ours) == results(theirs)
     assert ours["plan_physics"] == {"timestep": 0.01, "cone": "pyramidal", "impratio": 1.0}
     assert ours["gradient_iters"] == 1 and ours["derivatives"] == "mujoco"
-    assert results(mpc_py.episode("go1-stand", seed=0, threads=1, **settings)) == results(ours), "the shipped file"
+    shipped = results(mpc_py.episode("go1-stand", seed=0, threads=1, **settings))
+    assert shipped.pop("model") == "built-in go1.xml", "the shipped file names its built-in model"
+    assert shipped == {k: v for k, v in results(ours).items() if k != "model"}, "the shipped file"
     world = tmp_path / "world.toml"
     world.write_text("".join(line for line in text.splitlines(True) if not line.startswith("plan-")))
     at_worlds = mpc_py.episode(mpc_py.Task(file=str(world)), seed=0, threads=1, **settings)
