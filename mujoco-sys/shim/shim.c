@@ -60,12 +60,11 @@ int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out) 
   GUARDED(*out = mj_loadXML(path, NULL, error, error_sz), (void)0);
 }
 
-// Places the text in `vfs` as `name` and compiles it; 2 if it could not be placed.
-static int place_and_load(mjVFS* vfs, const char* name, const char* xml, int len, char* error, int error_sz,
-                          mjModel** out) {
+// Places `len` bytes in `vfs` as the file `name`; 2 (message in `error`) if they could not be.
+static int place(mjVFS* vfs, const char* name, const void* bytes, int len, char* error, int error_sz) {
 #ifdef MJSHIM_BUFFER_VFS
   // 3.x and 4.x: the VFS is opaque and copies a buffer in.
-  int rc = mj_addBufferVFS(vfs, name, xml, len);
+  int rc = mj_addBufferVFS(vfs, name, bytes, len);
   if (rc != 0) {
     snprintf(error, error_sz, "could not place `%s` in MuJoCo's virtual file system (code %d)", name, rc);
     return 2;
@@ -78,18 +77,29 @@ static int place_and_load(mjVFS* vfs, const char* name, const char* xml, int len
     snprintf(error, error_sz, "could not place `%s` in MuJoCo's virtual file system (code %d)", name, rc);
     return 2;
   }
-  memcpy(vfs->filedata[index], xml, (size_t)len);
+  memcpy(vfs->filedata[index], bytes, (size_t)len);
 #endif
-  *out = mj_loadXML(name, vfs, error, error_sz);
   return 0;
 }
 
-static int place_and_load_guarded(mjVFS* vfs, const char* name, const char* xml, int len, char* error,
-                                  int error_sz, mjModel** out, int* placed) {
-  GUARDED(*placed = place_and_load(vfs, name, xml, len, error, error_sz, out), (void)0);
+// Places the bytes in `vfs` as `name` and loads them: MJCF text, or an MJB when `mjb`.
+static int place_and_load(mjVFS* vfs, const char* name, const void* bytes, int len, int mjb, char* error,
+                          int error_sz, mjModel** out) {
+  int rc = place(vfs, name, bytes, len, error, error_sz);
+  if (rc != 0) {
+    return rc;
+  }
+  *out = mjb ? mj_loadModel(name, vfs) : mj_loadXML(name, vfs, error, error_sz);
+  return 0;
 }
 
-int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out) {
+static int place_and_load_guarded(mjVFS* vfs, const char* name, const void* bytes, int len, int mjb, char* error,
+                                  int error_sz, mjModel** out, int* placed) {
+  GUARDED(*placed = place_and_load(vfs, name, bytes, len, mjb, error, error_sz, out), (void)0);
+}
+
+static int load_from_memory(const char* name, const void* bytes, int len, int mjb, char* error, int error_sz,
+                            mjModel** out) {
   *out = NULL;
   // mjVFS is about 2 MB in 2.2 (2000 names of 1000 bytes): on the heap, not the stack.
   mjVFS* vfs = malloc(sizeof(mjVFS));
@@ -99,10 +109,18 @@ int mjshim_load_xml_string(const char* name, const char* xml, int len, char* err
   }
   mj_defaultVFS(vfs);
   int placed = 0;
-  int rc = place_and_load_guarded(vfs, name, xml, len, error, error_sz, out, &placed);
+  int rc = place_and_load_guarded(vfs, name, bytes, len, mjb, error, error_sz, out, &placed);
   mj_deleteVFS(vfs);
   free(vfs);
   return rc != 0 ? rc : placed;
+}
+
+int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out) {
+  return load_from_memory(name, xml, len, 0, error, error_sz, out);
+}
+
+int mjshim_load_mjb(const char* name, const void* mjb, int len, char* error, int error_sz, mjModel** out) {
+  return load_from_memory(name, mjb, len, 1, error, error_sz, out);
 }
 
 long long mjshim_actuator_count(const mjModel* m) {

@@ -28,6 +28,9 @@ int mjshim_load_xml(const char* path, char* error, int error_sz, mjModel** out);
 // the text should not include other files. 2 when the text could not be
 // placed in MuJoCo's virtual file system (message in `error`).
 int mjshim_load_xml_string(const char* name, const char* xml, int len, char* error, int error_sz, mjModel** out);
+// Loads a model saved as MJB (mj_saveModel's bytes, of this same MuJoCo release) held in
+// memory; `*out` stays NULL, with no message, when MuJoCo refuses the bytes (it only warns).
+int mjshim_load_mjb(const char* name, const void* mjb, int len, char* error, int error_sz, mjModel** out);
 int mjshim_make_data(const mjModel* m, mjData** out);
 // A deep copy of the model (its own memory), or 1 if MuJoCo could not allocate it.
 int mjshim_copy_model(const mjModel* m, mjModel** out);

@@ -82,6 +82,41 @@ impl Model {
         })
     }
 
+    /// Loads a model saved as MJB (what [`Model::to_mjb`] and `mj_saveModel` write)
+    /// from memory. MJB is tied to the MuJoCo release that wrote it: bytes of another
+    /// release, or bytes that are no model, are an error that says so. `name` stands for
+    /// its file name in errors.
+    pub fn from_mjb(name: &str, mjb: &[u8]) -> Result<Model> {
+        ensure_handlers()?;
+        let load_error = |message: String| Error::Load { path: name.into(), message };
+        let c_name = CString::new(name).map_err(|_| load_error("the name contains a NUL byte".into()))?;
+        if mjb.is_empty() {
+            return Err(load_error("the MJB is empty".into()));
+        }
+        let len = i32::try_from(mjb.len()).map_err(|_| load_error("the MJB is over 2 GiB".into()))?;
+        let loaded = Model::compile(Path::new(name), |buf, raw| {
+            // SAFETY: c_name is NUL-terminated; mjb is valid for len bytes (the shim copies
+            // exactly len of them); buf is writable for its stated length; raw is a valid
+            // out pointer; the guard catches MuJoCo errors raised while loading.
+            unsafe {
+                sys::mjshim_load_mjb(c_name.as_ptr(), mjb.as_ptr().cast(), len, buf.as_mut_ptr(), buf.len() as i32, raw)
+            }
+        });
+        let release = crate::engine::loaded_version();
+        loaded.map_err(|e| match e {
+            Error::Load { path, message } if message == "MuJoCo returned no model and no message" => Error::Load {
+                path,
+                message: format!(
+                    "not an MJB of MuJoCo {release}: a model saved by another release, or bytes that are no model"
+                ),
+            },
+            Error::Load { path, message } => {
+                Error::Load { path, message: format!("not an MJB of MuJoCo {release}: {message}") }
+            }
+            other => other,
+        })
+    }
+
     /// Runs a shim loader (`load(buf, raw)`: 0 done, 1 a MuJoCo error, 2 a message left
     /// in `buf`) and checks what it made.
     fn compile(

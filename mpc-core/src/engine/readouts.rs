@@ -42,6 +42,11 @@ impl Model {
         self.raw().nmocap as usize
     }
 
+    /// Numbers in `userdata` (the model's `nuserdata`: free for a user's own state).
+    pub fn nuserdata(&self) -> usize {
+        self.raw().nuserdata as usize
+    }
+
     /// Index of the named site; a missing one is an error that names it.
     pub fn site_id(&self, name: &str) -> Result<usize> {
         self.site_index(name).ok_or_else(|| Error::MissingSite(name.into()))
@@ -116,6 +121,21 @@ impl<M: Deref<Target = Model>> Data<M> {
         // shared borrow of self forbids a concurrent write.
         let all = unsafe { slice_or_empty(self.raw().sensordata, n) };
         &all[sensor.adr..sensor.adr + sensor.dim]
+    }
+
+    /// The user's own numbers, length `nuserdata`.
+    pub fn userdata(&self) -> &[f64] {
+        let n = self.model().nuserdata();
+        // SAFETY: userdata holds nuserdata numbers, allocated with the data; the shared
+        // borrow of self forbids a concurrent write.
+        unsafe { slice_or_empty(self.raw().userdata, n) }
+    }
+
+    /// The user's own numbers to write, length `nuserdata`.
+    pub fn userdata_mut(&mut self) -> &mut [f64] {
+        let n = self.model().nuserdata();
+        // SAFETY: as in userdata; the exclusive borrow of self makes this the only access.
+        unsafe { slice_mut_or_empty(self.raw().userdata, n) }
     }
 
     /// A mocap body's position.

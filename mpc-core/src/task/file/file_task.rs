@@ -150,6 +150,28 @@ pub struct FileTask {
 }
 
 impl FileTask {
+    /// A copy with its own model: to change a term's weight or target (through the
+    /// public fields) without touching the task it came from.
+    pub fn try_clone(&self) -> Result<FileTask> {
+        Ok(FileTask {
+            name: self.name.clone(),
+            description: self.description.clone(),
+            path: self.path.clone(),
+            model_path: self.model_path.clone(),
+            frame_skip: self.frame_skip,
+            steps: self.steps,
+            start: self.start.clone(),
+            terms: self.terms.clone(),
+            progress: self.progress.clone(),
+            rule: self.rule.clone(),
+            checks: self.checks.clone(),
+            goals: self.goals.clone(),
+            pushes: self.pushes.clone(),
+            planner: self.planner.clone(),
+            model: self.model.try_clone()?,
+        })
+    }
+
     /// `sum weight * norm(residual - target)` over the terms.
     fn cost_of<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
         let mut total = 0.0;
