@@ -3,6 +3,7 @@
 
 use clap::{CommandFactory, FromArgMatches, Parser};
 
+use crate::commands::agent_server::AgentServerArgs;
 use crate::commands::bench::BenchArgs;
 use crate::commands::budget::BudgetArgs;
 use crate::commands::merge::MergeArgs;
@@ -46,6 +47,8 @@ pub enum Command {
     Tasks(TasksArgs),
     /// Serve the planner to an outside world over TCP: state in, action out, one JSON line each.
     Serve(ServeArgs),
+    /// Serve the planner over MuJoCo MPC's gRPC agent protocol, so MJPC's own clients drive it.
+    AgentServer(AgentServerArgs),
 }
 
 /// Parses the command line, noting which episode flags were given explicitly so that a

@@ -53,6 +53,10 @@ fn main() -> ExitCode {
             output::stop_gracefully();
             commands::serve::run(serve)
         }
+        Some(Command::AgentServer(agent)) => {
+            output::stop_gracefully();
+            commands::agent_server::run(agent)
+        }
         Some(Command::Tasks(tasks)) => commands::tasks::run(tasks),
         None => commands::run::run(&cli.run),
     };
