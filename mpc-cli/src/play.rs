@@ -5,12 +5,12 @@ use std::time::{Duration, Instant};
 
 use mpc_core::planner::ensemble::member_factors;
 use mpc_core::{
-    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_with_latency, run_random, AnyTask, Data, Episode,
-    Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlanPhysics, PlannerConfig, RealtimeStats,
-    Sim, Task,
+    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_sensing, run_mpc_with_latency, run_random, AnyTask, Data,
+    Episode, EstimatorConfig, Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlanFrom,
+    PlanPhysics, PlannerConfig, RealtimeStats, Sensing, SensingStats, Sim, Task,
 };
 
-use crate::episode_args::{EpisodeArgs, ModelError};
+use crate::episode_args::{EpisodeArgs, EstimateArg, ModelError};
 use crate::task_choice::{LoadedTask, ModelSource, TaskChoice};
 
 /// The loaded model and task, shared by every episode of a command.
@@ -180,6 +180,8 @@ pub struct Played {
     pub identified: Option<Identified>,
     /// What the clock saw (`--realtime`).
     pub realtime: Option<RealtimeStats>,
+    /// How far the planner's states were from the world's (`--estimate`).
+    pub sensed: Option<SensingStats>,
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
@@ -193,6 +195,9 @@ pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConf
     }
     if let Some(latency) = run.latency() {
         latency.validate(&config).map_err(|e| e.to_string())?;
+    }
+    if !(run.sensor_noise.is_finite() && run.sensor_noise >= 0.0) {
+        return Err("invalid configuration: --sensor-noise must be finite and >= 0".into());
     }
     if !run.identify.is_empty() && run.plan_physics()?.timestep.is_some() {
         return Err("--identify replays the world's steps at the world's timestep: it cannot take a planning timestep of its own".into());
@@ -231,8 +236,9 @@ pub fn play(
         let wall_s = stats.wall_s;
         let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
         let realtime = Some(stats);
-        return Ok(Played { config, mpc, random, wall_s, latency: None, identified: None, realtime });
+        return Ok(Played { config, mpc, random, wall_s, latency: None, identified: None, realtime, sensed: None });
     }
+    let mut sensed = None;
     let (mpc, latency, identified) = match (run.latency(), run.identify.is_empty()) {
         (None, false) => {
             let base = setup.planner_model();
@@ -257,6 +263,19 @@ pub fn play(
             .map_err(err)?;
             (mpc, None, Some(identified))
         }
+        (None, true) if run.estimate.is_some() => {
+            let plan_from = match run.estimate {
+                Some(EstimateArg::Readings) => PlanFrom::Readings,
+                _ => PlanFrom::Estimate(EstimatorConfig::default()),
+            };
+            let sensing = Sensing { plan_from, noise_scale: run.sensor_noise };
+            let (task, model) = (&setup.task, &setup.model);
+            let (mpc, stats) =
+                run_mpc_sensing(&mut env, model, &mut sim, task, &config, run.steps, seed, sensing, observer)
+                    .map_err(err)?;
+            sensed = Some(stats);
+            (mpc, None, None)
+        }
         (None, true) => {
             (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None, None)
         }
@@ -269,5 +288,5 @@ pub fn play(
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
-    Ok(Played { config, mpc, random, wall_s, latency, identified, realtime: None })
+    Ok(Played { config, mpc, random, wall_s, latency, identified, realtime: None, sensed })
 }

@@ -82,6 +82,10 @@ pub enum Error {
     /// A state or plan does not fit the model it is used with.
     #[error("shape mismatch: {0}")]
     Shape(String),
+    /// The state cannot be estimated as asked: no sensors, or too few, or a filter
+    /// that lost its way.
+    #[error("state estimation: {0}")]
+    Estimation(String),
     /// Every rollout of one planning iteration diverged (NaN/inf): no plan to refine toward.
     #[error("every rollout of a planning iteration diverged (NaN or inf in the simulation)")]
     AllRolloutsDiverged,

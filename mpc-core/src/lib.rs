@@ -26,7 +26,8 @@
 //!   ensembles, and the [`Observer`] that sees every iteration;
 //! - [`control`]: the loop around it: the [`Controller`], whole episodes, latency
 //!   ([`run_mpc_with_latency`]), real time ([`run_mpc_realtime`]) and identification
-//!   ([`run_mpc_identifying`]), which learns the model from the loop's transitions.
+//!   ([`run_mpc_identifying`]), which learns the model from the loop's transitions, and
+//!   a state from the model's sensors ([`Estimator`], planned from in [`run_mpc_sensing`]).
 //!
 //! [`error`] sits under all four.
 //!
@@ -56,9 +57,11 @@ pub use task::cost;
 pub use cartpole::{wrap_angle, Cartpole};
 pub use control::controller::Controller;
 pub use control::episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode};
+pub use control::estimator::{Estimator, EstimatorConfig};
 pub use control::identify::{run_mpc_identifying, Identified, Identify};
 pub use control::latency::{run_mpc_with_latency, Latency, LatencyStats};
 pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
+pub use control::sensing::{run_mpc_sensing, PlanFrom, Sensing, SensingStats};
 pub use engine::{Cone, Data, EngineTime, Geom, GeomShape, Mesh, Mocap, Model, Parameter, Sensor, State};
 pub use error::{Error, Result};
 pub use planner::config::{Derivatives, Method, PlannerConfig, StdScale};

@@ -43,7 +43,9 @@ int mjshim_forward(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);
 // MuJoCo's finite-differenced transition of one mj_step from d's state and controls:
 // A (nx x nx) and B (nx x nu), row-major, nx = 2 nv + na; d's state is left as it was.
-int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B);
+// C and D (the sensors' derivatives, nsensordata rows) may be NULL.
+int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B, double* C,
+                         double* D);
 // Recomputes the model's derived constants (subtree masses, ...) after a parameter change.
 int mjshim_set_const(mjModel* m, mjData* d);
 

@@ -18,7 +18,8 @@ mod values;
 pub use plan_physics_args::PlanPhysicsArgs;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
 pub use values::{
-    Break, ConeArg, DerivativesArg, Device, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg, StdScaleArg,
+    Break, ConeArg, DerivativesArg, Device, EstimateArg, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg,
+    StdScaleArg,
 };
 
 /// The flags every episode takes, whichever command plays it.
@@ -125,6 +126,12 @@ pub struct EpisodeArgs {
     /// From at most this many of the newest transitions.
     #[arg(long, default_value_t = 25, requires = "identify")]
     pub identify_window: usize,
+    /// Plan from the world's sensors, not its state: each control step the world's MJCF sensors are read with seeded noise (each sensor's `noise` times --sensor-noise), and the planner plans from the state estimator's estimate (filter) or the readings taken as the state (readings).
+    #[arg(long, value_enum, conflicts_with_all = ["latency_steps", "latency_from_work", "identify", "realtime"])]
+    pub estimate: Option<EstimateArg>,
+    /// The readings' noise under --estimate, times each sensor's `noise` attribute (0: exact readings).
+    #[arg(long, default_value_t = 1.0, requires = "estimate")]
+    pub sensor_noise: f64,
     /// Step the world at its control rate against the wall clock while the planner re-plans on its own thread from the newest state (not bitwise repeatable).
     #[arg(long, conflicts_with_all = ["latency_steps", "latency_from_work", "identify"])]
     pub realtime: bool,

@@ -196,3 +196,22 @@ impl Break {
 pub enum Device {
     Cpu,
 }
+
+/// What the planner plans from under `--estimate`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EstimateArg {
+    /// The state estimator's estimate from the noisy readings (an extended Kalman filter).
+    Filter,
+    /// The noisy readings themselves taken as the state (a jointpos and jointvel sensor each coordinate).
+    Readings,
+}
+
+impl EstimateArg {
+    /// The name in the JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            EstimateArg::Filter => "filter",
+            EstimateArg::Readings => "readings",
+        }
+    }
+}

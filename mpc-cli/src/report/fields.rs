@@ -4,7 +4,7 @@
 use mpc_core::{AnyTask, Task};
 use serde::Serialize;
 
-use super::sections::{IdentifyJson, LatencyJson, MetricsJson, PlanPhysicsJson, RealtimeJson};
+use super::sections::{EstimateJson, IdentifyJson, LatencyJson, MetricsJson, PlanPhysicsJson, RealtimeJson};
 use crate::episode_args::EpisodeArgs;
 use crate::play::Played;
 use crate::task_choice::ModelSource;
@@ -78,6 +78,9 @@ pub struct Report {
     pub identify: Option<IdentifyJson>,
     /// What the wall clock saw (`--realtime`); null without it.
     pub realtime: Option<RealtimeJson>,
+    /// What the planner planned from and how far it was off (`--estimate`); absent without it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub estimate: Option<EstimateJson>,
 }
 
 impl Report {
@@ -128,6 +131,12 @@ impl Report {
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
             realtime: played.realtime.as_ref().map(RealtimeJson::new),
+            estimate: played.sensed.as_ref().zip(run.estimate).map(|(stats, from)| EstimateJson {
+                plan_from: from.name(),
+                sensor_noise: run.sensor_noise,
+                rms_qpos: stats.rms_qpos,
+                rms_qvel: stats.rms_qvel,
+            }),
             identify: played.identified.as_ref().map(|id| {
                 let (estimates, work) = (&id.estimates, &id.mj_steps);
                 let belief: Vec<f64> = (run.identify.iter())

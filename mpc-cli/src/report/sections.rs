@@ -130,3 +130,15 @@ impl PlanPhysicsJson {
         format!("   plan physics: {}", parts.join(", "))
     }
 }
+
+/// An episode planned from the world's sensors (`--estimate`).
+#[derive(Debug, Serialize)]
+pub struct EstimateJson {
+    /// `filter` or `readings`.
+    pub plan_from: &'static str,
+    /// The readings' noise, times each sensor's `noise`.
+    pub sensor_noise: f64,
+    /// Root mean square error of the states planned from, positions (tangent space) and velocities.
+    pub rms_qpos: f64,
+    pub rms_qvel: f64,
+}

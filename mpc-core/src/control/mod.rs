@@ -5,12 +5,18 @@
 //! - `latency.rs`: planning that takes time, reproducibly (a plan used L steps late).
 //! - `realtime.rs`: the world against the wall clock, the planner on its own thread.
 //! - `identify.rs`: learning the model from the loop's own transitions while acting.
+//! - `estimator.rs`: a state from the model's sensors ([`Estimator`], an extended Kalman filter).
+//! - `sensing.rs`: an episode planned from the world's noisy sensors, not its state.
 
 pub mod controller;
 pub mod episode;
+pub mod estimator;
 pub mod identify;
 pub mod latency;
 pub mod realtime;
+pub mod sensing;
 
 pub use controller::Controller;
 pub use episode::{advance_world, run_mpc, run_mpc_with, run_random, Episode};
+pub use estimator::{Estimator, EstimatorConfig};
+pub use sensing::{run_mpc_sensing, PlanFrom, Sensing, SensingStats};

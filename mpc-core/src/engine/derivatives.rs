@@ -20,6 +20,37 @@ impl<M: Deref<Target = Model>> Data<M> {
     /// steps MuJoCo takes inside count as this data's `mj_step`s: 1 + (nx + nu), twice
     /// that with `centered`.
     pub fn transition_derivatives(&mut self, eps: f64, centered: bool, a: &mut [f64], b: &mut [f64]) -> Result<()> {
+        self.transition_fd(eps, centered, a, b, None)
+    }
+
+    /// As [`Data::transition_derivatives`], and `C` (`nsensordata x nx`, row-major into
+    /// `c`): how the sensors MuJoCo computes at this state move with it, the sensor
+    /// Jacobian a state estimator corrects with.
+    pub fn transition_and_sensor_derivatives(
+        &mut self,
+        eps: f64,
+        a: &mut [f64],
+        b: &mut [f64],
+        c: &mut [f64],
+    ) -> Result<()> {
+        let (nx, ns) = (2 * self.model.nv() + self.model.na(), self.model.nsensordata());
+        if c.len() != ns * nx {
+            return Err(Error::Shape(format!(
+                "a sensor Jacobian of {} values for {ns} sensor values and nx {nx}",
+                c.len()
+            )));
+        }
+        self.transition_fd(eps, false, a, b, Some(c))
+    }
+
+    fn transition_fd(
+        &mut self,
+        eps: f64,
+        centered: bool,
+        a: &mut [f64],
+        b: &mut [f64],
+        c: Option<&mut [f64]>,
+    ) -> Result<()> {
         let (nx, nu) = (2 * self.model.nv() + self.model.na(), self.model.nu());
         if a.len() != nx * nx || b.len() != nx * nu {
             return Err(Error::Shape(format!(
@@ -28,12 +59,12 @@ impl<M: Deref<Target = Model>> Data<M> {
                 b.len()
             )));
         }
-        // MuJoCo 2.2.2 leaves the time advanced by the steps it took; later releases restore it
+        let c = c.map_or(std::ptr::null_mut(), |c| c.as_mut_ptr());
         let time = self.time();
         let t0 = self.engine_time.map(|_| Instant::now());
-        // SAFETY: model and data are valid and belong together; a and b hold exactly the
-        // nx*nx and nx*nu values mjd_transitionFD writes (checked above), C and D are
-        // null (not computed); the guard turns a MuJoCo error into rc = 1 and resets the data.
+        // SAFETY: the model and data are valid and this data's own; a and b hold nx x nx
+        // and nx x nu numbers, c (when not null) nsensordata x nx, as checked above, and
+        // MuJoCo writes no more; D is null (not asked for); the guard catches a MuJoCo error.
         let rc = unsafe {
             sys::mjshim_transition_fd(
                 self.model.ptr.as_ptr(),
@@ -42,6 +73,8 @@ impl<M: Deref<Target = Model>> Data<M> {
                 i32::from(centered),
                 a.as_mut_ptr(),
                 b.as_mut_ptr(),
+                c,
+                std::ptr::null_mut(),
             )
         };
         if let (Some(t0), Some(time)) = (t0, &mut self.engine_time) {

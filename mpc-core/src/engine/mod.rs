@@ -36,4 +36,4 @@ pub use meshes::Mesh;
 pub use model::{Model, Parameter};
 pub use names::{JointSlots, Keyframe, NameKind};
 pub use options::Cone;
-pub use readouts::{Mocap, Sensor};
+pub use readouts::{Mocap, Sensor, SensorInfo, StateCoordinate};

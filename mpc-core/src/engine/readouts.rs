@@ -24,6 +24,28 @@ pub struct Sensor {
     pub dim: usize,
 }
 
+/// One sensor as [`Model::sensors`] lists it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SensorInfo {
+    /// Where it writes.
+    pub sensor: Sensor,
+    /// The state coordinate it reads, for a `jointpos` or `jointvel` sensor.
+    pub reads: StateCoordinate,
+    /// Its `noise`: the standard deviation of a reading.
+    pub noise: f64,
+}
+
+/// A coordinate of the state that a sensor reads directly.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StateCoordinate {
+    /// `qpos[i]` (a hinge's or slide's `jointpos`).
+    Qpos(usize),
+    /// `qvel[i]` (a hinge's or slide's `jointvel`).
+    Qvel(usize),
+    /// No single coordinate.
+    None,
+}
+
 /// A mocap body's index among the model's mocap bodies, found with [`Model::mocap`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Mocap(pub usize);
@@ -59,6 +81,35 @@ impl Model {
         let adr = self.int_slice(self.raw().sensor_adr, n)[id] as usize;
         let dim = self.int_slice(self.raw().sensor_dim, n)[id] as usize;
         Ok(Sensor { adr, dim })
+    }
+
+    /// Numbers in `sensordata`: every sensor's values, one sensor after another.
+    pub fn nsensordata(&self) -> usize {
+        self.raw().nsensordata as usize
+    }
+
+    /// Every sensor, in `sensordata` order: where it writes, what it reads where that
+    /// is a coordinate of the state, and its `noise` (the MJCF attribute: the standard
+    /// deviation of its readings, which MuJoCo itself never adds).
+    pub fn sensors(&self) -> Vec<SensorInfo> {
+        let raw = self.raw();
+        let n = raw.nsensor;
+        let (types, objects) = (self.int_slice(raw.sensor_type, n), self.int_slice(raw.sensor_objid, n));
+        let (adrs, dims) = (self.int_slice(raw.sensor_adr, n), self.int_slice(raw.sensor_dim, n));
+        let noise = self.num_slice(raw.sensor_noise, n);
+        let (qpos, dof) = (self.int_slice(raw.jnt_qposadr, raw.njnt), self.int_slice(raw.jnt_dofadr, raw.njnt));
+        (0..n as usize)
+            .map(|i| {
+                let joint = objects[i] as usize;
+                // as i64: the enum's integer type is not the same in every release's bindings
+                let reads = match i64::from(types[i]) {
+                    t if t == sys::mjSENS_JOINTPOS as i64 => StateCoordinate::Qpos(qpos[joint] as usize),
+                    t if t == sys::mjSENS_JOINTVEL as i64 => StateCoordinate::Qvel(dof[joint] as usize),
+                    _ => StateCoordinate::None,
+                };
+                SensorInfo { sensor: Sensor { adr: adrs[i] as usize, dim: dims[i] as usize }, reads, noise: noise[i] }
+            })
+            .collect()
     }
 
     /// The named body as a mocap body; a body that is not `mocap="true"` is an error.
@@ -121,6 +172,15 @@ impl<M: Deref<Target = Model>> Data<M> {
         // shared borrow of self forbids a concurrent write.
         let all = unsafe { slice_or_empty(self.raw().sensordata, n) };
         &all[sensor.adr..sensor.adr + sensor.dim]
+    }
+
+    /// Every sensor's values as of the last `forward` (or the start of the last step),
+    /// length `nsensordata`.
+    pub fn sensordata(&self) -> &[f64] {
+        let n = self.model().nsensordata();
+        // SAFETY: sensordata holds nsensordata numbers, allocated with the data; the
+        // shared borrow of self forbids a concurrent write.
+        unsafe { slice_or_empty(self.raw().sensordata, n) }
     }
 
     /// The user's own numbers, length `nuserdata`.

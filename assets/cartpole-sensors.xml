@@ -1,0 +1,1 @@
+../mpc-core/models/cartpole-sensors.xml
