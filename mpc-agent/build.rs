@@ -1,9 +1,11 @@
-//! Generates the agent's messages and its service (server and client) from
-//! `proto/agent.proto`, with the system's `protoc` (Debian's protobuf-compiler).
+//! Generates the agent's and the state estimator's messages and services (servers and
+//! clients) from `proto/agent.proto` and `proto/filter.proto`, with the system's `protoc` (Debian's protobuf-compiler).
 
 fn main() {
     println!("cargo:rerun-if-changed=proto/agent.proto");
-    if let Err(e) = tonic_prost_build::configure().compile_protos(&["proto/agent.proto"], &["proto"]) {
-        panic!("mpc-agent: cannot compile proto/agent.proto ({e}); is protoc installed (apt-get install protobuf-compiler)?");
+    println!("cargo:rerun-if-changed=proto/filter.proto");
+    let protos = ["proto/agent.proto", "proto/filter.proto"];
+    if let Err(e) = tonic_prost_build::configure().compile_protos(&protos, &["proto"]) {
+        panic!("mpc-agent: cannot compile its protos ({e}); is protoc installed (apt-get install protobuf-compiler)?");
     }
 }

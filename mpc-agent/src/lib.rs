@@ -4,6 +4,9 @@
 //! the binary `mpc-agent-server` takes MJPC's `--mjpc_port` and `--mjpc_workers`, and
 //! `mpc agent-server` is the same server.
 //!
+//! The same server serves MJPC's state estimator, `StateEstimation` (`proto/filter.proto`,
+//! `filter_service.rs`): a robot sends its controls and sensor readings and gets a state.
+//!
 //! One agent per server, as MJPC's: `Init` makes it, every other call is
 //! `FAILED_PRECONDITION` before that. What each call does:
 //!
@@ -39,19 +42,27 @@
 #![warn(missing_docs, missing_debug_implementations)]
 
 pub mod error;
+pub mod filter_service;
 pub mod model_source;
 pub mod server;
 pub mod service;
 pub mod session;
 pub mod state;
 
-/// The messages and the service generated from `proto/agent.proto`.
+/// The messages and the services generated from `proto/agent.proto` (here) and
+/// `proto/filter.proto` (in `filter`).
 #[allow(missing_docs, missing_debug_implementations, clippy::all)]
 pub mod proto {
     tonic::include_proto!("agent");
+
+    /// The state estimator's messages and service (`proto/filter.proto`).
+    pub mod filter {
+        tonic::include_proto!("filter");
+    }
 }
 
 pub use error::AgentError;
+pub use filter_service::FilterService;
 pub use server::{bind, run, serve, Stop};
 pub use service::{AgentOptions, AgentService};
 pub use session::Session;

@@ -1,4 +1,4 @@
-//! Listening: the agent on loopback (127.0.0.1 and ::1 where the machine has it), one
+//! Listening: the agent and the state estimator on loopback (127.0.0.1 and ::1 where the machine has it), one
 //! port, until Ctrl-C or a shutdown signal.
 
 use std::future::Future;
@@ -8,7 +8,9 @@ use tokio::net::TcpListener;
 use tokio_stream::wrappers::TcpListenerStream;
 use tokio_stream::StreamExt;
 
+use crate::filter_service::FilterService;
 use crate::proto::agent_server::AgentServer;
+use crate::proto::filter::state_estimation_server::StateEstimationServer;
 use crate::service::{AgentOptions, AgentService};
 
 /// Largest message taken or sent: a humanoid's MJB is a few MiB.
@@ -42,9 +44,13 @@ pub async fn serve(
     let service = AgentServer::new(AgentService::new(options))
         .max_decoding_message_size(MAX_MESSAGE)
         .max_encoding_message_size(MAX_MESSAGE);
+    let filter = StateEstimationServer::new(FilterService::default())
+        .max_decoding_message_size(MAX_MESSAGE)
+        .max_encoding_message_size(MAX_MESSAGE);
     tonic::transport::Server::builder()
         .tcp_nodelay(true)
         .add_service(service)
+        .add_service(filter)
         .serve_with_incoming_shutdown(incoming, shutdown)
         .await
 }

@@ -111,6 +111,55 @@ impl<M: Deref<Target = Model>> Estimator<M> {
         &self.covariance
     }
 
+    /// The model it filters over.
+    pub fn model(&self) -> &Model {
+        self.data.model()
+    }
+
+    /// Replaces the estimate (a robot placed by hand, say); `Err` for one of another size.
+    pub fn set_state(&mut self, state: State) -> Result<()> {
+        self.data.restore(&state)?; // checks the sizes
+        self.estimate = state;
+        Ok(())
+    }
+
+    /// Replaces the covariance; `Err` unless it is `nx x nx` and finite.
+    pub fn set_covariance(&mut self, covariance: DMatrix<f64>) -> Result<()> {
+        let nx = self.covariance.nrows();
+        if covariance.shape() != (nx, nx) || covariance.iter().any(|v| !v.is_finite()) {
+            return Err(Error::Estimation(format!("a covariance is {nx} x {nx} finite numbers")));
+        }
+        self.covariance = covariance;
+        Ok(())
+    }
+
+    /// The variances it assumes: the process's a control step (`nx`) and the readings'
+    /// (`nsensordata`).
+    pub fn noise(&self) -> (&DVector<f64>, &DVector<f64>) {
+        (&self.process, &self.sensor_variance)
+    }
+
+    /// Replaces the process's or the readings' variances (each `None` kept); `Err` unless
+    /// each is of its size, finite and non-negative (the readings' above zero).
+    pub fn set_noise(&mut self, process: Option<DVector<f64>>, sensors: Option<DVector<f64>>) -> Result<()> {
+        let bad = |v: &DVector<f64>, n: usize, floor_ok: bool| {
+            v.len() != n || v.iter().any(|x| !x.is_finite() || *x < 0.0 || (!floor_ok && *x == 0.0))
+        };
+        if process.as_ref().is_some_and(|p| bad(p, self.process.len(), true)) {
+            return Err(Error::Estimation(format!("process noise is {} variances >= 0", self.process.len())));
+        }
+        if sensors.as_ref().is_some_and(|s| bad(s, self.sensor_variance.len(), false)) {
+            return Err(Error::Estimation(format!("sensor noise is {} variances > 0", self.sensor_variance.len())));
+        }
+        if let Some(p) = process {
+            self.process = p;
+        }
+        if let Some(s) = sensors {
+            self.sensor_variance = s;
+        }
+        Ok(())
+    }
+
     /// One control step: `action` was applied (clipped as the world clips it), and then
     /// the world's sensors read `readings` (its `sensordata`, noise and all). Returns
     /// the new estimate.
