@@ -186,6 +186,7 @@ impl<M: Deref<Target = Model>> Estimator<M> {
             self.data.step(1)?;
         }
         let mut p = &transition * &self.covariance * transition.transpose();
+        p = (&p + p.transpose()) * 0.5; // symmetric to the last bit: rounding leaves it a hair off
         p += DMatrix::from_diagonal(&self.process);
         // correct: the readings against the sensors at the predicted state
         self.data.forward()?;
@@ -194,7 +195,7 @@ impl<M: Deref<Target = Model>> Estimator<M> {
         self.data.transition_and_sensor_derivatives(eps, &mut a, &mut b, &mut c)?;
         let c = DMatrix::from_row_slice(ns, nx, &c);
         let s = &c * &p * c.transpose() + DMatrix::from_diagonal(&self.sensor_variance);
-        let cholesky = s
+        let cholesky = ((&s + s.transpose()) * 0.5)
             .cholesky()
             .ok_or_else(|| Error::Estimation("the innovation's covariance is not positive definite".into()))?;
         // K = P C^T S^-1, as the solution of S K^T = C P (S and P symmetric)
@@ -202,8 +203,9 @@ impl<M: Deref<Target = Model>> Estimator<M> {
         let innovation = DVector::from_column_slice(readings) - predicted;
         let dx = &gain * innovation;
         let keep = DMatrix::<f64>::identity(nx, nx) - &gain * &c;
-        self.covariance =
+        let covariance =
             &keep * p * keep.transpose() + &gain * DMatrix::from_diagonal(&self.sensor_variance) * gain.transpose();
+        self.covariance = (&covariance + covariance.transpose()) * 0.5;
         let mut estimate = self.data.snapshot();
         let model = self.data.model();
         model.integrate_pos(&mut estimate.qpos, &dx.as_slice()[..nv], 1.0)?;

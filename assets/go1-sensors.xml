@@ -1,0 +1,1 @@
+../mpc-core/models/go1-sensors.xml
