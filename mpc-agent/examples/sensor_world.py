@@ -8,7 +8,8 @@ thread sends the newest estimate to the agent (`SetState`) and plans from it
 (`PlannerStep`) over and over; the robot applies the newest plan's action for the time
 it is now (`GetAction(time)`). Prints one JSON line: the plan rate, the age of the plan
 each tick acted on (control steps, p50 and p99), ticks that started late, and whether the
-task was done (the cartpole: upright over the last quarter).
+task was done (its progress readout at or above its threshold over the last quarter:
+the cartpole's pole upright, the Go1's trunk up).
 
     python mpc-agent/examples/sensor_world.py --server target/release/mpc-agent-server \\
         --model assets/cartpole-sensors.xml --task cartpole --seconds 2.4 --seed 0
@@ -35,6 +36,13 @@ import numpy as np
 from grpc_tools import protoc
 
 PROTO = Path(__file__).resolve().parents[1] / "proto"
+
+# Each task's progress readout and threshold, as `mpc tasks` gives them: done when the
+# readout is at or above it over the last quarter of the episode (its settle window).
+PROGRESS = {
+    "cartpole": (lambda m, d: math.cos(d.qpos[1]), 0.9),  # the pole's upright cos
+    "go1-stand": (lambda m, d: float(d.xpos[m.body("trunk").id][2]), 0.22),  # the trunk's height, m
+}
 
 
 def stubs():
@@ -86,6 +94,7 @@ def run(address: str, task: str, model_path: Path, seconds: float, seed: int, se
     mujoco.mj_forward(model, data)
     estimator.State(filter_pb2.StateRequest(state=filter_pb2.State(state=list(start.qpos) + list(start.qvel), time=start.time)))
 
+    progress, threshold = PROGRESS[task]
     rng = np.random.default_rng(seed)
     std = np.concatenate([np.full(model.sensor_dim[i], model.sensor_noise[i]) for i in range(model.nsensor)])
     period = model.opt.timestep * frame_skip
@@ -131,7 +140,7 @@ def run(address: str, task: str, model_path: Path, seconds: float, seed: int, se
             newest["estimate"] = agent_pb2.State(
                 time=estimate.time, qpos=estimate.state[:nq], qvel=estimate.state[nq : nq + nv]
             )
-        upright.append(math.cos(data.qpos[1]) if task == "cartpole" else float("nan"))
+        upright.append(progress(model, data))
     wall = time.perf_counter() - t0
     newest["stop"] = True
     thread.join()
@@ -147,7 +156,7 @@ def run(address: str, task: str, model_path: Path, seconds: float, seed: int, se
         "plan_age_p50": int(np.percentile(ages, 50)),
         "plan_age_p99": int(np.percentile(ages, 99)),
         "late_ticks": late,
-        "success": bool(settle) and min(settle) >= 0.9,
+        "success": bool(settle) and min(settle) >= threshold,
         "client_mujoco": mujoco.__version__,
     }
 
@@ -156,7 +165,7 @@ def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("--server", help="the server binary to start (mpc-agent-server)")
     parser.add_argument("--connect", help="or the address of a running one, host:port")
-    parser.add_argument("--task", default="cartpole")
+    parser.add_argument("--task", default="cartpole", choices=sorted(PROGRESS))
     parser.add_argument("--model", default="assets/cartpole-sensors.xml")
     parser.add_argument("--frame-skip", type=int, default=2, help="physics steps a control step (the task's)")
     parser.add_argument("--seconds", type=float, default=2.4)
