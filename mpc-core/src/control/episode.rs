@@ -98,13 +98,33 @@ where
     N: NoiseSource,
 {
     let start = env.snapshot();
-    let action = controller.act(&start, observer)?;
+    let (record, diverged) = control_step_from(controller, env, task, step, &start, observer)?;
+    Ok((start, record, diverged))
+}
+
+/// [`control_step`] planning from `belief` instead of the true state (an estimate of it,
+/// say). Returns the step and how many rollouts diverged.
+pub(crate) fn control_step_from<M, W, T, N>(
+    controller: &mut Controller<'_, M, T, N>,
+    env: &mut Data<W>,
+    task: &T,
+    step: usize,
+    belief: &State,
+    observer: &mut dyn Observer,
+) -> Result<(StepRecord, usize)>
+where
+    M: Deref<Target = Model> + Send,
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let action = controller.act(belief, observer)?;
     let planned = controller.last_plan().expect("act just planned");
-    observer.on_plan(step, &start, planned);
+    observer.on_plan(step, belief, planned);
     let diverged = planned.diverged;
     let record = advance_world(env, task, &action, step)?;
     observer.on_step(step, &record);
-    Ok((start, record, diverged))
+    Ok((record, diverged))
 }
 
 /// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's

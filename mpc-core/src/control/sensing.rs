@@ -12,7 +12,7 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::control::episode::{control_step_from, Episode, PREALLOCATED_STEPS};
 use crate::control::estimator::{noisy_readings, Estimator, EstimatorConfig};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
@@ -125,12 +125,8 @@ where
         env.model().differentiate_pos(&mut gap, 1.0, &truth.qpos, &belief.qpos)?;
         squares_q += gap.iter().map(|g| g * g).sum::<f64>();
         squares_v += belief.qvel.iter().zip(&truth.qvel).map(|(b, t)| (b - t) * (b - t)).sum::<f64>();
-        let action = controller.act(&belief, observer)?;
-        let planned = controller.last_plan().expect("act just planned");
-        observer.on_plan(step, &belief, planned);
-        diverged_rollouts += planned.diverged;
-        let record = advance_world(env, task, &action, step)?;
-        observer.on_step(step, &record);
+        let (record, diverged) = control_step_from(&mut controller, env, task, step, &belief, observer)?;
+        diverged_rollouts += diverged;
         let readings = noisy_readings(env, sensing.noise_scale, &mut rng)?;
         belief = match &mut estimator {
             Some(filter) => filter.update(&record.action, &readings)?.clone(),
