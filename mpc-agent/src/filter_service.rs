@@ -21,6 +21,7 @@ use mpc_core::{Data, Estimator, EstimatorConfig, Model, State};
 use nalgebra::{DMatrix, DVector};
 use tonic::{Request, Response, Status};
 
+use crate::blocking::{lock, on_blocking_thread};
 use crate::error::AgentError;
 use crate::model_source::ModelSource;
 use crate::proto::filter::{self as wire, state_estimation_server::StateEstimation};
@@ -62,15 +63,13 @@ impl FilterService {
         f: impl FnOnce(&mut Filter) -> Result<R, AgentError> + Send + 'static,
     ) -> Result<Response<R>, Status> {
         let filter = self.filter.clone();
-        let done = tokio::task::spawn_blocking(move || {
-            let mut slot = filter.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
+        on_blocking_thread(move || {
+            let mut slot = lock(&filter);
             let filter =
                 slot.as_mut().ok_or_else(|| AgentError::FailedPrecondition("no filter yet: call Init first".into()))?;
             f(filter)
         })
         .await
-        .map_err(|e| Status::internal(format!("the call failed: {e}")))?;
-        done.map(Response::new).map_err(Status::from)
     }
 }
 
@@ -86,14 +85,12 @@ impl StateEstimation for FilterService {
         let source = ModelSource::of(model.mjb, model.xml)?
             .ok_or_else(|| Status::invalid_argument("Init needs a model (xml or mjb)"))?;
         let slot = self.filter.clone();
-        let made = tokio::task::spawn_blocking(move || -> Result<(), AgentError> {
-            let filter = Filter::new(source.load()?)?;
-            *slot.lock().unwrap_or_else(|poisoned| poisoned.into_inner()) = Some(filter);
-            Ok(())
+        on_blocking_thread(move || {
+            let filter = Filter::new(source.load()?)?; // the old filter serves on until the new one is whole
+            *lock(&slot) = Some(filter);
+            Ok(wire::InitResponse {})
         })
         .await
-        .map_err(|e| Status::internal(format!("the call failed: {e}")))?;
-        made.map(|_| Response::new(wire::InitResponse {})).map_err(Status::from)
     }
 
     async fn reset(&self, _: Request<wire::ResetRequest>) -> Result<Response<wire::ResetResponse>, Status> {

@@ -41,6 +41,7 @@
 //! ```
 #![warn(missing_docs, missing_debug_implementations)]
 
+mod blocking;
 pub mod error;
 pub mod filter_service;
 pub mod model_source;

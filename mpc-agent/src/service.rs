@@ -7,6 +7,7 @@ use std::sync::{Arc, Mutex};
 
 use tonic::{Request, Response, Status};
 
+use crate::blocking::{lock, on_blocking_thread};
 use crate::error::AgentError;
 use crate::model_source::ModelSource;
 use crate::proto::{self, agent_server::Agent};
@@ -41,15 +42,7 @@ impl AgentService {
         f: impl FnOnce(&mut Option<Session>, AgentOptions) -> Result<R, AgentError> + Send + 'static,
     ) -> Result<Response<R>, Status> {
         let (agent, options) = (self.agent.clone(), self.options);
-        let done = tokio::task::spawn_blocking(move || {
-            // a call that panicked left no half-made agent behind: `Init` builds a new
-            // one before it replaces the old, and the others change it in one assignment
-            let mut slot = agent.lock().unwrap_or_else(|poisoned| poisoned.into_inner());
-            f(&mut slot, options)
-        })
-        .await
-        .map_err(|e| Status::internal(format!("the call failed: {e}")))?;
-        done.map(Response::new).map_err(Status::from)
+        on_blocking_thread(move || f(&mut lock(&agent), options)).await
     }
 
     /// Runs `f` on the agent; `FAILED_PRECONDITION` before `Init`.

@@ -60,7 +60,8 @@ fn load_task(task_id: &str, model: Option<Model>) -> Result<(AnyTask, Model), Ag
         };
         return Ok((AnyTask::Builtin(name.build(&model).map_err(engine)?), model));
     }
-    let file = match Shipped::find(task_id) {
+    let shipped = Shipped::find(task_id);
+    let file = match shipped {
         Some(shipped) => shipped.file().map_err(engine)?,
         None if Path::new(task_id).is_file() => TaskFile::read(task_id).map_err(engine)?,
         None => {
@@ -72,7 +73,7 @@ fn load_task(task_id: &str, model: Option<Model>) -> Result<(AnyTask, Model), Ag
             )));
         }
     };
-    let model = match (model, Shipped::find(task_id)) {
+    let model = match (model, shipped) {
         (Some(model), _) => model,
         (None, Some(shipped)) => shipped.model().map_err(engine)?,
         (None, None) => Model::from_xml(file.model_path()).map_err(engine)?,
