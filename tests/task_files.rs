@@ -187,7 +187,7 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
     assert!(error_of("").contains("missing field"), "an empty file is refused");
     let model = TaskName::Walker.model().unwrap();
     TaskFile::parse(task_file("good.toml"), GOOD.to_string()).unwrap().build(&model).unwrap();
-    let cases: [(&str, &str, &[&str]); 10] = [
+    let cases: [(&str, &str, &[&str]); 12] = [
         (GOOD.replace("weight = 1", "wieght = 1").leak(), "bad.toml:7: wieght", &["unknown field", "weight"]),
         (
             GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity").leak(),
@@ -205,6 +205,13 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
             &["cubic", "quadratic, smooth-abs, l2"],
         ),
         (GOOD.replace("weight = 1", "weight = -1").leak(), "bad.toml:7: cost[0].weight", &["-1", ">= 0"]),
+        (GOOD.replace("weight = 1", "weight = \"heavy\"").leak(), "bad.toml:7: cost[0].weight", &["expected f64"]),
+        (
+            format!("{GOOD}[goal.course]\nwaypoints = [{{ at = 0.0, position = [1, 0, 1] }}]\npreview = \"no\"\n")
+                .leak(),
+            "bad.toml:13: goal.course.preview",
+            &["expected a boolean"],
+        ),
         (
             GOOD.replace("body = \"torso\", quantity", "sensor = \"imu\", quantity").leak(),
             "bad.toml:5: cost[0].residual.sensor",

@@ -94,7 +94,7 @@ where
     if config.gradient_iters > 0 {
         // opt-in: iLQR steps from where the sampling ended (its derivatives across the
         // threads, gathered by index, so thread-count free)
-        let task = sim.planning_task(task);
+        let task = sim.planning_task(task).planned_at(start.time);
         let (iters, derivatives) = (config.gradient_iters, config.derivatives);
         mean = crate::planner::ilqr::refine(sim, &task, start, mean.view(), iters, derivatives)?;
     }

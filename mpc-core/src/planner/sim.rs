@@ -201,7 +201,7 @@ impl<M: Deref<Target = Model>> Sim<M> {
     {
         let (n, h, _) = samples.dim();
         let k = self.members();
-        let task = &self.planning_task(task);
+        let task = &self.planning_task(task).planned_at(start.time);
         let stride = if paths.is_empty() { 0 } else { h * self.model().nq() };
         debug_assert_eq!(costs.len(), n);
         debug_assert!(paths.is_empty() || paths.len() == n * stride);

@@ -34,6 +34,27 @@ pub trait Task {
         false
     }
 
+    /// [`Task::state_cost`] as a plan made at `plan_time` (the time of the state its
+    /// rollouts start from) scores a rollout's state. A task that tells the planner only
+    /// what is so when it plans (a task file's goal with `preview = false`, which moves
+    /// on without notice) scores against that; the default is the state cost itself.
+    fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
+        let _ = plan_time;
+        self.state_cost(data, action)
+    }
+
+    /// [`Task::residuals`] as a plan made at `plan_time` sees them ([`Task::planned_cost`]).
+    fn planned_residuals<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        plan_time: f64,
+        out: &mut Residuals,
+    ) -> bool {
+        let _ = plan_time;
+        self.residuals(data, action, out)
+    }
+
     /// A scalar that says how well the task is going, recorded every realised step
     /// (the cartpole's upright cos). Success means `progress >= success_threshold()`.
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64;

@@ -204,6 +204,18 @@ impl Task for BuiltinTask {
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
         forward!(self, t => t.residuals(data, action, out))
     }
+    fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
+        forward!(self, t => t.planned_cost(data, action, plan_time))
+    }
+    fn planned_residuals<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        plan_time: f64,
+        out: &mut Residuals,
+    ) -> bool {
+        forward!(self, t => t.planned_residuals(data, action, plan_time, out))
+    }
     fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
         forward!(self, t => t.progress(data))
     }

@@ -172,11 +172,28 @@ impl FileTask {
         })
     }
 
-    /// `sum weight * norm(residual - target)` over the terms.
-    fn cost_of<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
+    /// `sum weight * norm(residual - target)` over the terms, as a plan made at
+    /// `plan_time` sees them (the world's where it is `None`).
+    fn cost_of<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: Option<f64>) -> f64 {
         let mut total = 0.0;
-        self.each_residual(data, action, |term, value| total += term.weight * term.norm.of(value));
+        self.each_residual(data, action, plan_time, |term, value| total += term.weight * term.norm.of(value));
         total
+    }
+
+    /// Fills `out` (cleared first) with every term's residual ([`Task::residuals`]).
+    fn residuals_of<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        plan_time: Option<f64>,
+        out: &mut Residuals,
+    ) {
+        out.values.clear();
+        out.terms.clear();
+        self.each_residual(data, action, plan_time, |term, value| {
+            out.values.extend_from_slice(value);
+            out.terms.push(ResidualTerm { len: value.len(), weight: term.weight, norm: term.norm });
+        });
     }
 
     /// Calls `f` with every term and its residual, `residual - target` kept to the
@@ -185,6 +202,7 @@ impl FileTask {
         &self,
         data: &Data<M>,
         action: &[f64],
+        plan_time: Option<f64>,
         mut f: impl FnMut(&FileTerm, &[f64]),
     ) {
         let mut value = Vec::new();
@@ -192,8 +210,8 @@ impl FileTask {
         for term in &self.terms {
             value.clear();
             target.clear();
-            term.residual.read(data, action, &self.goals, &mut value);
-            term.target.read(data, action, &self.goals, &mut target);
+            term.residual.read_planned(data, action, &self.goals, plan_time, &mut value);
+            term.target.read_planned(data, action, &self.goals, plan_time, &mut target);
             for (v, t) in value.iter_mut().zip(&target) {
                 *v -= t;
                 *v = match term.only {
@@ -281,16 +299,27 @@ impl Task for FileTask {
     }
 
     fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
-        self.cost_of(data, action)
+        self.cost_of(data, action, None)
     }
 
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
-        out.values.clear();
-        out.terms.clear();
-        self.each_residual(data, action, |term, value| {
-            out.values.extend_from_slice(value);
-            out.terms.push(ResidualTerm { len: value.len(), weight: term.weight, norm: term.norm });
-        });
+        self.residuals_of(data, action, None, out);
+        true
+    }
+
+    /// A goal with `preview = false` is scored where it stood at `plan_time`.
+    fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
+        self.cost_of(data, action, Some(plan_time))
+    }
+
+    fn planned_residuals<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        plan_time: f64,
+        out: &mut Residuals,
+    ) -> bool {
+        self.residuals_of(data, action, Some(plan_time), out);
         true
     }
 

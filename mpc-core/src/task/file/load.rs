@@ -42,7 +42,9 @@ impl TaskFile {
             Err(e) => {
                 let line = e.span().map_or(0, |s| line_of(&text, s.start));
                 let message = e.message().trim().to_string();
-                let key = key_of_message(&message);
+                let key = key_of_message(&message)
+                    .or_else(|| e.span().and_then(|s| key_at(&text, s.start)))
+                    .unwrap_or_else(|| "(syntax)".into());
                 Err(Error::TaskFile { file: path, line, key, message })
             }
         }
@@ -244,7 +246,7 @@ impl TaskFile {
                 ),
                 _ => None,
             };
-            goals.push(Goal { name: name.clone(), waypoints, mocap });
+            goals.push(Goal { name: name.clone(), waypoints, mocap, preview: g.preview });
         }
         Ok(goals)
     }
@@ -377,15 +379,44 @@ fn line_of(text: &str, offset: usize) -> usize {
     text[..offset.min(text.len())].matches('\n').count() + 1
 }
 
-/// The key a serde message names (`unknown field `wieght``), or the whole message's subject.
-fn key_of_message(message: &str) -> String {
+/// The key a serde message names (`unknown field `wieght``).
+fn key_of_message(message: &str) -> Option<String> {
     for marker in ["unknown field `", "missing field `"] {
         if let Some(start) = message.find(marker) {
             let rest = &message[start + marker.len()..];
             if let Some(end) = rest.find('`') {
-                return rest[..end].to_string();
+                return Some(rest[..end].to_string());
             }
         }
     }
-    "(syntax)".into()
+    None
+}
+
+/// The key whose value starts at byte `offset` (a value of the wrong type): what stands
+/// before the `=` on that line, inside an inline table the last key of it.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let offset = offset.min(text.len());
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let before = text[start..offset].trim_end().strip_suffix('=')?;
+    let key = before.rsplit(['{', ',']).next()?.trim();
+    let bare = |c: char| c.is_ascii_alphanumeric() || c == '-' || c == '_' || c == '.';
+    if key.is_empty() || !key.chars().all(bare) {
+        return None;
+    }
+    Some(format!("{}{key}", table_at(&text[..start])))
+}
+
+/// The table the end of `text` is in, as the loader's keys name it: `goal.course.`
+/// under `[goal.course]`, `cost[1].` under the second `[[cost]]`, nothing at the top.
+fn table_at(text: &str) -> String {
+    let headers: Vec<&str> = text.lines().map(str::trim).filter(|l| l.starts_with('[')).collect();
+    let Some(last) = headers.last() else { return String::new() };
+    let name = |h: &str| h.trim_matches(['[', ']']).trim().to_string();
+    if last.starts_with("[[") {
+        let array = name(last);
+        let index = headers.iter().filter(|h| h.starts_with("[[") && name(h) == array).count() - 1;
+        format!("{array}[{index}].")
+    } else {
+        format!("{}.", name(last))
+    }
 }

@@ -46,7 +46,8 @@
 //! - `joint = "NAME"` with `position` (its `qpos`) or `velocity` (its `qvel`);
 //! - `goal = "NAME"` with `position` or `heading` (`(cos, sin, 0)`), for a `[goal.NAME]`
 //!   the task moves through `waypoints = [{ at = 0.0, position = [x, y, z], heading = 0 }, ...]`
-//!   (and shows on a mocap body `mocap = "NAME"` where the model has one);
+//!   (and shows on a mocap body `mocap = "NAME"` where the model has one; `preview = false`
+//!   scores the planner's rollouts against the goal as it stood when the plan was made);
 //! - `control = true`: the action applied.
 //!
 //! and `index` keeps some of its components. A target is a number, an array, or such a

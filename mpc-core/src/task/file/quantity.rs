@@ -82,9 +82,23 @@ pub struct Goal {
     pub waypoints: Vec<(f64, [f64; 3], f64)>,
     /// The mocap body it moves, where the model has one for it.
     pub mocap: Option<crate::engine::Mocap>,
+    /// Whether the planner's rollouts see where the goal will be (`true`, the file's
+    /// default: a rollout that runs past a waypoint's `at` is scored against that
+    /// waypoint), or only where it is when the plan is made (`preview = false`: as a
+    /// goal a robot is told when it moves on, MJPC's mocap goals).
+    pub preview: bool,
 }
 
 impl Goal {
+    /// Position and heading as a rollout at time `t` of a plan made at `plan_time`
+    /// sees them: at `t`, or at `plan_time` for a goal without preview.
+    pub fn seen(&self, t: f64, plan_time: Option<f64>) -> ([f64; 3], f64) {
+        match plan_time {
+            Some(plan_time) if !self.preview => self.at(plan_time),
+            _ => self.at(t),
+        }
+    }
+
     /// Position and heading at time `t` (the first waypoint's before it starts).
     pub fn at(&self, t: f64) -> ([f64; 3], f64) {
         let mut current = &self.waypoints[0];
@@ -120,6 +134,20 @@ impl Quantity {
 
     /// Appends its values, read from `data` (and `action`, `goals`), to `out`.
     pub fn read<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], goals: &[Goal], out: &mut Vec<f64>) {
+        self.read_planned(data, action, goals, None, out)
+    }
+
+    /// [`Quantity::read`] as a rollout of a plan made at `plan_time` reads it (the
+    /// world's own reading where `plan_time` is `None`): a goal without preview is
+    /// where it was when the plan was made ([`Goal::seen`]).
+    pub fn read_planned<M: Deref<Target = Model>>(
+        &self,
+        data: &Data<M>,
+        action: &[f64],
+        goals: &[Goal],
+        plan_time: Option<f64>,
+        out: &mut Vec<f64>,
+    ) {
         let mut full = [0.0; 3];
         let values: &[f64] = match self.reading {
             Reading::BodyPosition(b) => {
@@ -171,11 +199,11 @@ impl Quantity {
             Reading::Sensor(sensor) => data.sensor_data(sensor),
             Reading::Control => action,
             Reading::GoalPosition(g) => {
-                full = goals[g].at(data.time()).0;
+                full = goals[g].seen(data.time(), plan_time).0;
                 &full
             }
             Reading::GoalHeading(g) => {
-                let heading = goals[g].at(data.time()).1;
+                let heading = goals[g].seen(data.time(), plan_time).1;
                 full = [heading.cos(), heading.sin(), 0.0];
                 &full
             }

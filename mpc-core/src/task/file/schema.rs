@@ -163,6 +163,13 @@ pub struct RawMean {
 pub struct RawGoal {
     pub mocap: Option<Spanned<String>>,
     pub waypoints: Spanned<Vec<Spanned<RawWaypoint>>>,
+    /// Whether the planner's rollouts see a waypoint before its time (default `true`).
+    #[serde(default = "yes")]
+    pub preview: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 /// One waypoint: from time `at` on, the goal is at `position`, facing `heading` degrees
