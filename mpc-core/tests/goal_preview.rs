@@ -15,9 +15,14 @@ fn go1_walk() -> PathBuf {
 /// go1-walk's file with its course's `preview` set, over its model.
 fn walk(preview: bool) -> (Model, FileTask) {
     let text = std::fs::read_to_string(go1_walk()).unwrap();
-    let text = text
-        .replace("preview = false\n", "")
-        .replace("mocap = \"goal\"\n", &format!("mocap = \"goal\"\npreview = {preview}\n"));
+    let text: String = text
+        .lines()
+        .filter(|line| !line.starts_with("preview"))
+        .map(|line| match line {
+            "mocap = \"goal\"" => format!("{line}\npreview = {preview}\n"),
+            _ => format!("{line}\n"),
+        })
+        .collect();
     let file = TaskFile::parse(go1_walk(), text).unwrap();
     let model = Model::from_xml(file.model_path()).unwrap();
     let task = file.build(&model).unwrap();
