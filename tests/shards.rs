@@ -1,6 +1,7 @@
 //! `mpc sweep --shard` and `mpc merge`: the shards partition the grid, their merge is the
-//! one-machine sweep byte for byte (wall time aside), and every broken set of shards is
-//! refused with one error naming what is wrong.
+//! one-machine sweep byte for byte (wall time aside), and a broken set of shards is
+//! refused with one error line and nothing printed (each refusal's message is a unit
+//! test of the merge, `mpc-cli/src/grid/merge.rs`).
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -192,12 +193,6 @@ fn refused(spoil: impl Fn(&Path, &mut Vec<String>), needle: &str) {
     }
 }
 
-fn edit(line: &str, f: impl Fn(&mut Value)) -> String {
-    let mut v: Value = serde_json::from_str(line).unwrap();
-    f(&mut v);
-    serde_json::to_string(&v).unwrap()
-}
-
 #[test]
 fn a_missing_cell_is_refused_by_name() {
     refused(
@@ -206,28 +201,6 @@ fn a_missing_cell_is_refused_by_name() {
             assert_eq!(gone["task"], "cartpole", "shard 0 starts with a cartpole cell");
         },
         "1 of 12 cells missing: cartpole",
-    );
-}
-
-#[test]
-fn a_duplicate_that_disagrees_is_refused() {
-    refused(
-        |dir, lines| {
-            let other = edit(&lines[0], |v| v["trajectory_sha256"] = "0".repeat(64).into());
-            std::fs::write(dir.join("again.jsonl"), format!("{other}\n")).unwrap();
-        },
-        "twice and the two disagree",
-    );
-}
-
-#[test]
-fn lines_of_another_grid_are_refused() {
-    refused(
-        |dir, _| {
-            let other = ok(run_mpc(&["sweep", "--shard", "0/1", "--seeds", "0", "--steps", "6", "--methods", "cem"]));
-            std::fs::write(dir.join("other.jsonl"), other).unwrap();
-        },
-        "lines of 2 different grids",
     );
 }
 
@@ -251,11 +224,9 @@ fn a_truncated_last_line_is_refused() {
 }
 
 #[test]
-fn shards_of_another_build_are_refused_unless_asked() {
-    refused(
-        |_, lines| lines[0] = edit(&lines[0], |v| v["provenance"]["libmujoco_sha256"] = "f".repeat(64).into()),
-        "2 different builds or MuJoCo libraries",
-    );
+fn shards_of_another_build_merge_when_asked() {
+    // the refusal itself, and the other refusals, are unit tests of the merge
+    // (mpc-cli/src/grid/merge.rs) over made-up lines
     let dir = tempfile::tempdir().unwrap();
     shards_into(dir.path());
     let file = dir.path().join("shard-0.jsonl");

@@ -29,14 +29,16 @@
 //! relative link of the docs that names no file, or no heading of a markdown file.
 //!
 //! One concept a file: [`regions`] (the marked source and its fingerprints), [`panels`]
-//! (the docs' code panels, rendered and checked) and [`links`] (the docs' relative
-//! links, resolved).
+//! (the docs' code panels, rendered and checked), [`links`] (the docs' relative
+//! links, resolved) and [`results`] (the measured tables, rendered from the results
+//! files that produced them, and checked).
 
 use std::path::Path;
 
 pub mod links;
 pub mod panels;
 pub mod regions;
+pub mod results;
 
 pub use links::{anchors, check_links, links, slug};
 pub use panels::{
@@ -44,6 +46,7 @@ pub use panels::{
     Doc, Panel,
 };
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
+pub use results::{check_results, render_results, render_with, row_of};
 
 /// The command that re-renders the docs' panels, quoted in every drift message.
 pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";

@@ -5,15 +5,19 @@
 use std::fs;
 use std::process::ExitCode;
 
-use xtask::{check_docs, check_links, find_regions, read_docs, render_docs, workspace_root};
+use xtask::{
+    check_docs, check_links, check_results, find_regions, read_docs, render_docs, render_results, workspace_root,
+};
 
 const USAGE: &str = "usage: cargo run -p xtask -- <command>
 
 commands:
   regions   print each marked region: NAME SHA256 FILE:FIRST-LAST
-  render    rewrite the code panels of README.md and docs/*.md from the source, in place
+  render    rewrite the code panels of README.md and docs/*.md from the source, and their
+            results tables from docs/results/, in place
   check     exit 1, naming file, line and region, when a panel differs from its region,
-            a region has no panel or two, or a relative link of the docs does not resolve
+            a region has no panel or two, a results table differs from its files, or a
+            relative link of the docs does not resolve
   links     exit 1, naming file and line, when a relative link of the docs does not resolve";
 
 fn report(problems: &[String]) -> ExitCode {
@@ -39,11 +43,12 @@ fn run(command: &str) -> Result<ExitCode, String> {
         "render" => {
             let docs = read_docs(root)?;
             let rendered = render_docs(&docs, &regions)?;
+            let rendered = rendered.iter().map(|doc| render_results(root, doc)).collect::<Result<Vec<_>, _>>()?;
             for (doc, new) in docs.iter().zip(&rendered) {
                 if new.text != doc.text {
                     let path = root.join(&new.path);
                     fs::write(&path, &new.text).map_err(|e| format!("{}: {e}", path.display()))?;
-                    println!("{}: panels re-rendered", new.path);
+                    println!("{}: panels and results tables re-rendered", new.path);
                 }
             }
             if rendered == docs {
@@ -55,10 +60,11 @@ fn run(command: &str) -> Result<ExitCode, String> {
         "check" => {
             let docs = read_docs(root)?;
             let mut problems = check_docs(&docs, &regions);
+            problems.extend(check_results(root, &docs));
             problems.extend(check_links(root, &docs));
             if problems.is_empty() {
                 println!(
-                    "{} panels match their regions, and every relative link of {} files resolves",
+                    "{} panels match their regions, every results table its files, and every relative link of {} files resolves",
                     regions.len(),
                     docs.len()
                 );
