@@ -1,7 +1,17 @@
-//! The results tables: rendered from made-up sweep lines, and every way a block or a
-//! file can be wrong refused with its file and line.
+//! The results tables: rendered from made-up sweep lines, every way a block or a file
+//! can be wrong refused with its file and line, and the docs' own tables, as CI runs
+//! them, equal to their results files.
 
-use xtask::{render_with, row_of, Doc};
+use xtask::{check_results, read_docs, render_with, row_of, workspace_root, Doc};
+
+#[test]
+fn every_results_table_of_the_docs_is_its_files() {
+    let docs = read_docs(workspace_root()).unwrap();
+    let blocks = docs.iter().map(|d| d.text.matches("<!-- results:").count()).sum::<usize>();
+    assert!(blocks >= 3, "the robots' tables are rendered: {blocks} blocks");
+    let problems = check_results(workspace_root(), &docs);
+    assert!(problems.is_empty(), "results tables drifted:\n{}", problems.join("\n"));
+}
 
 /// One sweep's line, as `mpc merge --json` writes it (the keys the table reads).
 fn line(seed: u32, success: bool, cost: f64, steps: u64, wall: f64) -> String {
