@@ -1,15 +1,18 @@
 //! The table `mpc sweep` prints, one row per cell, and `mpc merge` prints again from the
-//! shards' rows: a column of the task in front when the grid has more than one.
+//! shards' rows: a column of the task in front when the grid has more than one, and the
+//! progress columns in the cartpole's words only where the grid has the cartpole.
 
 use crate::report::Report;
 
-/// The heading line.
-pub fn header(with_task: bool) -> String {
-    let task = if with_task { format!("{:<19} ", "task") } else { String::new() };
-    format!(
-        "{task}{:<22}{:>6}{:>11}{:>14}{:>15}{:>15}",
-        "method", "seed", "mean cost", "upright frac", "first upright", "random cost"
-    )
+/// The heading line of a grid of `tasks`: with a column of the task in front when there
+/// are several, and the cartpole's words (`upright frac`, `first upright`) where the grid
+/// has the cartpole, else the words of any task's own threshold (`settled frac`, the share
+/// of the last quarter at or above it, and `first reached`).
+pub fn header(tasks: &[String]) -> String {
+    let task = if tasks.len() > 1 { format!("{:<19} ", "task") } else { String::new() };
+    let cartpole = tasks.iter().any(|t| t == mpc_core::TaskName::Cartpole.name());
+    let (share, first) = if cartpole { ("upright frac", "first upright") } else { ("settled frac", "first reached") };
+    format!("{task}{:<22}{:>6}{:>11}{:>14}{:>15}{:>15}", "method", "seed", "mean cost", share, first, "random cost")
 }
 
 /// The row of one run (`task`: the grid's name of its task, when the table has the column).

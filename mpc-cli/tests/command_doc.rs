@@ -18,7 +18,8 @@ fn flags(help: &str) -> Vec<String> {
         let line = line.trim_start();
         let line = line.strip_prefix('-').and_then(|l| l.split_once(", ")).map_or(line, |(_, rest)| rest);
         if let Some(name) = line.strip_prefix("--") {
-            let name: String = name.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
+            let name: String =
+                name.chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
             if !name.is_empty() && name != "help" && name != "version" {
                 flags.push(format!("--{name}"));
             }

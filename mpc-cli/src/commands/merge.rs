@@ -34,7 +34,7 @@ pub fn run(args: &MergeArgs) -> Result<(), String> {
     if args.json {
         merged.cells.iter().for_each(|f| outln!("{}", f.line.report));
     } else {
-        outln!("{}", sweep_table::header(merged.spec.tasks.len() > 1));
+        outln!("{}", sweep_table::header(&merged.spec.tasks));
         merged.cells.iter().for_each(|f| outln!("{}", f.line.row));
     }
     let count = |m: &std::collections::BTreeMap<String, usize>| {

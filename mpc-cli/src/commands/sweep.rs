@@ -66,7 +66,7 @@ pub fn run(args: &SweepArgs) -> Result<(), String> {
     let grid = &prepared.grid;
     let bar = progress_bar(grid.len());
     if !args.json {
-        outln!("{}", sweep_table::header(grid.spec.tasks.len() > 1));
+        outln!("{}", sweep_table::header(&grid.spec.tasks));
     }
     for (i, cell) in grid.spec.cells().iter().enumerate() {
         bar.set_message(cell.to_string());

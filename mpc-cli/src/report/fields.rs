@@ -81,6 +81,31 @@ pub struct Report {
     /// What the planner planned from and how far it was off (`--estimate`); absent without it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub estimate: Option<EstimateJson>,
+    /// What the task's progress readout measures, its success threshold and what success
+    /// means, in the task's own words: for the table, not the JSON.
+    #[serde(skip)]
+    pub progress: ProgressWords,
+}
+
+/// A task's progress readout and success rule, as its table names them.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ProgressWords {
+    /// The task file's `[progress] name`, or the built-in task's own (`torso height, m`).
+    pub name: String,
+    pub threshold: f64,
+    /// The task file's `description`, or the built-in task's summary.
+    pub success: String,
+}
+
+impl ProgressWords {
+    /// `task`'s words.
+    pub fn of(task: &AnyTask) -> ProgressWords {
+        let success = match task {
+            AnyTask::Builtin(t) => t.name().summary().to_string(),
+            AnyTask::File(t) => t.description.clone(),
+        };
+        ProgressWords { name: task.progress_name(), threshold: task.success_threshold(), success }
+    }
 }
 
 impl Report {
@@ -131,6 +156,7 @@ impl Report {
             wall_s: played.wall_s,
             latency: played.latency.as_ref().map(|stats| LatencyJson::new(run, stats)),
             realtime: played.realtime.as_ref().map(RealtimeJson::new),
+            progress: ProgressWords::of(task),
             estimate: played.sensed.as_ref().zip(run.estimate).map(|(stats, from)| EstimateJson {
                 plan_from: from.name(),
                 sensor_noise: run.sensor_noise,

@@ -1,6 +1,7 @@
 //! The run's table: a heading naming the task, its model and the settings, mean cost and
-//! upright fraction of MPC and random, then the first upright step, the wall time and
-//! the work done. The recording's summary is the same table.
+//! upright fraction of MPC and random (for a task other than the cartpole, the share at
+//! its own progress threshold, the progress named in the task's words), then the first
+//! step there, the wall time and the work done. The recording's summary is the same table.
 
 use std::fmt::Write;
 
@@ -82,23 +83,31 @@ impl Report {
             self.steps,
             self.options()
         );
-        let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", "upright frac");
+        let cartpole = self.task == TaskName::Cartpole.name();
+        // the cartpole's words are the chapter's; every other task's table names its own
+        let share = if cartpole { "upright frac" } else { "settled frac" };
+        let _ = writeln!(s, "\n{:24}{:>9}{:>14}", "", "mean cost", share);
         let _ =
             writeln!(s, "{:24}{:9.3}{:14.2}", self.method.to_uppercase(), self.mpc.mean_cost, self.mpc.upright_frac);
         let _ = writeln!(s, "{:24}{:9.3}{:14.2}", "random (no plan)", self.random.mean_cost, self.random.upright_frac);
         let first = self.mpc.first_upright_step.map_or("never".to_string(), |t| t.to_string());
-        if self.task == TaskName::Cartpole.name() {
+        if cartpole {
             let _ = writeln!(s, "\nupright (cos >= 0.9) first at step: {first}");
         } else {
-            let summary = self.task.parse::<TaskName>().map(TaskName::summary).unwrap_or_default();
-            let yes = |b: bool| if b { "yes" } else { "no" };
+            let (progress, yes) = (&self.progress, |b: bool| if b { "yes" } else { "no" });
             let _ = writeln!(
                 s,
-                "\n(for the {}, \"upright frac\" is the settle window's share at its threshold)",
-                self.task
+                "\nprogress: {}; \"settled frac\" is the share of the episode's last quarter at or above {}",
+                progress.name, progress.threshold
             );
-            let _ = writeln!(s, "progress at threshold first at step: {first}");
-            let _ = writeln!(s, "success: MPC {}, random {}  ({summary})", yes(self.success), yes(self.random_success));
+            let _ = writeln!(s, "progress at or above {} first at step: {first}", progress.threshold);
+            let _ = writeln!(
+                s,
+                "success: MPC {}, random {}  ({})",
+                yes(self.success),
+                yes(self.random_success),
+                progress.success
+            );
         }
         let _ = writeln!(
             s,
