@@ -207,8 +207,10 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
         (GOOD.replace("weight = 1", "weight = -1").leak(), "bad.toml:7: cost[0].weight", &["-1", ">= 0"]),
         (GOOD.replace("weight = 1", "weight = \"heavy\"").leak(), "bad.toml:7: cost[0].weight", &["expected f64"]),
         (
-            format!("{GOOD}[goal.course]\nwaypoints = [{{ at = 0.0, position = [1, 0, 1] }}]\npreview = \"no\"\n")
-                .leak(),
+            format!(
+                "{GOOD}[goal.course]  # shown\nwaypoints = [{{ at = 0.0, position = [1, 0, 1] }}]\npreview = \"no\"\n"
+            )
+            .leak(),
             "bad.toml:13: goal.course.preview",
             &["expected a boolean"],
         ),

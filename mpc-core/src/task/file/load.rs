@@ -411,7 +411,8 @@ fn key_at(text: &str, offset: usize) -> Option<String> {
 fn table_at(text: &str) -> String {
     let headers: Vec<&str> = text.lines().map(str::trim).filter(|l| l.starts_with('[')).collect();
     let Some(last) = headers.last() else { return String::new() };
-    let name = |h: &str| h.trim_matches(['[', ']']).trim().to_string();
+    // `[[cost]]  # a comment` names `cost`
+    let name = |h: &str| h.split('#').next().unwrap_or(h).trim().trim_matches(['[', ']']).trim().to_string();
     if last.starts_with("[[") {
         let array = name(last);
         let index = headers.iter().filter(|h| h.starts_with("[[") && name(h) == array).count() - 1;
