@@ -113,13 +113,13 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             if open.is_some() {
                 return Err(format!("{}:{number}: a results block opens inside another", doc.path));
             }
+            if files.split_whitespace().next().is_none() {
+                return Err(format!("{}:{number}: a results block names no file", doc.path));
+            }
             out.push_str(line);
             out.push_str(HEADER);
             for file in files.split_whitespace() {
                 out.push_str(&row_of(file, &read(file)?).map_err(|e| format!("{}:{number}: {e}", doc.path))?);
-            }
-            if files.split_whitespace().next().is_none() {
-                return Err(format!("{}:{number}: a results block names no file", doc.path));
             }
             open = Some(number);
         } else if marker(line, "<!-- /results", "-->").is_some() {
