@@ -168,6 +168,10 @@ int mjshim_forward(const mjModel* m, mjData* d) {
   GUARDED(mj_forward(m, d), mj_resetData(m, d));
 }
 
+int mjshim_kinematics(const mjModel* m, mjData* d) {
+  GUARDED(mj_kinematics(m, d), mj_resetData(m, d));
+}
+
 int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B, double* C,
                          double* D) {
   GUARDED(mjd_transitionFD(m, d, eps, centered != 0, A, B, C, D), mj_resetData(m, d));

@@ -40,6 +40,9 @@ long long mjshim_size_model(const mjModel* m);
 int mjshim_save_model(const mjModel* m, void* buffer, long long size);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
+// mj_kinematics alone: the poses of bodies, sites and geoms from qpos (and the mocap
+// bodies'), the first stage of mj_forward; nothing else is recomputed.
+int mjshim_kinematics(const mjModel* m, mjData* d);
 int mjshim_reset_data(const mjModel* m, mjData* d);
 // MuJoCo's finite-differenced transition of one mj_step from d's state and controls:
 // A (nx x nx) and B (nx x nu), row-major, nx = 2 nv + na; d's state is left as it was.

@@ -280,4 +280,29 @@ impl<M: Deref<Target = Model>> Data<M> {
         }
         self.forward()
     }
+
+    /// Moves to `state`'s positions and time and recomputes only the poses
+    /// (`mj_kinematics`: bodies', sites' and geoms' positions and orientations, the same
+    /// bits [`Data::restore`] gives them); every other derived quantity, velocities and
+    /// sensors among them, is left as it was, stale, until the next [`Data::restore`],
+    /// [`Data::forward`] or step. For reading poses at many nearby states cheaply (the
+    /// gradient step's cost fit); not counted as an `mj_forward`.
+    pub fn restore_poses(&mut self, state: &State) -> Result<()> {
+        if state.qpos.len() != self.model.nq() {
+            return Err(Error::Shape("the state was taken from a model of another size".into()));
+        }
+        self.qpos_mut().copy_from_slice(&state.qpos);
+        self.set_time(state.time);
+        let t0 = self.engine_time.map(|_| Instant::now());
+        // SAFETY: as in step.
+        let rc = unsafe { sys::mjshim_kinematics(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
+        if let (Some(t0), Some(time)) = (t0, &mut self.engine_time) {
+            time.forward += t0.elapsed();
+        }
+        if rc == 0 {
+            Ok(())
+        } else {
+            Err(Error::Mujoco(last_error()))
+        }
+    }
 }

@@ -34,7 +34,7 @@ use crate::engine::model::Model;
 use crate::error::Result;
 use crate::planner::config::Derivatives;
 use crate::planner::sim::Sim;
-use crate::task::cost::Residuals;
+use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
@@ -359,7 +359,9 @@ where
 /// gradient `J^T g` and Hessian `J^T H J`, with `g` and `H` each norm's own ([`crate::cost::Norm::add_derivatives`],
 /// positive semi-definite) and `J` the residuals' Jacobian in `z = (dy, du)` by central
 /// differences: two restores a state dimension, none for the actions (the state does
-/// not move with them). `None` when the task's cost is a number only.
+/// not move with them); only the positions' where the residuals read no velocity, and
+/// those recompute the poses alone where poses are all they read
+/// ([`Task::residuals_read`]). `None` when the task's cost is a number only.
 fn fit_residuals<M, T>(
     data: &mut Data<M>,
     task: &T,
@@ -397,11 +399,19 @@ where
         pushed[i] = action[i];
         difference(nx + i, &up, &down);
     }
+    // the state's columns: the positions', and the velocities' and activations' unless
+    // the residuals never read them (their columns are then zero, as differencing gives)
+    let reads = task.residuals_read();
+    let moving = if reads == ResidualsRead::Everything { nx } else { data.model().nv() };
     let mut tangent = vec![0.0; nx];
-    for i in 0..nx {
+    for i in 0..moving {
         for (sign, out) in [(1.0, &mut up), (-1.0, &mut down)] {
             tangent[i] = sign * h;
-            data.restore(&perturbed(data.model(), after, &tangent)?)?;
+            let moved = perturbed(data.model(), after, &tangent)?;
+            match reads {
+                ResidualsRead::Poses => data.restore_poses(&moved)?,
+                _ => data.restore(&moved)?,
+            }
             task.residuals(data, action, out);
         }
         tangent[i] = 0.0;
@@ -594,6 +604,66 @@ mod tests {
         data.restore(&after).unwrap();
         assert!(task.residuals(&data, &action, &mut residuals));
         assert_eq!(residuals.cost(), task.state_cost(&data, &action), "the residuals make the very cost");
+    }
+
+    /// The task inside, saying its residuals read everything: the fit the long way.
+    struct ReadingEverything<'a, T>(&'a T);
+
+    impl<T: Task> Task for ReadingEverything<'_, T> {
+        fn frame_skip(&self) -> usize {
+            self.0.frame_skip()
+        }
+        fn reset<M: Deref<Target = Model>>(&self, data: &mut Data<M>) -> Result<()> {
+            self.0.reset(data)
+        }
+        fn state_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64]) -> f64 {
+            self.0.state_cost(data, action)
+        }
+        fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
+            self.0.residuals(data, action, out)
+        }
+        fn progress<M: Deref<Target = Model>>(&self, data: &Data<M>) -> f64 {
+            self.0.progress(data)
+        }
+        fn success_threshold(&self) -> f64 {
+            self.0.success_threshold()
+        }
+    }
+
+    /// go1-walk's cost reads poses only: its fit differences the positions alone and
+    /// recomputes only the poses, one `mj_forward` where the long way takes 1 + 2 nx,
+    /// and it is the long way's fit bit for bit. A cost that reads a velocity (go1-stand's
+    /// trunk velocity, the H1's centre-of-mass velocity, the walker's) takes the long way.
+    #[test]
+    fn a_fit_of_residuals_that_read_poses_only_is_the_long_fits_bits_for_one_forward() {
+        for (name, reads) in [
+            ("go1-walk", ResidualsRead::Poses),
+            ("go1-stand", ResidualsRead::Everything),
+            ("h1-balance", ResidualsRead::Everything),
+            ("walker-file", ResidualsRead::Everything),
+        ] {
+            let shipped = crate::Shipped::find(name).unwrap();
+            let task = shipped.file().unwrap().build(&shipped.model().unwrap()).unwrap();
+            assert_eq!(task.residuals_read(), reads, "{name}");
+        }
+        let shipped = crate::Shipped::find("go1-walk").unwrap();
+        let model = shipped.model().unwrap();
+        let task = shipped.file().unwrap().build(&model).unwrap();
+        let mut data = Data::new(&model).unwrap();
+        task.reset(&mut data).unwrap();
+        let action: Vec<f64> = (0..model.nu()).map(|j| 0.3 * (j as f64).sin()).collect();
+        for _ in 0..5 {
+            step_task(&mut data, &task, &action).unwrap();
+        }
+        let after = data.snapshot();
+        let forwards = data.mj_forwards();
+        let short = fit_residuals(&mut data, &task, &after, &action).unwrap().expect("residuals");
+        assert_eq!(data.mj_forwards() - forwards, 1);
+        let forwards = data.mj_forwards();
+        let long = fit_residuals(&mut data, &ReadingEverything(&task), &after, &action).unwrap().expect("residuals");
+        assert_eq!(data.mj_forwards() - forwards, 1 + 2 * state_len(&model) as u64);
+        assert!(short.0.norm() > 1e-3, "a cost that moves: {}", short.0);
+        assert_eq!(short, long, "the same fit, bit for bit");
     }
 
     #[test]

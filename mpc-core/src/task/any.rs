@@ -6,7 +6,7 @@ use std::sync::Arc;
 use crate::engine::{Data, Model};
 use crate::error::Result;
 use crate::task::builtin::{BuiltinTask, TaskName};
-use crate::task::cost::Residuals;
+use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::file::file_task::FileTask;
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
@@ -69,6 +69,9 @@ impl Task for AnyTask {
     }
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
         forward!(self, t => t.residuals(data, action, out))
+    }
+    fn residuals_read(&self) -> ResidualsRead {
+        forward!(self, t => t.residuals_read())
     }
     fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
         forward!(self, t => t.planned_cost(data, action, plan_time))

@@ -86,6 +86,22 @@ pub struct ResidualTerm {
     pub norm: Norm,
 }
 
+/// What of the state a task's residuals read ([`crate::Task::residuals_read`]), least
+/// first: the gradient step differences the residuals only in what moves them, and
+/// recomputes only what they read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Default)]
+pub enum ResidualsRead {
+    /// Poses only (bodies' and sites' positions and axes, joint positions) besides the
+    /// action, goals and constants: what `mj_kinematics` computes from the positions.
+    Poses,
+    /// Anything of the positions (a subtree's centre of mass too), never a velocity, an
+    /// activation or a sensor.
+    Positions,
+    /// Anything at all: velocities, activations, sensors. The default.
+    #[default]
+    Everything,
+}
+
 /// A cost as residuals: every term's values, one term after another, and the terms.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Residuals {

@@ -9,7 +9,7 @@ use std::ops::Deref;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::Result;
-use crate::task::cost::Residuals;
+use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
@@ -52,6 +52,9 @@ impl<T: Task> Task for Retimed<'_, T> {
             Some(t) => self.task.planned_residuals(data, action, t, out),
             None => self.task.residuals(data, action, out),
         }
+    }
+    fn residuals_read(&self) -> ResidualsRead {
+        self.task.residuals_read()
     }
     fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
         self.task.planned_cost(data, action, plan_time)

@@ -6,7 +6,7 @@ use std::ops::Deref;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::Result;
-use crate::task::cost::Residuals;
+use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::record::{Metrics, StepRecord};
 
 /// A control task over some MuJoCo model.
@@ -32,6 +32,16 @@ pub trait Task {
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
         let _ = (data, action, out);
         false
+    }
+
+    /// What [`Task::residuals`] read of the state. A task that reads less than
+    /// [`ResidualsRead::Everything`] (the default, always right) lets the gradient step
+    /// skip the velocity columns of the residuals' Jacobian, which are then exactly zero,
+    /// and, for poses only, recompute just the poses (`mj_kinematics`) for the others:
+    /// the same fit, bit for bit, for a fraction of the forwards. Saying less than the
+    /// residuals read gives a wrong fit.
+    fn residuals_read(&self) -> ResidualsRead {
+        ResidualsRead::Everything
     }
 
     /// [`Task::state_cost`] as a plan made at `plan_time` (the time of the state its

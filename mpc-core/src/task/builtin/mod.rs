@@ -25,7 +25,7 @@ pub use walker::Walker;
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
-use crate::task::cost::Residuals;
+use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
@@ -203,6 +203,9 @@ impl Task for BuiltinTask {
     }
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
         forward!(self, t => t.residuals(data, action, out))
+    }
+    fn residuals_read(&self) -> ResidualsRead {
+        forward!(self, t => t.residuals_read())
     }
     fn planned_cost<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], plan_time: f64) -> f64 {
         forward!(self, t => t.planned_cost(data, action, plan_time))

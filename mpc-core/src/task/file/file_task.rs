@@ -7,7 +7,7 @@ use std::path::PathBuf;
 
 use crate::engine::{Data, Model};
 use crate::error::{Error, Result};
-use crate::task::cost::{Norm, ResidualTerm, Residuals};
+use crate::task::cost::{Norm, ResidualTerm, Residuals, ResidualsRead};
 use crate::task::file::quantity::{Goal, Quantity};
 use crate::task::record::{Metrics, StepRecord};
 use crate::task::task_trait::Task;
@@ -305,6 +305,12 @@ impl Task for FileTask {
     fn residuals<M: Deref<Target = Model>>(&self, data: &Data<M>, action: &[f64], out: &mut Residuals) -> bool {
         self.residuals_of(data, action, None, out);
         true
+    }
+
+    /// The most any term's residual or target reads.
+    fn residuals_read(&self) -> ResidualsRead {
+        let quantities = self.terms.iter().flat_map(|term| [&term.residual, &term.target]);
+        quantities.map(|q| q.reading.reads()).max().unwrap_or(ResidualsRead::Poses)
     }
 
     /// A goal with `preview = false` is scored where it stood at `plan_time`.

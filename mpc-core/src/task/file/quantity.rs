@@ -11,6 +11,7 @@
 use std::ops::Deref;
 
 use crate::engine::{Data, Model, Sensor};
+use crate::task::cost::ResidualsRead;
 
 /// What a body, site or joint quantity reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -108,6 +109,29 @@ impl Goal {
             }
         }
         (current.1, current.2)
+    }
+}
+
+impl Reading {
+    /// What of the state it reads: poses, other positions, or anything.
+    pub fn reads(&self) -> ResidualsRead {
+        match self {
+            Reading::BodyPosition(_)
+            | Reading::BodyAxis(..)
+            | Reading::SitePosition(_)
+            | Reading::SiteAxis(..)
+            | Reading::JointPosition { .. }
+            | Reading::Control
+            | Reading::GoalPosition(_)
+            | Reading::GoalHeading(_)
+            | Reading::Constant => ResidualsRead::Poses,
+            Reading::SubtreeCom(_) => ResidualsRead::Positions,
+            Reading::BodyLinvel(_)
+            | Reading::BodyAngvel(_)
+            | Reading::SubtreeLinvel(_)
+            | Reading::JointVelocity { .. }
+            | Reading::Sensor(_) => ResidualsRead::Everything,
+        }
     }
 }
 
