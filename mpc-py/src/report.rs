@@ -28,6 +28,7 @@ pub fn settings_dict<'py>(py: Python<'py>, c: &PlannerConfig, preset: Option<Pre
     out.set_item("interp", c.interp.name())?;
     out.set_item("gradient_iters", c.gradient_iters)?;
     out.set_item("derivatives", c.derivatives.name())?;
+    out.set_item("derivative_skip", c.derivative_skip)?;
     out.set_item("compensate_latency", c.compensate_latency)?;
     Ok(out)
 }
@@ -78,6 +79,9 @@ pub fn report<'py>(py: Python<'py>, loaded: &Loaded, played: &Played) -> PyResul
     }
     if c.derivatives != mpc_core::Derivatives::TaskStep {
         out.set_item("derivatives", c.derivatives.name())?; // as the CLI: only when it is not the default
+    }
+    if c.derivative_skip > 0 {
+        out.set_item("derivative_skip", c.derivative_skip)?; // as the CLI: only when it skips
     }
     out.set_item("compensate_latency", settings.get_item("compensate_latency")?)?;
     out.set_item("steps", played.steps)?;

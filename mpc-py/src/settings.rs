@@ -28,6 +28,7 @@ pub const PLANNER_SETTINGS: [&str; 17] = [
     "interp",
     "gradient_iters",
     "derivatives",
+    "derivative_skip",
 ];
 
 /// The planner's settings that keyword arguments asked for, resolved against a task's defaults.
@@ -108,6 +109,7 @@ impl Settings {
         given!(horizon: count, samples: count, iters: count, init_std: number, elite_frac: number);
         given!(temperature: number, noise: word, beta: number, keep_elites: number, knots: count);
         given!(interp: word, gradient_iters: count, std_scale: word, derivatives: word);
+        given!(derivative_skip: count);
         if let Some(v) = get("nominal") {
             config.nominal =
                 v.extract::<bool>().map_err(|_| value_error(format!("nominal must be True or False, got {v}")))?;

@@ -104,6 +104,9 @@ pub struct EpisodeArgs {
     /// How the gradient step differentiates: finite differences through the task's step and of its cost (task-step), or MuJoCo's own (mjd_transitionFD) with a Gauss-Newton fit of a task file's residuals, about 12x less work on the Go1 (mujoco) [default: the task's; task-step].
     #[arg(long, value_enum, default_value_t = DerivativesArg::TaskStep, hide_default_value = true)]
     pub derivatives: DerivativesArg,
+    /// The gradient step linearises the dynamics at every (N+1)-th horizon step and the last, with straight lines between (MJPC's derivative_skip); the cost is fitted at every step; 0 linearises every step [default: the task's; 0].
+    #[arg(long, value_name = "N", default_value_t = 0, hide_default_value = true)]
+    pub derivative_skip: usize,
     /// Plan over an ensemble: a parameter of the planner's model and the range of factors
     /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
     #[arg(long, value_name = "NAME=LO..HI", value_parser = parse_ensemble)]
@@ -270,6 +273,7 @@ impl EpisodeArgs {
             gradient_iters: self.gradient_iters,
             compensate_latency: self.compensate_latency,
             derivatives: self.derivatives.into(),
+            derivative_skip: self.derivative_skip,
         };
         let defaults = self.task_defaults().unwrap_or_else(|_| TaskName::default().defaults());
         let base = PlannerConfig { method, ..defaults.config };
@@ -283,6 +287,7 @@ impl EpisodeArgs {
         }
         given_wins!(horizon, samples, iters, init_std, std_scale, elite_frac, temperature);
         given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency, derivatives);
+        given_wins!(derivative_skip);
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

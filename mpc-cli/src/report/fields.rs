@@ -39,6 +39,9 @@ pub struct Report {
     /// How the gradient step differentiates, when not through the task's step (absent otherwise).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub derivatives: Option<&'static str>,
+    /// The gradient step's derivative skip, when it skips (absent otherwise).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub derivative_skip: Option<usize>,
     /// Whether plans that take time start from the state predicted for their use.
     pub compensate_latency: bool,
     pub steps: usize,
@@ -133,6 +136,7 @@ impl Report {
             interp: config.interp.name(),
             gradient_iters: config.gradient_iters,
             derivatives: (config.derivatives != mpc_core::Derivatives::TaskStep).then(|| config.derivatives.name()),
+            derivative_skip: (config.derivative_skip > 0).then_some(config.derivative_skip),
             compensate_latency: config.compensate_latency,
             steps: run.steps,
             model: model.to_string(),

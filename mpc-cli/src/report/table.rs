@@ -56,6 +56,9 @@ impl Report {
         if let Some(derivatives) = self.derivatives {
             let _ = write!(s, " derivatives={derivatives}");
         }
+        if let Some(skip) = self.derivative_skip {
+            let _ = write!(s, " derivative_skip={skip}");
+        }
         if self.compensate_latency {
             s += " compensate_latency";
         }

@@ -144,6 +144,11 @@ pub struct PlannerConfig {
     pub std_scale: StdScale,
     /// How the gradient step differentiates: through the task's step, or MuJoCo's own.
     pub derivatives: Derivatives,
+    /// The gradient step linearises the dynamics at every `derivative_skip + 1`-th
+    /// horizon step and at the last, and draws straight lines between them (MJPC's
+    /// `derivative_skip`); the cost is still fitted at every step. 0, every step, the
+    /// default.
+    pub derivative_skip: usize,
 }
 
 impl Default for PlannerConfig {
@@ -166,6 +171,7 @@ impl Default for PlannerConfig {
             compensate_latency: false,
             std_scale: StdScale::Uniform,
             derivatives: Derivatives::TaskStep,
+            derivative_skip: 0,
         }
     }
 }

@@ -52,7 +52,8 @@ const STEP_LENGTHS: [f64; 6] = [1.0, 0.5, 0.25, 0.1, 0.03, 0.01];
 
 /// `iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `sim` (the
 /// planner's model: the rollouts on its first data, the derivatives on all of them)
-/// for `task`. Returns the improved plan, within the actuators'
+/// for `task`, its dynamics linearised at every `derivative_skip + 1`-th step and the
+/// last ([`crate::PlannerConfig::derivative_skip`]). Returns the improved plan, within the actuators'
 /// ranges; an iteration that finds no cheaper plan ends the refinement early, and a
 /// plan whose rollout diverges is returned clipped but otherwise unchanged.
 pub fn refine<M, T>(
@@ -62,6 +63,7 @@ pub fn refine<M, T>(
     plan: ArrayView2<f64>,
     iters: usize,
     derivatives: Derivatives,
+    derivative_skip: usize,
 ) -> Result<Array2<f64>>
 where
     M: Deref<Target = Model> + Send,
@@ -72,7 +74,7 @@ where
         if !nominal.cost.is_finite() {
             break;
         }
-        let Some(policy) = backward(sim, task, &nominal, derivatives)? else { break };
+        let Some(policy) = backward(sim, task, &nominal, derivatives, derivative_skip)? else { break };
         let mut better = None;
         for alpha in STEP_LENGTHS {
             let data = sim.data_mut();
@@ -149,7 +151,13 @@ where
 
 /// The Riccati recursion over the nominal rollout's linearisation and cost fit, or
 /// `None` if the actions' Hessian stays singular however it is regularised.
-fn backward<M, T>(sim: &mut Sim<M>, task: &T, nominal: &Rollout, derivatives: Derivatives) -> Result<Option<Policy>>
+fn backward<M, T>(
+    sim: &mut Sim<M>,
+    task: &T,
+    nominal: &Rollout,
+    derivatives: Derivatives,
+    derivative_skip: usize,
+) -> Result<Option<Policy>>
 where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
@@ -157,20 +165,25 @@ where
     let (h, nu) = nominal.actions.dim();
     let nx = state_len(sim.model());
     let ranges = sim.model().ctrl_ranges().to_vec();
-    // every horizon step's linearisation and cost fit, on whichever thread is free
-    let steps = sim.map_indices(h, |data, t| {
+    // every horizon step's cost fit, and the linearisation at the steps the skip keeps,
+    // on whichever thread is free
+    let linearised = |t: usize| t % (derivative_skip + 1) == 0 || t + 1 == h;
+    let fitted = sim.map_indices(h, |data, t| {
         let action = nominal.actions.row(t).to_vec();
         let (state, after) = (&nominal.states[t], &nominal.states[t + 1]);
-        let ((a, b), (gradient, hessian)) = match derivatives {
-            Derivatives::TaskStep => {
-                (linearise_by_steps(data, task, state, &action)?, fit_by_differences(data, task, after, &action)?)
-            }
-            Derivatives::Mujoco => {
-                (linearise_with_mujoco(data, task, state, &action)?, fit_cost(data, task, after, &action)?)
-            }
+        let (dynamics, (gradient, hessian)) = match derivatives {
+            Derivatives::TaskStep => (
+                linearised(t).then(|| linearise_by_steps(data, task, state, &action)).transpose()?,
+                fit_by_differences(data, task, after, &action)?,
+            ),
+            Derivatives::Mujoco => (
+                linearised(t).then(|| linearise_with_mujoco(data, task, state, &action)).transpose()?,
+                fit_cost(data, task, after, &action)?,
+            ),
         };
-        Ok((a, b, gradient, hessian))
+        Ok((dynamics, gradient, hessian))
     })?;
+    let steps = between_linearised(fitted, derivative_skip);
     let mut mu = REGULARISATION;
     'regularise: while mu <= MAX_REGULARISATION {
         let (mut vx, mut vxx) = (DVector::zeros(nx), DMatrix::zeros(nx, nx));
@@ -214,6 +227,33 @@ where
         return Ok(Some(Policy { offsets, gains }));
     }
     Ok(None)
+}
+
+/// Each step's `(A, B, gradient, Hessian)`: its own linearisation where it has one, else
+/// the straight line between the linearised steps around it (every `skip + 1`-th and the
+/// last), as MJPC interpolates its skipped derivatives.
+#[allow(clippy::type_complexity)]
+fn between_linearised(
+    fitted: Vec<(Option<(DMatrix<f64>, DMatrix<f64>)>, DVector<f64>, DMatrix<f64>)>,
+    skip: usize,
+) -> Vec<(DMatrix<f64>, DMatrix<f64>, DVector<f64>, DMatrix<f64>)> {
+    let h = fitted.len();
+    let dynamics: Vec<_> = fitted.iter().map(|(d, _, _)| d.clone()).collect();
+    let dynamics_at = |t: usize| dynamics[t].as_ref().expect("linearised at every skip + 1-th step and the last");
+    fitted
+        .into_iter()
+        .enumerate()
+        .map(|(t, (own, gradient, hessian))| {
+            let (a, b) = own.unwrap_or_else(|| {
+                let before = t - t % (skip + 1);
+                let after = (before + skip + 1).min(h - 1);
+                let w = (t - before) as f64 / (after - before) as f64;
+                let ((a0, b0), (a1, b1)) = (dynamics_at(before), dynamics_at(after));
+                (a0 * (1.0 - w) + a1 * w, b0 * (1.0 - w) + b1 * w)
+            });
+            (a, b, gradient, hessian)
+        })
+        .collect()
 }
 
 /// `A` `(nx, nx)` and `B` `(nx, nu)` of one control step from `state` under `action`:
@@ -496,18 +536,67 @@ mod tests {
         let mut plans = Vec::new();
         for d in [Derivatives::TaskStep, Derivatives::Mujoco] {
             let mut sim = crate::Sim::new(&model, 1).unwrap();
-            let once = refine(&mut sim, &task, &start, zero.view(), 1, d).unwrap();
+            let once = refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap();
             let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
             assert!(after < 0.99 * before, "{d}, one step: {before} -> {after}");
             assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
-            assert_eq!(refine(&mut sim, &task, &start, zero.view(), 1, d).unwrap(), once, "{d}: the same bits again");
+            assert_eq!(refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap(), once, "{d}: the same bits again");
             let mut three = crate::Sim::new(&model, 3).unwrap();
-            assert_eq!(refine(&mut three, &task, &start, zero.view(), 1, d).unwrap(), once, "{d}: bits on 3 threads");
-            let thrice = refine(&mut sim, &task, &start, zero.view(), 3, d).unwrap();
+            assert_eq!(refine(&mut three, &task, &start, zero.view(), 1, d, 0).unwrap(), once, "{d}: bits on 3 threads");
+            let thrice = refine(&mut sim, &task, &start, zero.view(), 3, d, 0).unwrap();
             assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after, "{d}");
             plans.push(once);
         }
         assert_ne!(plans[0], plans[1], "two ways to differentiate, two plans");
+    }
+
+    /// With a skip of 2 over 6 steps the dynamics are MuJoCo's at steps 0, 3 and 5, and on
+    /// the straight lines between them elsewhere; the cost's fit is every step's own.
+    #[test]
+    fn a_skip_linearises_every_skip_plus_one_th_step_and_the_last_and_draws_lines_between() {
+        let m = |x: f64| DMatrix::from_element(1, 1, x);
+        let fitted = (0..6)
+            .map(|t| {
+                let own = [0, 3, 5].contains(&t).then(|| (m(10.0 * t as f64), m(-(t as f64))));
+                (own, DVector::from_element(1, t as f64), m(100.0 + t as f64))
+            })
+            .collect();
+        let steps = between_linearised(fitted, 2);
+        for (t, (a, b, gradient, hessian)) in steps.iter().enumerate() {
+            assert!((a[(0, 0)] - 10.0 * t as f64).abs() < 1e-12 && (b[(0, 0)] + t as f64).abs() < 1e-12, "step {t}");
+            assert_eq!((gradient[0], hessian[(0, 0)]), (t as f64, 100.0 + t as f64), "step {t}: its own fit");
+        }
+    }
+
+    /// A skip saves MuJoCo's derivatives at the steps it skips (the acrobot's 50 steps,
+    /// a skip of 4: linearised at 0, 5, ..., 45 and 49, 11 of them), still lowers the
+    /// plan's cost, and keeps its bits on any thread count.
+    #[test]
+    fn a_gradient_step_with_a_derivative_skip_differentiates_less_and_still_lowers_the_cost() {
+        let model = TaskName::Acrobot.model().unwrap();
+        let (task, start) = acrobot_at(&model, 0.3);
+        let mut data = Data::new(&model).unwrap();
+        let zero = Array2::zeros((50, 1));
+        let before = rollout_cost(&mut data, &task, &start, zero.view()).unwrap();
+        let mut sim = crate::Sim::new(&model, 1).unwrap();
+        let mut steps_of = |skip: usize| {
+            let steps = sim.mj_steps();
+            let plan = refine(&mut sim, &task, &start, zero.view(), 1, Derivatives::Mujoco, skip).unwrap();
+            (plan, sim.mj_steps() - steps)
+        };
+        let ((every, every_steps), (skipped, skipped_steps)) = (steps_of(0), steps_of(4));
+        // a linearisation: per physics step, MuJoCo's 1 + nx + nu and the step itself; the
+        // two line searches may try a different number of rollouts
+        let linearisation = (task.frame_skip() * (2 + state_len(&model) + model.nu())) as i64;
+        let (rollout, saved) = (50 * task.frame_skip() as i64, every_steps as i64 - skipped_steps as i64);
+        let tries = (-6..=6).find(|k| saved == (50 - 11) * linearisation + k * rollout);
+        assert!(tries.is_some(), "{saved} steps saved: 39 linearisations of {linearisation}, give or take rollouts");
+        assert_ne!(every, skipped, "interpolated dynamics, another plan");
+        let after = rollout_cost(&mut data, &task, &start, skipped.view()).unwrap();
+        assert!(after < 0.99 * before, "a skip of 4: {before} -> {after}");
+        let mut three = crate::Sim::new(&model, 3).unwrap();
+        let on_three = refine(&mut three, &task, &start, zero.view(), 1, Derivatives::Mujoco, 4).unwrap();
+        assert_eq!(on_three, skipped, "bits on 3 threads");
     }
 
     #[test]

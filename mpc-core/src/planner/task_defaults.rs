@@ -63,7 +63,7 @@ impl TaskName {
 }
 
 /// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 19] = [
+pub const TASK_FILE_PLANNER_KEYS: [&str; 20] = [
     "method",
     "horizon",
     "samples",
@@ -80,6 +80,7 @@ pub const TASK_FILE_PLANNER_KEYS: [&str; 19] = [
     "interp",
     "gradient-iters",
     "derivatives",
+    "derivative-skip",
     "plan-timestep",
     "plan-cone",
     "plan-impratio",
@@ -132,6 +133,7 @@ impl FileTask {
                 "interp" => config.interp = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
                 "gradient-iters" => config.gradient_iters = count()?,
                 "derivatives" => config.derivatives = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
+                "derivative-skip" => config.derivative_skip = count()?,
                 "plan-timestep" => physics.timestep = Some(positive(number()?)?),
                 "plan-cone" => physics.cone = Some(word()?.parse::<Cone>().map_err(|e| fail(e.to_string()))?),
                 "plan-impratio" => physics.impratio = Some(positive(number()?)?),

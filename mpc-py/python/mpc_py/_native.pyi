@@ -52,7 +52,8 @@ class Planner:
     ("chapter", "spline", "icem"), horizon, samples, iters, init_std, std_scale ("uniform",
     "ctrl-range": init_std as a share of each actuator's half range), elite_frac, temperature,
     noise ("white", "colored"), beta, keep_elites, nominal, knots, interp ("zero", "linear"),
-    gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates).
+    gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates),
+    derivative_skip (the gradient step linearises every (n+1)-th step and the last).
     Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
     """
@@ -80,6 +81,7 @@ class Planner:
         interp: str = ...,
         gradient_iters: int = ...,
         derivatives: str = ...,
+        derivative_skip: int = ...,
     ) -> None: ...
     def plan(
         self,
