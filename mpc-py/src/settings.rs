@@ -10,7 +10,7 @@ use pyo3::types::{PyBool, PyDict};
 use crate::errors::{to_py, value_error};
 
 /// Every planner setting a keyword argument takes, in the CLI's order.
-pub const PLANNER_SETTINGS: [&str; 17] = [
+pub const PLANNER_SETTINGS: [&str; 18] = [
     "method",
     "preset",
     "horizon",

@@ -540,9 +540,17 @@ mod tests {
             let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
             assert!(after < 0.99 * before, "{d}, one step: {before} -> {after}");
             assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
-            assert_eq!(refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap(), once, "{d}: the same bits again");
+            assert_eq!(
+                refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap(),
+                once,
+                "{d}: the same bits again"
+            );
             let mut three = crate::Sim::new(&model, 3).unwrap();
-            assert_eq!(refine(&mut three, &task, &start, zero.view(), 1, d, 0).unwrap(), once, "{d}: bits on 3 threads");
+            assert_eq!(
+                refine(&mut three, &task, &start, zero.view(), 1, d, 0).unwrap(),
+                once,
+                "{d}: bits on 3 threads"
+            );
             let thrice = refine(&mut sim, &task, &start, zero.view(), 3, d, 0).unwrap();
             assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after, "{d}");
             plans.push(once);
