@@ -3,7 +3,9 @@
 //! an unbroken run that does; three samples fail the same way.
 
 use exercises::readme::commands;
-use mpc_swingup::run_json;
+mod common;
+
+use common::run_json;
 use serde_json::Value;
 
 fn metric(v: &Value, who: &str, name: &str) -> f64 {

@@ -3,8 +3,10 @@
 //! ensemble holds the pole where a plan through one wrong model drops it; bad ensemble
 //! flags are one clear error before any work.
 
+mod common;
+
 use mpc_core::{run_mpc, Cartpole, Data, Episode, Model, Parameter, PlannerConfig, Risk, Sim};
-use mpc_swingup::{assert_each_fails, asset, run_json};
+use common::{assert_each_fails, asset, run_json};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()

@@ -3,10 +3,12 @@
 //! the chapter's bits exactly as the shipped file does, and the run says which model it
 //! used and where its recording went.
 
+mod common;
+
 use std::fs;
 
 use mpc_core::{run_mpc, Data, Error, Model, PlannerConfig, Sim, TaskName};
-use mpc_swingup::{asset, run_mpc_in};
+use common::{asset, run_mpc_in};
 
 #[test]
 fn every_built_in_model_is_the_shipped_file_bit_for_bit() {

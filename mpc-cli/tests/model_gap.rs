@@ -1,7 +1,9 @@
 //! The honest ceiling, runnable: the planner dreams through its own model, which may
 //! differ from the world's.
 
-use mpc_swingup::{asset, run_json, run_mpc};
+mod common;
+
+use common::{asset, run_json, run_mpc};
 use serde_json::Value;
 
 fn results(mut v: Value) -> Value {

@@ -3,6 +3,8 @@
 //! robots plan a few steps with the same bits on any thread count; and every kind of
 //! bad file gets one error that names the file, the line and the key.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 
 use mpc_core::{
@@ -12,7 +14,7 @@ use mpc_core::{
 use ndarray::Array2;
 
 fn task_file(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks").join(name)
 }
 
 fn load(name: &str) -> (Model, FileTask) {
@@ -98,7 +100,7 @@ fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
 #[test]
 fn the_robots_load_with_menageries_sizes() {
     for (file, nq, nv, nu) in [("go1.xml", 19, 18, 12), ("h1.xml", 26, 25, 19)] {
-        let model = Model::from_xml(mpc_swingup::asset(file)).unwrap();
+        let model = Model::from_xml(common::asset(file)).unwrap();
         assert_eq!((model.nq(), model.nv(), model.nu(), model.timestep()), (nq, nv, nu, 0.002), "{file}");
     }
 }
@@ -165,7 +167,7 @@ fn go1_stand_starts_from_its_keyframe_written_out_and_needs_no_keyframe() {
     };
     assert_eq!(play(&task), play(&keyed), "the written-out start plays as the keyframe does");
 
-    let xml = std::fs::read_to_string(mpc_swingup::asset("go1.xml")).unwrap();
+    let xml = std::fs::read_to_string(common::asset("go1.xml")).unwrap();
     let (from, to) = (xml.find("<key name=\"back\"").unwrap(), xml.find("</keyframe>").unwrap());
     let without_back = format!("{}{}", &xml[..from], &xml[to..]);
     let dir = tempfile::tempdir().unwrap();
@@ -259,10 +261,10 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
     let dir = tempfile::tempdir().unwrap();
     // a shipped task file by name, and the same file by path, give the same bits
     let small = ["--method", "ps", "--samples", "4", "--horizon", "4", "--steps", "3", "--no-rrd", "--json"];
-    let by_name = mpc_swingup::run_mpc_in(dir.path(), &[&["--task", "go1-stand"][..], &small].concat());
+    let by_name = common::run_mpc_in(dir.path(), &[&["--task", "go1-stand"][..], &small].concat());
     assert!(by_name.status.success(), "{}", String::from_utf8_lossy(&by_name.stderr));
     let path = task_file("go1-stand.toml");
-    let by_path = mpc_swingup::run_mpc_in(dir.path(), &[&["--task-file", path.to_str().unwrap()][..], &small].concat());
+    let by_path = common::run_mpc_in(dir.path(), &[&["--task-file", path.to_str().unwrap()][..], &small].concat());
     assert!(by_path.status.success(), "{}", String::from_utf8_lossy(&by_path.stderr));
     let json = |out: &std::process::Output| -> serde_json::Value { serde_json::from_slice(&out.stdout).unwrap() };
     let (a, b) = (json(&by_name), json(&by_path));
@@ -274,8 +276,8 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
     // a bad file: one error line that names the file, the line and the key, exit 1, no output
     let bad = dir.path().join("bad.toml");
     std::fs::write(&bad, GOOD.replace("body = \"torso\", quantity", "body = \"trso\", quantity")).unwrap();
-    let walker = mpc_swingup::asset("walker.xml");
-    let out = mpc_swingup::run_mpc_in(
+    let walker = common::asset("walker.xml");
+    let out = common::run_mpc_in(
         dir.path(),
         &["--task-file", bad.to_str().unwrap(), "--model", walker.to_str().unwrap(), "--steps", "2"],
     );
@@ -286,7 +288,7 @@ fn the_cli_plays_a_task_file_and_refuses_a_bad_one_with_one_line() {
     assert!(out.stdout.is_empty() && !dir.path().join("outputs").exists(), "nothing written");
 
     // `mpc tasks` lists the shipped task files after the built-in tasks
-    let tasks = mpc_swingup::run_mpc_in(dir.path(), &["tasks"]);
+    let tasks = common::run_mpc_in(dir.path(), &["tasks"]);
     let text = String::from_utf8_lossy(&tasks.stdout);
     assert!(
         text.contains("go1-walk")
@@ -326,7 +328,7 @@ fn a_push_moves_the_world_and_never_the_planners_model() {
 #[test]
 fn a_task_file_names_its_own_method_and_the_flag_still_wins() {
     let small = ["--steps", "1", "--samples", "2", "--horizon", "3", "--no-rrd"];
-    let method = |args: &[&str]| mpc_swingup::run_json(&[args, &small].concat())["method"].clone();
+    let method = |args: &[&str]| common::run_json(&[args, &small].concat())["method"].clone();
     assert_eq!(method(&["--task", "h1-balance"]), "ps", "the file's own");
     assert_eq!(method(&["--task", "h1-balance", "--method", "mppi"]), "mppi", "the flag wins");
     assert_eq!(method(&["--task", "go1-stand"]), "ps", "the file's own");
@@ -341,7 +343,7 @@ fn a_task_file_names_its_own_method_and_the_flag_still_wins() {
         .replace("../models/walker.xml", model.to_str().unwrap())
         .replace("[planner]", "[planner]\nmethod = \"dance\"");
     std::fs::write(&path, text).unwrap();
-    let out = mpc_swingup::run_mpc_in(dir.path(), &["--task-file", path.to_str().unwrap(), "--steps", "1"]);
+    let out = common::run_mpc_in(dir.path(), &["--task-file", path.to_str().unwrap(), "--steps", "1"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("dance.toml:11: planner.method") && err.contains("unknown method `dance`"), "{err}");

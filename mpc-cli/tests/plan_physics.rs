@@ -3,16 +3,18 @@
 //! step, while the world keeps its own; at the world's own settings nothing changes; and
 //! every way to ask for it wrongly gets one clear error.
 
+mod common;
+
 use mpc_core::{
     rollout_cost, run_mpc, Cone, Data, Method, Model, PlanPhysics, PlannerConfig, Sim, Task, TaskFile, TaskName,
 };
-use mpc_swingup::run_mpc_text as mpc;
+use common::run_mpc_text as mpc;
 use ndarray::Array2;
 
 /// go1-stand's file as it was until 2026-12-20, planning at the world's physics with no
 /// gradient step, written into `dir` over the shipped model.
 fn go1_stand_at_the_worlds_physics(dir: &std::path::Path) -> std::path::PathBuf {
-    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let text = std::fs::read_to_string(root.join("mpc-core/tasks/go1-stand.toml")).unwrap();
     let model = root.join("mpc-core/models/go1.xml");
     let text = text.replace("model = \"../models/go1.xml\"", &format!("model = {:?}", model.to_str().unwrap()));
@@ -27,7 +29,7 @@ fn go1_stand_at_the_worlds_physics(dir: &std::path::Path) -> std::path::PathBuf 
 }
 
 fn go1_stand() -> (Model, mpc_core::FileTask) {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks/go1-stand.toml");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks/go1-stand.toml");
     let file = TaskFile::read(path).unwrap();
     let model = Model::from_xml(file.model_path()).unwrap();
     let task = file.build(&model).unwrap();
@@ -146,9 +148,9 @@ fn the_cli_plans_coarser_when_asked_and_refuses_what_cannot_be() {
 #[test]
 fn a_task_file_sets_the_planners_physics_and_a_bad_one_is_named() {
     let dir = tempfile::tempdir().unwrap();
-    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/models/go1.xml");
+    let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/models/go1.xml");
     let text =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks/go1-stand.toml"))
+        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks/go1-stand.toml"))
             .unwrap()
             .replace("model = \"../models/go1.xml\"", &format!("model = {:?}", models.to_str().unwrap()))
             .lines()

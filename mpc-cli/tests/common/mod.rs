@@ -1,17 +1,24 @@
-//! Support for the end-to-end tests in `tests/`: where the `mpc` binary and the
-//! shipped assets are. The tests themselves run the real binary on `assets/`.
+//! Support for the end-to-end tests of `mpc-cli/tests/`: where the `mpc` binary and the
+//! shipped assets are. The tests themselves run the real binary on `assets/`. Each test
+//! file is its own crate and uses some of these, so the rest are dead code there.
+#![allow(dead_code)]
 
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output};
 
-/// The `mpc` binary built by `mpc-cli` into this profile's target directory.
+/// The `mpc` binary cargo built for these tests.
 pub fn mpc_binary() -> PathBuf {
-    PathBuf::from(env!("MPC_PROFILE_DIR")).join(format!("mpc{}", std::env::consts::EXE_SUFFIX))
+    PathBuf::from(env!("CARGO_BIN_EXE_mpc"))
+}
+
+/// The repository's root: the workspace this crate is in.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
 }
 
 /// A file shipped in `assets/`.
 pub fn asset(name: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets").join(name)
+    root().join("assets").join(name)
 }
 
 /// An MJCF `<size/>` element with a stack too small for a few contacts, in the words of
@@ -45,16 +52,9 @@ pub fn empty_file_words() -> &'static str {
     }
 }
 
-/// Runs `mpc` with `args` in `dir` and returns its output. Panics with a hint if the
-/// binary is missing (`cargo test --workspace` builds it, through `mpc-cli`'s tests).
+/// Runs `mpc` with `args` in `dir` and returns its output.
 pub fn run_mpc_in(dir: &Path, args: &[&str]) -> Output {
-    let bin = mpc_binary();
-    assert!(
-        bin.is_file(),
-        "{} is missing: run the workspace's tests (cargo test --release --workspace)",
-        bin.display()
-    );
-    Command::new(&bin).current_dir(dir).args(args).output().expect("the mpc binary runs")
+    Command::new(mpc_binary()).current_dir(dir).args(args).output().expect("the mpc binary runs")
 }
 
 /// [`run_mpc_in`], its exit code, stdout and stderr as text.

@@ -11,8 +11,10 @@
 //! This file holds ONE test so that no other test of the same binary runs beside it and
 //! moves the process's resident size.
 
+mod common;
+
 use mpc_core::{run_mpc, run_random, Cartpole, Data, Model, PlannerConfig, Sim, Task};
-use mpc_swingup::asset;
+use common::asset;
 
 const EPISODES: usize = 200;
 const WARM_UP: usize = 20;

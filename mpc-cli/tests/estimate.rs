@@ -2,7 +2,9 @@
 //! what it planned from and how far off that was; the sensors leave the chapter's bits
 //! alone; bad input is one clear error.
 
-use mpc_swingup::{assert_each_fails, asset, run_json};
+mod common;
+
+use common::{assert_each_fails, asset, run_json};
 
 #[test]
 fn the_json_says_what_was_planned_from_and_sensors_leave_the_chapters_bits() {

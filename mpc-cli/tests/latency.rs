@@ -3,10 +3,12 @@
 //! loop bit for bit; any L repeats bit for bit on any thread count; bad latencies are
 //! one clear error before any work.
 
+mod common;
+
 use mpc_core::{
     run_mpc, run_mpc_with_latency, Cartpole, Data, Episode, Latency, LatencyStats, Model, PlannerConfig, Sim,
 };
-use mpc_swingup::{assert_each_fails, asset, run_mpc_in};
+use common::{assert_each_fails, asset, run_mpc_in};
 
 fn cartpole() -> (Model, Cartpole) {
     let model = Model::from_xml(asset("cartpole.xml")).unwrap();

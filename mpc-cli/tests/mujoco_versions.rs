@@ -8,12 +8,14 @@
 //! - `MPC_OTHER_MUJOCO_LIB`: a `libmujoco.so.X.Y.Z` of another release, put in place of
 //!   this build's library at run time, which must be one clear error.
 
+mod common;
+
 use std::fs;
 use std::path::Path;
 use std::process::Command;
 
 use mpc_core::engine::built_version;
-use mpc_swingup::{mpc_binary, run_mpc_in};
+use common::{mpc_binary, run_mpc_in};
 
 /// A trajectory file: its header and its rows of numbers.
 fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {

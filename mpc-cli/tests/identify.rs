@@ -2,9 +2,11 @@
 //! the engine, the planner then plans through the estimate, the runs repeat bit for bit
 //! on any thread count, and bad flags are one clear error.
 
+mod common;
+
 use mpc_core::control::identify::{estimate_factor, prediction_error, scaled, Transition};
 use mpc_core::{run_mpc_identifying, Cartpole, Data, Identify, Model, Parameter, PlannerConfig, Task};
-use mpc_swingup::{assert_each_fails, asset, run_json, run_mpc_in};
+use common::{assert_each_fails, asset, run_json, run_mpc_in};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()

@@ -2,11 +2,13 @@
 //! `mpc` binary: it binds loopback and says where, Ctrl-C stops it with 130, and a bad
 //! flag is one clear error.
 
+mod common;
+
 use std::io::{BufRead, BufReader};
 use std::net::TcpStream;
 use std::process::{Command, Stdio};
 
-use mpc_swingup::{mpc_binary, ChildGuard};
+use common::{mpc_binary, ChildGuard};
 
 #[cfg(unix)]
 #[test]

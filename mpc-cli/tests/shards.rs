@@ -3,10 +3,12 @@
 //! refused with one error line and nothing printed (each refusal's message is a unit
 //! test of the merge, `mpc-cli/src/grid/merge.rs`).
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
-use mpc_swingup::{mpc_binary, run_mpc};
+use common::{mpc_binary, run_mpc};
 use serde_json::Value;
 
 /// A grid of 12 cells whose tasks differ in cost (their own samples and horizons).
@@ -113,7 +115,7 @@ fn a_task_files_shards_merge_into_its_sweep() {
 
     // The same task as a file on disk over an edited model: another grid.
     let copy = tempfile::tempdir().unwrap();
-    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core");
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core");
     let toml = std::fs::read_to_string(root.join("tasks/walker.toml")).unwrap();
     std::fs::create_dir(copy.path().join("models")).unwrap();
     std::fs::create_dir(copy.path().join("tasks")).unwrap();

@@ -1,4 +1,4 @@
-//! The root package's tests run the `mpc` binary that `mpc-cli` builds into the same
+//! The exercises' tests run the `mpc` binary that `mpc-cli` builds into the same
 //! profile directory. OUT_DIR is `<target>/<profile>/build/<pkg>-<hash>/out`; its third
 //! ancestor is that profile directory, which the tests find through `MPC_PROFILE_DIR`.
 fn main() {

@@ -1,6 +1,8 @@
 //! `mpc sweep` reports exactly what the single runs report.
 
-use mpc_swingup::{run_json, run_mpc};
+mod common;
+
+use common::{run_json, run_mpc};
 use serde_json::Value;
 
 fn without_wall(mut v: Value) -> Value {

@@ -2,11 +2,13 @@
 //! starts from is `init_std` times each actuator's half range, as MJPC scales its noise;
 //! the default keeps `init_std` in the actuators' own units, bit for bit.
 
+mod common;
+
 use mpc_core::{
     plan, run_mpc, Data, Iteration, Method, Model, Observer, PlannerConfig, SeededNoise, Sim, StdScale, Task, TaskFile,
     WarmStart,
 };
-use mpc_swingup::{asset, run_json};
+use common::{asset, run_json};
 
 struct FirstStd(Option<ndarray::Array2<f64>>);
 
@@ -18,7 +20,7 @@ impl Observer for FirstStd {
 
 #[test]
 fn ctrl_range_scales_each_actuators_std_by_its_half_range() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("mpc-core/tasks/h1-balance.toml");
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks/h1-balance.toml");
     let file = TaskFile::read(path).unwrap();
     let model = Model::from_xml(file.model_path()).unwrap();
     let task = file.build(&model).unwrap();
@@ -87,7 +89,7 @@ fn the_cli_and_task_files_take_it_and_name_a_bad_one() {
     let v = run_json(&["--task-file", good.to_str().unwrap(), "--steps", "1", "--samples", "2", "--no-rrd"]);
     assert_eq!(v["std_scale"], "ctrl-range");
     let bad = write("bad.toml", "\"wide\"");
-    let out = mpc_swingup::run_mpc_in(dir.path(), &["--task-file", bad.to_str().unwrap(), "--steps", "1"]);
+    let out = common::run_mpc_in(dir.path(), &["--task-file", bad.to_str().unwrap(), "--steps", "1"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(1), "{err}");
     assert!(err.contains("planner.std-scale") && err.contains("unknown std scale `wide`"), "{err}");

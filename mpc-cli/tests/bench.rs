@@ -4,7 +4,9 @@
 //! checked: they are the benchmark's to report, not a test's to judge; only that an
 //! episode takes at least the time it spent inside MuJoCo.
 
-use mpc_swingup::run_mpc_text as mpc;
+mod common;
+
+use common::run_mpc_text as mpc;
 
 #[test]
 fn bench_times_a_task_files_episode_at_the_planners_own_physics() {

@@ -2,11 +2,13 @@
 //! message and the library stays usable; a diverged rollout scores as infinitely bad and
 //! is counted; the planner's configuration space never panics.
 
+mod common;
+
 use std::ops::Deref;
 
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
 use mpc_core::{Derivatives, Interp, NoiseKind, SeededNoise, StdScale, WarmStart};
-use mpc_swingup::{asset, small_stack, stack_overflow_words};
+use common::{asset, small_stack, stack_overflow_words};
 use proptest::prelude::*;
 
 fn cartpole() -> Model {

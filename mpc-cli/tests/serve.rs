@@ -3,13 +3,15 @@
 //! replies and the server keeps answering correctly; a client that vanishes mid-line,
 //! or one too many, does not disturb the others; Ctrl-C exits 130.
 
+mod common;
+
 use std::io::{BufRead, BufReader, Write};
 use std::net::TcpStream;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
-use mpc_swingup::{asset, mpc_binary, ChildGuard};
+use common::{asset, mpc_binary, ChildGuard};
 use serde_json::{json, Value};
 
 /// The server's small planner, as flags and as the library's configuration.

@@ -2,11 +2,13 @@
 //! own thread; every action comes from a plan at least one tick old; Ctrl-C ends it with
 //! 130, the threads joined and no partial file left.
 
+mod common;
+
 use std::fs;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use mpc_swingup::{mpc_binary, run_json, ChildGuard};
+use common::{mpc_binary, run_json, ChildGuard};
 
 #[test]
 fn a_realtime_run_keeps_the_clock_and_reports_its_plans() {
@@ -47,7 +49,7 @@ fn ctrl_c_during_a_realtime_run_exits_130_and_leaves_no_partial_file() {
 #[test]
 fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
     use mpc_core::{with_agent, Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
-    let model = Model::from_xml(mpc_swingup::asset("cartpole.xml")).unwrap();
+    let model = Model::from_xml(common::asset("cartpole.xml")).unwrap();
     let task = Cartpole::new(&model).unwrap();
     let config = PlannerConfig { samples: 8, ..PlannerConfig::default() };
     let mut world = Data::new(&model).unwrap();
@@ -79,7 +81,7 @@ fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
 
 #[test]
 fn a_poster_of_a_realtime_run_is_refused_before_any_work() {
-    let out = mpc_swingup::run_mpc(&["--realtime", "--plot", "p.svg", "--steps", "3"]);
+    let out = common::run_mpc(&["--realtime", "--plot", "p.svg", "--steps", "3"]);
     assert_eq!(out.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not record"));
 }
@@ -90,7 +92,7 @@ fn a_poster_of_a_realtime_run_is_refused_before_any_work() {
 #[test]
 fn a_compensating_agent_plans_for_the_next_tick_from_where_this_ticks_action_lands() {
     use mpc_core::{with_agent, Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
-    let model = Model::from_xml(mpc_swingup::asset("cartpole.xml")).unwrap();
+    let model = Model::from_xml(common::asset("cartpole.xml")).unwrap();
     let task = Cartpole::new(&model).unwrap();
     let config = PlannerConfig { samples: 8, compensate_latency: true, ..PlannerConfig::default() };
     let mut world = Data::new(&model).unwrap();

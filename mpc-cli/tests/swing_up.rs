@@ -1,7 +1,9 @@
 //! The chapter's claims, checked on the real binary: MPC swings the pole up and holds
 //! it with zero learning; a crippled plan never does; random never does.
 
-use mpc_swingup::run_json;
+mod common;
+
+use common::run_json;
 use serde_json::Value;
 
 fn frac(v: &Value, who: &str) -> f64 {

@@ -2,10 +2,12 @@
 //! clearly better than the random baseline, repeats bit for bit on any thread count
 //! (contacts included), and a model that lacks what a task needs is named in the error.
 
+mod common;
+
 use std::fs;
 
 use mpc_core::{run_mpc, run_random, Data, Episode, Method, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
-use mpc_swingup::{asset, run_mpc_in};
+use common::{asset, run_mpc_in};
 
 fn load(task: TaskName) -> (Model, mpc_core::BuiltinTask) {
     let model = Model::from_xml(asset(task.asset())).unwrap();

@@ -2,12 +2,14 @@
 //! does the work): it never hangs, never prints MuJoCo's "Press Enter", never writes
 //! `MUJOCO_LOG.TXT`, and never leaves a truncated output behind.
 
+mod common;
+
 use std::fs;
 use std::path::Path;
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-use mpc_swingup::{asset, empty_file_words, mpc_binary, run_mpc_in, small_stack, stack_overflow_words, ChildGuard};
+use common::{asset, empty_file_words, mpc_binary, run_mpc_in, small_stack, stack_overflow_words, ChildGuard};
 
 fn cartpole_xml() -> String {
     fs::read_to_string(asset("cartpole.xml")).unwrap()

@@ -1,7 +1,9 @@
 //! The library on the shipped model: exact rewinds, the update rules, named errors.
 
+mod common;
+
 use mpc_core::{cem_update, mppi_update, rollout_cost, Cartpole, Data, Error, Model, Task};
-use mpc_swingup::asset;
+use common::asset;
 use ndarray::{array, Array2, Array3};
 
 fn cartpole() -> Model {

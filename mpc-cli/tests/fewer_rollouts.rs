@@ -2,13 +2,15 @@
 //! every opt-in option keeps same seed, same bits, for any thread count; the memory and
 //! the nominal are really evaluated; `mpc budget` reports what the single runs report.
 
+mod common;
+
 use std::fs;
 
 use mpc_core::{
     run_mpc, run_mpc_with, Cartpole, Controller, Data, Interp, Iteration, Method, Model, NoiseKind, Observer,
     PlannerConfig, RecordedNoise, Recorder, Sim, Spline, Task, WarmStart,
 };
-use mpc_swingup::{asset, run_json, run_mpc as run_bin};
+use common::{asset, run_json, run_mpc as run_bin};
 use ndarray::{Array2, Array3, Axis};
 use serde_json::Value;
 

@@ -1,8 +1,10 @@
 //! Same seed, same bits: the trajectory file and the JSON (but wall_s) of two runs match.
 
+mod common;
+
 use std::fs;
 
-use mpc_swingup::run_mpc;
+use common::run_mpc;
 use serde_json::Value;
 
 fn run_with_trajectory(dir: &std::path::Path, name: &str, extra: &[&str]) -> (Vec<u8>, Value) {
