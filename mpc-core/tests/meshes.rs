@@ -3,7 +3,7 @@
 
 use mpc_core::{GeomShape, Model};
 
-const CART: &str = include_str!("../mpc-cli/tests/data/mesh_cart.xml");
+const CART: &str = include_str!("../../mpc-cli/tests/data/mesh_cart.xml");
 
 #[test]
 fn an_inline_mesh_reads_back_with_its_vertices_and_triangles() {

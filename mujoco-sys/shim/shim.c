@@ -168,8 +168,14 @@ int mjshim_forward(const mjModel* m, mjData* d) {
   GUARDED(mj_forward(m, d), mj_resetData(m, d));
 }
 
-int mjshim_kinematics(const mjModel* m, mjData* d) {
-  GUARDED(mj_kinematics(m, d), mj_resetData(m, d));
+static void kinematics(const mjModel* m, mjData* d, int stages) {
+  mj_kinematics(m, d);
+  if (stages >= 2) mj_comPos(m, d);
+  if (stages >= 3) mj_comVel(m, d);
+}
+
+int mjshim_kinematics(const mjModel* m, mjData* d, int stages) {
+  GUARDED(kinematics(m, d, stages), mj_resetData(m, d));
 }
 
 int mjshim_transition_fd(const mjModel* m, mjData* d, double eps, int centered, double* A, double* B, double* C,

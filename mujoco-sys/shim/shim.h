@@ -40,9 +40,11 @@ long long mjshim_size_model(const mjModel* m);
 int mjshim_save_model(const mjModel* m, void* buffer, long long size);
 int mjshim_step(const mjModel* m, mjData* d, int nstep);
 int mjshim_forward(const mjModel* m, mjData* d);
-// mj_kinematics alone: the poses of bodies, sites and geoms from qpos (and the mocap
-// bodies'), the first stage of mj_forward; nothing else is recomputed.
-int mjshim_kinematics(const mjModel* m, mjData* d);
+// The first stages of mj_forward alone, as it runs them: mj_kinematics (the poses of
+// bodies, sites and geoms from qpos and the mocap bodies'), then with stages >= 2
+// mj_comPos (centres of mass, the motion subspaces), then with stages >= 3 mj_comVel
+// (the bodies' velocities); nothing else is recomputed.
+int mjshim_kinematics(const mjModel* m, mjData* d, int stages);
 int mjshim_reset_data(const mjModel* m, mjData* d);
 // MuJoCo's finite-differenced transition of one mj_step from d's state and controls:
 // A (nx x nx) and B (nx x nu), row-major, nx = 2 nv + na; d's state is left as it was.

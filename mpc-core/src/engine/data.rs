@@ -31,6 +31,18 @@ pub struct State {
     pub qacc_warmstart: Vec<f64>,
 }
 
+/// The first stages of `mj_forward` that [`Data::restore_stages`] recomputes, each with
+/// the ones before it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stages {
+    /// `mj_kinematics`: the poses of bodies, sites and geoms.
+    Poses = 1,
+    /// And `mj_comPos`: the subtrees' centres of mass and the motion subspaces.
+    CentresOfMass = 2,
+    /// And `mj_comVel`: the bodies' velocities.
+    Velocities = 3,
+}
+
 /// Simulation data of one [`Model`]; `M` holds the model (`&Model`, `Arc<Model>`, ...).
 pub struct Data<M: Deref<Target = Model>> {
     pub(super) model: M,
@@ -281,21 +293,22 @@ impl<M: Deref<Target = Model>> Data<M> {
         self.forward()
     }
 
-    /// Moves to `state`'s positions and time and recomputes only the poses
-    /// (`mj_kinematics`: bodies', sites' and geoms' positions and orientations, the same
-    /// bits [`Data::restore`] gives them); every other derived quantity, velocities and
-    /// sensors among them, is left as it was, stale, until the next [`Data::restore`],
-    /// [`Data::forward`] or step. For reading poses at many nearby states cheaply (the
-    /// gradient step's cost fit); not counted as an `mj_forward`.
-    pub fn restore_poses(&mut self, state: &State) -> Result<()> {
-        if state.qpos.len() != self.model.nq() {
+    /// Moves to `state`'s positions, velocities and time and recomputes only `stages`,
+    /// the first stages of `mj_forward` (the same bits [`Data::restore`] gives what they
+    /// compute); every other derived quantity, sensors among them, is left as it was,
+    /// stale, until the next [`Data::restore`], [`Data::forward`] or step. For reading
+    /// poses or motions at many nearby states cheaply (the gradient step's cost fit); not
+    /// counted as an `mj_forward`.
+    pub fn restore_stages(&mut self, state: &State, stages: Stages) -> Result<()> {
+        if state.qpos.len() != self.model.nq() || state.qvel.len() != self.model.nv() {
             return Err(Error::Shape("the state was taken from a model of another size".into()));
         }
         self.qpos_mut().copy_from_slice(&state.qpos);
+        self.qvel_mut().copy_from_slice(&state.qvel);
         self.set_time(state.time);
         let t0 = self.engine_time.map(|_| Instant::now());
-        // SAFETY: as in step.
-        let rc = unsafe { sys::mjshim_kinematics(self.model.ptr.as_ptr(), self.ptr.as_ptr()) };
+        // SAFETY: as in step; `stages` is 1, 2 or 3.
+        let rc = unsafe { sys::mjshim_kinematics(self.model.ptr.as_ptr(), self.ptr.as_ptr(), stages as i32) };
         if let (Some(t0), Some(time)) = (t0, &mut self.engine_time) {
             time.forward += t0.elapsed();
         }

@@ -29,7 +29,7 @@ use std::ops::Deref;
 use nalgebra::{DMatrix, DVector};
 use ndarray::{Array2, ArrayView2};
 
-use crate::engine::data::{Data, State};
+use crate::engine::data::{Data, Stages, State};
 use crate::engine::model::Model;
 use crate::error::Result;
 use crate::planner::config::Derivatives;
@@ -399,8 +399,8 @@ where
 /// gradient `J^T g` and Hessian `J^T H J`, with `g` and `H` each norm's own ([`crate::cost::Norm::add_derivatives`],
 /// positive semi-definite) and `J` the residuals' Jacobian in `z = (dy, du)` by central
 /// differences: two restores a state dimension, none for the actions (the state does
-/// not move with them); only the positions' where the residuals read no velocity, and
-/// those recompute the poses alone where poses are all they read
+/// not move with them); only the dimensions the residuals read, and each moved state
+/// recomputed only as far as they read, where that is less than everything
 /// ([`Task::residuals_read`]). `None` when the task's cost is a number only.
 fn fit_residuals<M, T>(
     data: &mut Data<M>,
@@ -439,18 +439,25 @@ where
         pushed[i] = action[i];
         difference(nx + i, &up, &down);
     }
-    // the state's columns: the positions', and the velocities' and activations' unless
-    // the residuals never read them (their columns are then zero, as differencing gives)
+    // the state's columns: the positions', the velocities' and the activations', each
+    // only if the residuals read it (the columns of what they never read are zero, as
+    // differencing gives), every moved state recomputed only as far as they read
     let reads = task.residuals_read();
-    let moving = if reads == ResidualsRead::Everything { nx } else { data.model().nv() };
+    let nv = data.model().nv();
+    let (moving, stages) = match reads {
+        ResidualsRead::Poses => (nv, Some(Stages::Poses)),
+        ResidualsRead::Positions => (nv, Some(Stages::CentresOfMass)),
+        ResidualsRead::Velocities => (2 * nv, Some(Stages::Velocities)),
+        ResidualsRead::Everything => (nx, None),
+    };
     let mut tangent = vec![0.0; nx];
     for i in 0..moving {
         for (sign, out) in [(1.0, &mut up), (-1.0, &mut down)] {
             tangent[i] = sign * h;
             let moved = perturbed(data.model(), after, &tangent)?;
-            match reads {
-                ResidualsRead::Poses => data.restore_poses(&moved)?,
-                _ => data.restore(&moved)?,
+            match stages {
+                Some(stages) => data.restore_stages(&moved, stages)?,
+                None => data.restore(&moved)?,
             }
             task.residuals(data, action, out);
         }
@@ -674,7 +681,8 @@ mod tests {
 
     /// A task file's cost is residuals: its Gauss-Newton fit has the cost's own gradient
     /// (what differencing the number gives) and a positive semi-definite Hessian, from
-    /// 1 + 2 nx restores where differencing the number takes 1 + 2 nz + nz (nz - 1) / 2.
+    /// one restore and 2 nx partial recomputes (the walker's residuals read positions and
+    /// velocities) where differencing the number takes 1 + 2 nz + nz (nz - 1) / 2 restores.
     #[test]
     fn the_gauss_newton_fit_of_a_task_file_has_the_costs_own_gradient() {
         let shipped = crate::Shipped::find("walker-file").unwrap();
@@ -690,8 +698,7 @@ mod tests {
         let forwards = data.mj_forwards();
         let (g, hessian) =
             fit_residuals(&mut data, &task, &after, &action).unwrap().expect("a task file has residuals");
-        let nx = state_len(&model);
-        assert_eq!(data.mj_forwards() - forwards, 1 + 2 * nx as u64);
+        assert_eq!(data.mj_forwards() - forwards, 1);
         let (fd, _) = fit_by_differences(&mut data, &task, &after, &action).unwrap();
         assert!(g.norm() > 1e-3, "a cost that moves: {g}");
         assert!((&g - &fd).norm() < 1e-4 * fd.norm(), "Gauss-Newton {g} vs differences {fd}");
@@ -728,39 +735,39 @@ mod tests {
     }
 
     /// go1-walk's cost reads poses only: its fit differences the positions alone and
-    /// recomputes only the poses, one `mj_forward` where the long way takes 1 + 2 nx,
-    /// and it is the long way's fit bit for bit. A cost that reads a velocity (go1-stand's
-    /// trunk velocity, the H1's centre-of-mass velocity, the walker's) takes the long way.
+    /// recomputes only the poses; go1-stand's, the H1's and the walker's read velocities
+    /// too (the trunk's, the centre of mass's, the joints'): theirs differences positions
+    /// and velocities and recomputes the poses, the centres of mass and the bodies'
+    /// velocities. Each is one `mj_forward` where the long way takes 1 + 2 nx, and the
+    /// long way's fit bit for bit.
     #[test]
-    fn a_fit_of_residuals_that_read_poses_only_is_the_long_fits_bits_for_one_forward() {
+    fn a_fit_that_recomputes_only_what_the_residuals_read_is_the_long_fits_bits_for_one_forward() {
         for (name, reads) in [
             ("go1-walk", ResidualsRead::Poses),
-            ("go1-stand", ResidualsRead::Everything),
-            ("h1-balance", ResidualsRead::Everything),
-            ("walker-file", ResidualsRead::Everything),
+            ("go1-stand", ResidualsRead::Velocities),
+            ("h1-balance", ResidualsRead::Velocities),
+            ("walker-file", ResidualsRead::Velocities),
         ] {
             let shipped = crate::Shipped::find(name).unwrap();
-            let task = shipped.file().unwrap().build(&shipped.model().unwrap()).unwrap();
+            let model = shipped.model().unwrap();
+            let task = shipped.file().unwrap().build(&model).unwrap();
             assert_eq!(task.residuals_read(), reads, "{name}");
+            let mut data = Data::new(&model).unwrap();
+            task.reset(&mut data).unwrap();
+            let action: Vec<f64> = (0..model.nu()).map(|j| 0.3 * (j as f64).sin()).collect();
+            for _ in 0..5 {
+                step_task(&mut data, &task, &action).unwrap();
+            }
+            let after = data.snapshot();
+            let forwards = data.mj_forwards();
+            let short = fit_residuals(&mut data, &task, &after, &action).unwrap().expect("residuals");
+            assert_eq!(data.mj_forwards() - forwards, 1, "{name}");
+            let forwards = data.mj_forwards();
+            let long = fit_residuals(&mut data, &ReadingEverything(&task), &after, &action).unwrap().expect("residuals");
+            assert_eq!(data.mj_forwards() - forwards, 1 + 2 * state_len(&model) as u64, "{name}");
+            assert!(short.0.norm() > 1e-3, "{name}: a cost that moves: {}", short.0);
+            assert_eq!(short, long, "{name}: the same fit, bit for bit");
         }
-        let shipped = crate::Shipped::find("go1-walk").unwrap();
-        let model = shipped.model().unwrap();
-        let task = shipped.file().unwrap().build(&model).unwrap();
-        let mut data = Data::new(&model).unwrap();
-        task.reset(&mut data).unwrap();
-        let action: Vec<f64> = (0..model.nu()).map(|j| 0.3 * (j as f64).sin()).collect();
-        for _ in 0..5 {
-            step_task(&mut data, &task, &action).unwrap();
-        }
-        let after = data.snapshot();
-        let forwards = data.mj_forwards();
-        let short = fit_residuals(&mut data, &task, &after, &action).unwrap().expect("residuals");
-        assert_eq!(data.mj_forwards() - forwards, 1);
-        let forwards = data.mj_forwards();
-        let long = fit_residuals(&mut data, &ReadingEverything(&task), &after, &action).unwrap().expect("residuals");
-        assert_eq!(data.mj_forwards() - forwards, 1 + 2 * state_len(&model) as u64);
-        assert!(short.0.norm() > 1e-3, "a cost that moves: {}", short.0);
-        assert_eq!(short, long, "the same fit, bit for bit");
     }
 
     #[test]

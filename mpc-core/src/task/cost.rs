@@ -97,7 +97,10 @@ pub enum ResidualsRead {
     /// Anything of the positions (a subtree's centre of mass too), never a velocity, an
     /// activation or a sensor.
     Positions,
-    /// Anything at all: velocities, activations, sensors. The default.
+    /// Positions and velocities of bodies, subtrees and joints (what `mj_comVel`
+    /// computes and the state holds), never an activation or a sensor.
+    Velocities,
+    /// Anything at all: activations and sensors too. The default.
     #[default]
     Everything,
 }

@@ -129,8 +129,8 @@ impl Reading {
             Reading::BodyLinvel(_)
             | Reading::BodyAngvel(_)
             | Reading::SubtreeLinvel(_)
-            | Reading::JointVelocity { .. }
-            | Reading::Sensor(_) => ResidualsRead::Everything,
+            | Reading::JointVelocity { .. } => ResidualsRead::Velocities,
+            Reading::Sensor(_) => ResidualsRead::Everything,
         }
     }
 }
