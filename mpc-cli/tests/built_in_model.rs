@@ -7,8 +7,8 @@ mod common;
 
 use std::fs;
 
-use mpc_core::{run_mpc, Data, Error, Model, PlannerConfig, Sim, TaskName};
 use common::{asset, run_mpc_in};
+use mpc_core::{run_mpc, Data, Error, Model, PlannerConfig, Sim, TaskName};
 
 #[test]
 fn every_built_in_model_is_the_shipped_file_bit_for_bit() {

@@ -5,8 +5,8 @@
 
 mod common;
 
-use mpc_core::{run_mpc, Cartpole, Data, Episode, Model, Parameter, PlannerConfig, Risk, Sim};
 use common::{assert_each_fails, asset, run_json};
+use mpc_core::{run_mpc, Cartpole, Data, Episode, Model, Parameter, PlannerConfig, Risk, Sim};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()

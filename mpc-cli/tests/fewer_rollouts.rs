@@ -6,11 +6,11 @@ mod common;
 
 use std::fs;
 
+use common::{asset, run_json, run_mpc as run_bin};
 use mpc_core::{
     run_mpc, run_mpc_with, Cartpole, Controller, Data, Interp, Iteration, Method, Model, NoiseKind, Observer,
     PlannerConfig, RecordedNoise, Recorder, Sim, Spline, Task, WarmStart,
 };
-use common::{asset, run_json, run_mpc as run_bin};
 use ndarray::{Array2, Array3, Axis};
 use serde_json::Value;
 

@@ -4,9 +4,9 @@
 
 mod common;
 
+use common::{assert_each_fails, asset, run_json, run_mpc_in};
 use mpc_core::control::identify::{estimate_factor, prediction_error, scaled, Transition};
 use mpc_core::{run_mpc_identifying, Cartpole, Data, Identify, Model, Parameter, PlannerConfig, Task};
-use common::{assert_each_fails, asset, run_json, run_mpc_in};
 
 fn cartpole() -> Model {
     Model::from_xml(asset("cartpole.xml")).unwrap()

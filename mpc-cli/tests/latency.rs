@@ -5,10 +5,10 @@
 
 mod common;
 
+use common::{assert_each_fails, asset, run_mpc_in};
 use mpc_core::{
     run_mpc, run_mpc_with_latency, Cartpole, Data, Episode, Latency, LatencyStats, Model, PlannerConfig, Sim,
 };
-use common::{assert_each_fails, asset, run_mpc_in};
 
 fn cartpole() -> (Model, Cartpole) {
     let model = Model::from_xml(asset("cartpole.xml")).unwrap();

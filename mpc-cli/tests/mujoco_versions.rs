@@ -14,8 +14,8 @@ use std::fs;
 use std::path::Path;
 use std::process::Command;
 
-use mpc_core::engine::built_version;
 use common::{mpc_binary, run_mpc_in};
+use mpc_core::engine::built_version;
 
 /// A trajectory file: its header and its rows of numbers.
 fn read_csv(path: &Path) -> (String, Vec<Vec<f64>>) {

@@ -5,10 +5,10 @@
 
 mod common;
 
+use common::run_mpc_text as mpc;
 use mpc_core::{
     rollout_cost, run_mpc, Cone, Data, Method, Model, PlanPhysics, PlannerConfig, Sim, Task, TaskFile, TaskName,
 };
-use common::run_mpc_text as mpc;
 use ndarray::Array2;
 
 /// go1-stand's file as it was until 2026-12-20, planning at the world's physics with no
@@ -149,14 +149,15 @@ fn the_cli_plans_coarser_when_asked_and_refuses_what_cannot_be() {
 fn a_task_file_sets_the_planners_physics_and_a_bad_one_is_named() {
     let dir = tempfile::tempdir().unwrap();
     let models = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/models/go1.xml");
-    let text =
-        std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks/go1-stand.toml"))
-            .unwrap()
-            .replace("model = \"../models/go1.xml\"", &format!("model = {:?}", models.to_str().unwrap()))
-            .lines()
-            .filter(|l| !l.starts_with("plan-")) // the file's own planning physics, given again below
-            .map(|l| format!("{l}\n"))
-            .collect::<String>();
+    let text = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../mpc-core/tasks/go1-stand.toml"),
+    )
+    .unwrap()
+    .replace("model = \"../models/go1.xml\"", &format!("model = {:?}", models.to_str().unwrap()))
+    .lines()
+    .filter(|l| !l.starts_with("plan-")) // the file's own planning physics, given again below
+    .map(|l| format!("{l}\n"))
+    .collect::<String>();
     let with = |planner: &str| {
         let path = dir.path().join("stand.toml");
         std::fs::write(&path, text.replace("[planner]\n", &format!("[planner]\n{planner}\n"))).unwrap();

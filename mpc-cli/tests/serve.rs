@@ -10,8 +10,8 @@ use std::net::TcpStream;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
 use common::{asset, mpc_binary, ChildGuard};
+use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
 use serde_json::{json, Value};
 
 /// The server's small planner, as flags and as the library's configuration.

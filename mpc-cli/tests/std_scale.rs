@@ -4,11 +4,11 @@
 
 mod common;
 
+use common::{asset, run_json};
 use mpc_core::{
     plan, run_mpc, Data, Iteration, Method, Model, Observer, PlannerConfig, SeededNoise, Sim, StdScale, Task, TaskFile,
     WarmStart,
 };
-use common::{asset, run_json};
 
 struct FirstStd(Option<ndarray::Array2<f64>>);
 

@@ -6,8 +6,8 @@ mod common;
 
 use std::fs;
 
-use mpc_core::{run_mpc, run_random, Data, Episode, Method, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
 use common::{asset, run_mpc_in};
+use mpc_core::{run_mpc, run_random, Data, Episode, Method, Model, PlannerConfig, Sim, StepRecord, Task, TaskName};
 
 fn load(task: TaskName) -> (Model, mpc_core::BuiltinTask) {
     let model = Model::from_xml(asset(task.asset())).unwrap();

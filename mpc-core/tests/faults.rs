@@ -6,9 +6,9 @@ mod common;
 
 use std::ops::Deref;
 
+use common::{asset, small_stack, stack_overflow_words};
 use mpc_core::{plan, run_mpc, Cartpole, Data, Error, Method, Model, PlannerConfig, Sim, Task};
 use mpc_core::{Derivatives, Interp, NoiseKind, SeededNoise, StdScale, WarmStart};
-use common::{asset, small_stack, stack_overflow_words};
 use proptest::prelude::*;
 
 fn cartpole() -> Model {

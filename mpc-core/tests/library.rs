@@ -2,8 +2,8 @@
 
 mod common;
 
-use mpc_core::{cem_update, mppi_update, rollout_cost, Cartpole, Data, Error, Model, Task};
 use common::asset;
+use mpc_core::{cem_update, mppi_update, rollout_cost, Cartpole, Data, Error, Model, Task};
 use ndarray::{array, Array2, Array3};
 
 fn cartpole() -> Model {

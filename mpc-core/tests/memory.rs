@@ -13,8 +13,8 @@
 
 mod common;
 
-use mpc_core::{run_mpc, run_random, Cartpole, Data, Model, PlannerConfig, Sim, Task};
 use common::asset;
+use mpc_core::{run_mpc, run_random, Cartpole, Data, Model, PlannerConfig, Sim, Task};
 
 const EPISODES: usize = 200;
 const WARM_UP: usize = 20;

@@ -7,7 +7,11 @@ use std::process::Command;
 /// parses the JSON object.
 pub fn run_json(args: &[&str]) -> serde_json::Value {
     let bin = std::path::PathBuf::from(env!("MPC_PROFILE_DIR")).join(format!("mpc{}", std::env::consts::EXE_SUFFIX));
-    assert!(bin.is_file(), "{} is missing: run the workspace's tests (cargo test --release --workspace)", bin.display());
+    assert!(
+        bin.is_file(),
+        "{} is missing: run the workspace's tests (cargo test --release --workspace)",
+        bin.display()
+    );
     let dir = tempfile::tempdir().expect("a temporary directory");
     let out = Command::new(&bin).current_dir(dir.path()).arg("--json").args(args).output().expect("mpc runs");
     assert!(out.status.success(), "mpc --json {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));

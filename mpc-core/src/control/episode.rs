@@ -6,6 +6,7 @@ use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::controller::Controller;
+use crate::control::recorder::Recorder;
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::{Error, Result};
@@ -16,10 +17,6 @@ use crate::planner::sim::Sim;
 use crate::task::record::{Metrics, StepRecord};
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
-
-/// Steps of room reserved up front: a longer episode grows its record as it goes, so a
-/// huge `steps` costs time, not an allocation failure at the start.
-pub(crate) const PREALLOCATED_STEPS: usize = 1 << 12;
 
 /// A realised episode.
 #[derive(Debug, Clone, PartialEq)]
@@ -163,18 +160,15 @@ where
     T: Task + Sync,
     N: NoiseSource,
 {
-    task.reset(env)?;
-    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let mut recorder = Recorder::start(env, task, steps)?;
+    let sim_start = sim.mj_steps();
     let mut controller = Controller::new(sim, task, config.clone(), noise)?;
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
-    let mut diverged_rollouts = 0;
     for step in 0..steps {
         let (_, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
-        diverged_rollouts += diverged;
-        records.push(record);
+        recorder.keep(record, diverged);
     }
     let sim_mj_steps = controller.mj_steps() - sim_start;
-    Ok(Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts })
+    Ok(recorder.finish(env, sim_mj_steps))
 }
 
 /// The no-plan baseline: uniform-random actions from the same start, for the same number
@@ -186,18 +180,16 @@ where
     T: Task,
 {
     let mut rng = baseline_rng(seed);
-    task.reset(env)?;
-    let env_start = env.mj_steps();
+    let mut recorder = Recorder::start(env, task, steps)?;
     let nu = env.model().nu();
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let mut action = vec![0.0; nu];
     for step in 0..steps {
         for (a, &(lo, hi)) in action.iter_mut().zip(env.model().ctrl_ranges()) {
             let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-1.0, 1.0) };
             *a = rng.random_range(lo..=hi);
         }
-        records.push(advance_world(env, task, &action, step)?);
+        recorder.advance(env, task, &action, step, &mut ())?;
     }
-    Ok(Episode { steps: records, sim_mj_steps: 0, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 })
+    Ok(recorder.finish(env, 0))
 }
 // endregion: control

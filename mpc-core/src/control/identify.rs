@@ -9,7 +9,8 @@ use std::ops::Deref;
 use std::sync::Arc;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step, Episode, PREALLOCATED_STEPS};
+use crate::control::episode::{control_step, Episode};
+use crate::control::recorder::Recorder;
 use crate::engine::data::{Data, State};
 use crate::engine::model::{Model, Parameter};
 use crate::error::{Error, Result};
@@ -222,16 +223,14 @@ where
     identify.validate()?;
     let nu = base.nu();
     config.validate_for(nu, base.nq())?;
-    task.reset(env)?;
-    let env_start = env.mj_steps();
+    let mut recorder = Recorder::start(env, task, steps)?;
     let mut sim = Sim::new(Arc::new(base.try_clone()?), threads)?;
-    let (mut sim_mj_steps, mut diverged_rollouts) = (0, 0);
+    let mut sim_mj_steps = 0;
     let mut carried = (WarmStart::zeros(config.horizon, nu), noise);
     let k = identify.parameters.len();
     let mut estimates = vec![(0, vec![1.0; k])];
     let mut transitions: Vec<Transition> = Vec::new();
     let mut identify_mj_steps = 0;
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     // Between re-estimates, one controller over one estimate; its warm start and noise
     // carry over to the next.
     for first in (0..steps).step_by(identify.every) {
@@ -249,17 +248,16 @@ where
         let mut controller = Controller::resume(&mut sim, task, config.clone(), noise, warm)?;
         for step in first..(first + identify.every).min(steps) {
             let (start, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
-            diverged_rollouts += diverged;
             transitions.push(Transition {
                 before: start,
                 action: record.action.clone(),
                 after: (record.qpos.clone(), record.qvel.clone()),
             });
-            records.push(record);
+            recorder.keep(record, diverged);
         }
         carried = controller.into_parts();
     }
     sim_mj_steps += sim.mj_steps();
-    let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
+    let episode = recorder.finish(env, sim_mj_steps);
     Ok((episode, Identified { estimates, mj_steps: identify_mj_steps }))
 }

@@ -18,7 +18,8 @@ use std::ops::Deref;
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::control::episode::Episode;
+use crate::control::recorder::Recorder;
 use crate::engine::data::Data;
 use crate::engine::data::State;
 use crate::engine::model::Model;
@@ -140,15 +141,13 @@ where
     let nu = sim.model().nu();
     config.validate_for(nu, sim.model().nq())?;
     latency.validate(config)?;
-    task.reset(env)?;
+    let mut recorder = Recorder::start(env, task, steps)?;
     let period_s = env.model().timestep() * task.frame_skip() as f64; // the world's control period
     let planning = sim.planning_task(task); // the world's actions meanwhile, as the planner steps them
-    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let sim_start = sim.mj_steps();
     let ranges = sim.model().ctrl_ranges().to_vec();
     let mut stats = LatencyStats::default();
     let (mut newest, mut in_flight): (Option<Finished>, Option<(usize, Finished)>) = (None, None);
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
-    let mut diverged_rollouts = 0;
     for step in 0..steps {
         if in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
             newest = in_flight.take().map(|(_, plan)| plan);
@@ -174,7 +173,7 @@ where
             let work_before = sim.mj_steps();
             let planned = plan(sim, task, &start, &warm, config, &mut noise, observer)?;
             observer.on_plan(started, &start, &planned); // the step its first action is for
-            diverged_rollouts += planned.diverged;
+            recorder.diverged(planned.diverged);
             let l = latency.steps(sim.mj_steps() - work_before, period_s);
             covered(l, config.horizon)?;
             stats.plans += 1;
@@ -192,13 +191,9 @@ where
             None => stats.steps_without_plan += 1,
         }
         let action = action_of(newest.as_ref(), step, &ranges, nu);
-        let record = advance_world(env, task, &action, step)?;
-        observer.on_step(step, &record);
-        records.push(record);
+        recorder.advance(env, task, &action, step, observer)?;
     }
-    let sim_mj_steps = sim.mj_steps() - sim_start;
-    let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
-    Ok((episode, stats))
+    Ok((recorder.finish(env, sim.mj_steps() - sim_start), stats))
 }
 
 /// The action for `step`: the newest finished plan's at its age (zeros before the first).

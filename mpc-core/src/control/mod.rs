@@ -7,6 +7,7 @@
 //! - `identify.rs`: learning the model from the loop's own transitions while acting.
 //! - `estimator.rs`: a state from the model's sensors ([`Estimator`], an extended Kalman filter).
 //! - `sensing.rs`: an episode planned from the world's noisy sensors, not its state.
+//! - `recorder.rs`: what each of them keeps of the world's episode, in one place.
 
 pub mod controller;
 pub mod episode;
@@ -14,6 +15,7 @@ pub mod estimator;
 pub mod identify;
 pub mod latency;
 pub mod realtime;
+mod recorder;
 pub mod sensing;
 
 pub use controller::Controller;

@@ -21,7 +21,8 @@ use std::time::{Duration, Instant};
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::{advance_world, Episode, PREALLOCATED_STEPS};
+use crate::control::episode::Episode;
+use crate::control::recorder::Recorder;
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::Result;
@@ -229,11 +230,10 @@ where
     T: Task + Sync,
     N: NoiseSource + Send,
 {
-    task.reset(env)?;
-    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let mut recorder = Recorder::start(env, task, steps)?;
+    let sim_start = sim.mj_steps();
     let nu = sim.model().nu();
     let mut stats = RealtimeStats::default();
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
     let (world, plans) = with_agent(sim, task, config, noise, |agent| -> Result<()> {
         let start = Instant::now();
         let mut last_plan_tick = None;
@@ -261,17 +261,12 @@ where
                 stats.ticks_without_new_plan += 1;
             }
             last_plan_tick = newest;
-            let record = advance_world(env, task, &action, tick)?;
-            observer.on_step(tick, &record);
-            records.push(record);
+            recorder.advance(env, task, &action, tick, observer)?;
         }
         stats.wall_s = start.elapsed().as_secs_f64();
         Ok(())
     })?;
     world?;
     stats.plans = plans;
-    let sim_mj_steps = sim.mj_steps() - sim_start;
-    let episode =
-        Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts: 0 };
-    Ok((episode, stats))
+    Ok((recorder.finish(env, sim.mj_steps() - sim_start), stats))
 }

@@ -12,8 +12,9 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step_from, Episode, PREALLOCATED_STEPS};
+use crate::control::episode::{control_step_from, Episode};
 use crate::control::estimator::{noisy_readings, Estimator, EstimatorConfig};
+use crate::control::recorder::Recorder;
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::engine::readouts::StateCoordinate;
@@ -105,7 +106,7 @@ where
     W: Deref<Target = Model>,
     T: Task + Sync,
 {
-    task.reset(env)?;
+    let mut recorder = Recorder::start(env, task, steps)?;
     let start = env.snapshot();
     let mut estimator = match sensing.plan_from {
         PlanFrom::Estimate(filter) => Some(Estimator::new(estimation_model, &start, task.frame_skip(), filter)?),
@@ -115,10 +116,9 @@ where
         }
     };
     let mut rng = readings_rng(seed);
-    let (sim_start, env_start) = (sim.mj_steps(), env.mj_steps());
+    let sim_start = sim.mj_steps();
     let mut controller = Controller::new(sim, task, config.clone(), config.noise.seeded(seed, config.beta))?;
-    let mut records = Vec::with_capacity(steps.min(PREALLOCATED_STEPS));
-    let (mut diverged_rollouts, mut belief) = (0, start);
+    let mut belief = start;
     let (mut squares_q, mut squares_v, mut gap) = (0.0, 0.0, vec![0.0; env.model().nv()]);
     for step in 0..steps {
         let truth = env.snapshot();
@@ -126,14 +126,13 @@ where
         squares_q += gap.iter().map(|g| g * g).sum::<f64>();
         squares_v += belief.qvel.iter().zip(&truth.qvel).map(|(b, t)| (b - t) * (b - t)).sum::<f64>();
         let (record, diverged) = control_step_from(&mut controller, env, task, step, &belief, observer)?;
-        diverged_rollouts += diverged;
         let readings = noisy_readings(env, sensing.noise_scale, &mut rng)?;
         belief = match &mut estimator {
             Some(filter) => filter.update(&record.action, &readings)?.clone(),
             // the world's time and solver warm start, every coordinate from its reading
             None => state_of_readings(env.model(), &readings, &env.snapshot()),
         };
-        records.push(record);
+        recorder.keep(record, diverged);
     }
     let sim_mj_steps = controller.mj_steps() - sim_start;
     let count = steps.max(1) as f64;
@@ -141,6 +140,5 @@ where
         rms_qpos: (squares_q / (count * env.model().nv().max(1) as f64)).sqrt(),
         rms_qvel: (squares_v / (count * env.model().nv().max(1) as f64)).sqrt(),
     };
-    let episode = Episode { steps: records, sim_mj_steps, env_mj_steps: env.mj_steps() - env_start, diverged_rollouts };
-    Ok((episode, stats))
+    Ok((recorder.finish(env, sim_mj_steps), stats))
 }

@@ -763,7 +763,8 @@ mod tests {
             let short = fit_residuals(&mut data, &task, &after, &action).unwrap().expect("residuals");
             assert_eq!(data.mj_forwards() - forwards, 1, "{name}");
             let forwards = data.mj_forwards();
-            let long = fit_residuals(&mut data, &ReadingEverything(&task), &after, &action).unwrap().expect("residuals");
+            let long =
+                fit_residuals(&mut data, &ReadingEverything(&task), &after, &action).unwrap().expect("residuals");
             assert_eq!(data.mj_forwards() - forwards, 1 + 2 * state_len(&model) as u64, "{name}");
             assert!(short.0.norm() > 1e-3, "{name}: a cost that moves: {}", short.0);
             assert_eq!(short, long, "{name}: the same fit, bit for bit");
