@@ -6,40 +6,15 @@
 use std::path::{Path, PathBuf};
 use std::process::{Child, Command, Output};
 
+// The assets and MuJoCo's words, as the library's tests have them: one file for both.
+#[path = "../../../mpc-core/tests/common/mod.rs"]
+mod library;
+#[allow(unused_imports)] // each test file uses some of them
+pub use library::{asset, small_stack, stack_overflow_words};
+
 /// The `mpc` binary cargo built for these tests.
 pub fn mpc_binary() -> PathBuf {
     PathBuf::from(env!("CARGO_BIN_EXE_mpc"))
-}
-
-/// The repository's root: the workspace this crate is in.
-pub fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-/// A file shipped in `assets/`.
-pub fn asset(name: &str) -> PathBuf {
-    root().join("assets").join(name)
-}
-
-/// An MJCF `<size/>` element with a stack too small for a few contacts, in the words of
-/// the MuJoCo these tests were built against: 2.x sizes the stack in mjtNums (`nstack`),
-/// 3.x and 4.x size the whole arena in bytes (`memory`).
-pub fn small_stack() -> &'static str {
-    if mpc_core::engine::built_version().starts_with("2.") {
-        r#"<size nstack="500"/>"#
-    } else {
-        r#"<size memory="20K"/>"#
-    }
-}
-
-/// The words MuJoCo uses for that overflow: "Stack overflow" in 2.x, "stack overflow"
-/// from 3.0 on.
-pub fn stack_overflow_words() -> &'static str {
-    if mpc_core::engine::built_version().starts_with("2.") {
-        "Stack overflow"
-    } else {
-        "stack overflow"
-    }
 }
 
 /// The words MuJoCo uses for an empty MJCF file: `XML_ERROR_EMPTY_DOCUMENT` in 2.x,
