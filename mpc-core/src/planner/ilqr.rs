@@ -167,7 +167,8 @@ where
     let ranges = sim.model().ctrl_ranges().to_vec();
     // every horizon step's cost fit, and the linearisation at the steps the skip keeps,
     // on whichever thread is free
-    let linearised = |t: usize| t % (derivative_skip + 1) == 0 || t + 1 == h;
+    let period = derivative_skip.saturating_add(1);
+    let linearised = |t: usize| t % period == 0 || t + 1 == h;
     let fitted = sim.map_indices(h, |data, t| {
         let action = nominal.actions.row(t).to_vec();
         let (state, after) = (&nominal.states[t], &nominal.states[t + 1]);
@@ -245,8 +246,9 @@ fn between_linearised(
         .enumerate()
         .map(|(t, (own, gradient, hessian))| {
             let (a, b) = own.unwrap_or_else(|| {
-                let before = t - t % (skip + 1);
-                let after = (before + skip + 1).min(h - 1);
+                let period = skip.saturating_add(1);
+                let before = t - t % period;
+                let after = before.saturating_add(period).min(h - 1);
                 let w = (t - before) as f64 / (after - before) as f64;
                 let ((a0, b0), (a1, b1)) = (dynamics_at(before), dynamics_at(after));
                 (a0 * (1.0 - w) + a1 * w, b0 * (1.0 - w) + b1 * w)
@@ -612,6 +614,9 @@ mod tests {
         let mut three = crate::Sim::new(&model, 3).unwrap();
         let on_three = refine(&mut three, &task, &start, zero.view(), 1, Derivatives::Mujoco, 4).unwrap();
         assert_eq!(on_three, skipped, "bits on 3 threads");
+        // any skip past the horizon linearises the first step and the last, nothing overflows
+        let (past, _) = steps_of(49);
+        assert_eq!(steps_of(usize::MAX).0, past, "a skip of usize::MAX is one of 49 on 50 steps");
     }
 
     #[test]
