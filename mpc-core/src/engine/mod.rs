@@ -28,7 +28,7 @@ pub mod options;
 pub mod readouts;
 pub mod tangent;
 
-pub use data::{Data, State};
+pub use data::{Data, Stages, State};
 pub use engine_time::EngineTime;
 pub use ffi::{built_version, loaded_version};
 pub use geoms::{Geom, GeomShape};
