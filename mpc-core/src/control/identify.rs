@@ -9,8 +9,7 @@ use std::ops::Deref;
 use std::sync::Arc;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step, Episode};
-use crate::control::recorder::Recorder;
+use crate::control::episode::{control_step, Episode, Recorder};
 use crate::engine::data::{Data, State};
 use crate::engine::model::{Model, Parameter};
 use crate::error::{Error, Result};

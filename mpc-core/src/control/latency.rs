@@ -18,8 +18,7 @@ use std::ops::Deref;
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::Episode;
-use crate::control::recorder::Recorder;
+use crate::control::episode::{Episode, Recorder};
 use crate::engine::data::Data;
 use crate::engine::data::State;
 use crate::engine::model::Model;

@@ -1,13 +1,13 @@
 //! The loop: the receding-horizon control around the planner, and what it is run as.
 //!
 //! - `controller.rs`: [`Controller`], the handle for your own loop (state in, action out).
-//! - `episode.rs`: a whole episode ([`run_mpc`]) and the no-plan baseline ([`run_random`]).
+//! - `episode.rs`: a whole episode ([`run_mpc`]), the no-plan baseline ([`run_random`]),
+//!   and the record every runner keeps of the world's episode.
 //! - `latency.rs`: planning that takes time, reproducibly (a plan used L steps late).
 //! - `realtime.rs`: the world against the wall clock, the planner on its own thread.
 //! - `identify.rs`: learning the model from the loop's own transitions while acting.
 //! - `estimator.rs`: a state from the model's sensors ([`Estimator`], an extended Kalman filter).
 //! - `sensing.rs`: an episode planned from the world's noisy sensors, not its state.
-//! - `recorder.rs`: what each of them keeps of the world's episode, in one place.
 
 pub mod controller;
 pub mod episode;
@@ -15,7 +15,6 @@ pub mod estimator;
 pub mod identify;
 pub mod latency;
 pub mod realtime;
-mod recorder;
 pub mod sensing;
 
 pub use controller::Controller;

@@ -21,8 +21,7 @@ use std::time::{Duration, Instant};
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::Episode;
-use crate::control::recorder::Recorder;
+use crate::control::episode::{Episode, Recorder};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::Result;

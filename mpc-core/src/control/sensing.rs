@@ -12,9 +12,8 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step_from, Episode};
+use crate::control::episode::{control_step_from, Episode, Recorder};
 use crate::control::estimator::{noisy_readings, Estimator, EstimatorConfig};
-use crate::control::recorder::Recorder;
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::engine::readouts::StateCoordinate;
