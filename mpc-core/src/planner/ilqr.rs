@@ -239,20 +239,25 @@ fn between_linearised(
     skip: usize,
 ) -> Vec<(DMatrix<f64>, DMatrix<f64>, DVector<f64>, DMatrix<f64>)> {
     let h = fitted.len();
-    let dynamics: Vec<_> = fitted.iter().map(|(d, _, _)| d.clone()).collect();
-    let dynamics_at = |t: usize| dynamics[t].as_ref().expect("linearised at every skip + 1-th step and the last");
-    fitted
-        .into_iter()
-        .enumerate()
-        .map(|(t, (own, gradient, hessian))| {
-            let (a, b) = own.unwrap_or_else(|| {
-                let period = skip.saturating_add(1);
+    let period = skip.saturating_add(1);
+    let dynamics_at = |t: usize| fitted[t].0.as_ref().expect("linearised at every skip + 1-th step and the last");
+    // the lines first, from the linearisations by reference; then every step moves its own out
+    let lines: Vec<_> = (0..h)
+        .map(|t| {
+            fitted[t].0.is_none().then(|| {
                 let before = t - t % period;
                 let after = before.saturating_add(period).min(h - 1);
                 let w = (t - before) as f64 / (after - before) as f64;
                 let ((a0, b0), (a1, b1)) = (dynamics_at(before), dynamics_at(after));
                 (a0 * (1.0 - w) + a1 * w, b0 * (1.0 - w) + b1 * w)
-            });
+            })
+        })
+        .collect();
+    fitted
+        .into_iter()
+        .zip(lines)
+        .map(|((own, gradient, hessian), line)| {
+            let (a, b) = own.or(line).expect("a step is linearised or on a line");
             (a, b, gradient, hessian)
         })
         .collect()
