@@ -1,7 +1,7 @@
 //! The command line as clap parses it: the plain run's flags and the subcommands, each
 //! subcommand's flags owned by its module in [`crate::commands`].
 
-use clap::{CommandFactory, FromArgMatches, Parser};
+use clap::Parser;
 
 use crate::commands::agent_server::AgentServerArgs;
 use crate::commands::bench::BenchArgs;
@@ -51,16 +51,15 @@ pub enum Command {
     AgentServer(AgentServerArgs),
 }
 
-/// Parses the command line, noting which episode flags were given explicitly so that a
-/// `--preset` (and the task's own defaults) yield to them.
+/// Parses the command line, and resolves the task's own defaults (a task file is read
+/// here once) under the episode flags.
 pub fn parse() -> Cli {
-    let matches = Cli::command().get_matches();
-    let mut cli = Cli::from_arg_matches(&matches).unwrap_or_else(|e| e.exit());
-    cli.run.episode.note_given(&matches);
-    match (&mut cli.command, matches.subcommand()) {
-        (Some(Command::Sweep(sweep)), Some((_, m))) => sweep.episode.note_given(m),
-        (Some(Command::Budget(budget)), Some((_, m))) => budget.episode.note_given(m),
-        (Some(Command::Serve(serve)), Some((_, m))) => serve.episode.note_given(m),
+    let mut cli = Cli::parse();
+    cli.run.episode.resolve_defaults();
+    match &mut cli.command {
+        Some(Command::Sweep(sweep)) => sweep.episode.resolve_defaults(),
+        Some(Command::Budget(budget)) => budget.episode.resolve_defaults(),
+        Some(Command::Serve(serve)) => serve.episode.resolve_defaults(),
         _ => {}
     }
     cli

@@ -190,7 +190,7 @@ pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConf
     run.task_defaults()?; // and a bad task file
     let config = run.planner_config(method);
     config.validate().map_err(|e| e.to_string())?;
-    if run.steps == 0 {
+    if run.steps() == 0 {
         return Err("invalid configuration: steps must be at least 1".into());
     }
     if let Some(latency) = run.latency() {
@@ -228,13 +228,13 @@ pub fn play(
         let period = Duration::from_secs_f64(setup.model.timestep() * setup.task.frame_skip() as f64);
         let stop = || crate::output::shutting_down();
         let (mpc, stats) =
-            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), period, &stop, observer)
+            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps(), noise(), period, &stop, observer)
                 .map_err(err)?;
         if crate::output::shutting_down() {
             return Err("interrupted; outputs left as they were".into());
         }
         let wall_s = stats.wall_s;
-        let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
+        let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
         let realtime = Some(stats);
         return Ok(Played { config, mpc, random, wall_s, latency: None, identified: None, realtime, sensed: None });
     }
@@ -255,7 +255,7 @@ pub fn play(
                 threads,
                 &setup.task,
                 &config,
-                run.steps,
+                run.steps(),
                 noise(),
                 identify,
                 observer,
@@ -271,22 +271,22 @@ pub fn play(
             let sensing = Sensing { plan_from, noise_scale: run.sensor_noise };
             let (task, model) = (&setup.task, &setup.model);
             let (mpc, stats) =
-                run_mpc_sensing(&mut env, model, &mut sim, task, &config, run.steps, seed, sensing, observer)
+                run_mpc_sensing(&mut env, model, &mut sim, task, &config, run.steps(), seed, sensing, observer)
                     .map_err(err)?;
             sensed = Some(stats);
             (mpc, None, None)
         }
         (None, true) => {
-            (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps, seed, observer).map_err(err)?, None, None)
+            (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, observer).map_err(err)?, None, None)
         }
         (Some(latency), _) => {
             let (mpc, stats) =
-                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps, noise(), latency, observer)
+                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps(), noise(), latency, observer)
                     .map_err(err)?;
             (mpc, Some(stats), None)
         }
     };
     let wall_s = t0.elapsed().as_secs_f64();
-    let random = run_random(&mut env, &setup.task, run.steps, seed).map_err(err)?;
+    let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
     Ok(Played { config, mpc, random, wall_s, latency, identified, realtime: None, sensed })
 }

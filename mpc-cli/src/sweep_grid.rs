@@ -1,11 +1,12 @@
 //! A sweep's grid ready to play: its cells' settings checked, each task's model loaded
 //! once, and any cell played into its report and table row (`mpc sweep`, its shards).
 
-use crate::episode_args::{EpisodeArgs, MethodArg};
+use crate::episode_args::EpisodeArgs;
 use crate::grid::Grid;
 use crate::play::{play, validated_config, Played, Setup};
 use crate::report::Report;
 use crate::sweep_table;
+use mpc_core::Method;
 
 /// The grid and each task's loaded setup, every cell's settings checked first.
 pub struct SweepGrid {
@@ -19,7 +20,7 @@ impl SweepGrid {
     pub fn prepare(
         tasks: &[String],
         episode: &EpisodeArgs,
-        methods: &[MethodArg],
+        methods: &[Method],
         seeds: &[u64],
     ) -> Result<SweepGrid, String> {
         let (names, runs): (Vec<String>, Vec<EpisodeArgs>) = if tasks.is_empty() {
@@ -33,7 +34,7 @@ impl SweepGrid {
         };
         for run in &runs {
             for &m in methods {
-                validated_config(run, m.into())?;
+                validated_config(run, m)?;
             }
         }
         let setups = runs.iter().map(|run| Setup::load(run)?.with_plan_model(run)).collect::<Result<_, _>>()?;
@@ -46,7 +47,7 @@ impl SweepGrid {
         let (run, method, seed) = self.grid.cell(i);
         let task = self.grid.task_index(i);
         let setup = &self.setups[task];
-        let played = play(setup, run, method.into(), seed, &mut ())?;
+        let played = play(setup, run, method, seed, &mut ())?;
         let report = Report::new(run, seed, &setup.source, &played, &setup.task);
         let name = (self.grid.spec.tasks.len() > 1).then(|| self.grid.spec.tasks[task].as_str());
         let row = sweep_table::row(name, &report);

@@ -1,35 +1,32 @@
 //! An episode's results as a Python dict with the very keys and values of the CLI's
 //! `--json` object (`mpc --json`, one line of `mpc sweep --json`).
 
-use mpc_core::{Episode, Metrics, PlannerConfig, Preset, Task as _};
+use mpc_core::{Episode, Metrics, PlannerConfig, Preset, Shown, Task as _};
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::task::Loaded;
 
-/// The planner's settings under the CLI's JSON names.
+/// A setting's value as Python's.
+fn shown(py: Python<'_>, value: Shown) -> PyResult<Bound<'_, PyAny>> {
+    Ok(match value {
+        Shown::Count(n) => n.into_pyobject(py)?.into_any(),
+        Shown::Number(x) => x.into_pyobject(py)?.into_any(),
+        Shown::Flag(b) => b.into_pyobject(py)?.to_owned().into_any(),
+        Shown::Name(s) => s.into_pyobject(py)?.into_any(),
+        Shown::Nothing => py.None().into_bound(py),
+    })
+}
+
+/// The planner's settings under the CLI's JSON names, every one of them (the opt-in
+/// ones too, which the report leaves out at their defaults).
 pub fn settings_dict<'py>(py: Python<'py>, c: &PlannerConfig, preset: Option<Preset>) -> PyResult<Bound<'py, PyDict>> {
     let out = PyDict::new(py);
     out.set_item("method", c.method.name())?;
-    out.set_item("horizon", c.horizon)?;
-    out.set_item("samples", c.samples)?;
-    out.set_item("iters", c.iters)?;
-    out.set_item("init_std", c.init_std)?;
-    out.set_item("std_scale", c.std_scale.name())?;
-    out.set_item("elite_frac", c.elite_frac)?;
-    out.set_item("temperature", c.temperature)?;
-    out.set_item("preset", preset.map(|p| p.name()))?;
-    out.set_item("noise", c.noise.name())?;
-    out.set_item("beta", c.beta)?;
-    out.set_item("keep_elites", c.keep_elites)?;
-    out.set_item("nominal", c.nominal)?;
-    out.set_item("knots", c.knots)?;
-    out.set_item("interp", c.interp.name())?;
-    out.set_item("gradient_iters", c.gradient_iters)?;
-    out.set_item("derivatives", c.derivatives.name())?;
-    out.set_item("derivative_skip", c.derivative_skip)?;
-    out.set_item("compensate_latency", c.compensate_latency)?;
+    for setting in c.shown(preset).0 {
+        out.set_item(setting.key, shown(py, setting.value)?)?;
+    }
     Ok(out)
 }
 
@@ -58,32 +55,15 @@ pub struct Played {
 /// take, such as latency or ensembles, are null or empty as in a CLI run without them).
 pub fn report<'py>(py: Python<'py>, loaded: &Loaded, played: &Played) -> PyResult<Bound<'py, PyDict>> {
     let (task, c) = (&loaded.task, &played.config);
-    let settings = settings_dict(py, c, played.preset)?;
     let threshold = task.success_threshold();
     let out = PyDict::new(py);
     out.set_item("task", task.label())?;
     out.set_item("seed", played.seed)?;
     out.set_item("method", c.method.name())?;
     out.set_item("break", py.None())?;
-    for key in ["horizon", "samples", "iters", "init_std"] {
-        out.set_item(key, settings.get_item(key)?)?;
+    for setting in c.shown(played.preset).0.into_iter().filter(|s| !s.hidden) {
+        out.set_item(setting.key, shown(py, setting.value)?)?; // as the CLI's JSON
     }
-    if c.std_scale != mpc_core::StdScale::Uniform {
-        out.set_item("std_scale", c.std_scale.name())?; // as the CLI: only when it is not the default
-    }
-    for key in ["elite_frac", "temperature", "preset", "noise", "beta"] {
-        out.set_item(key, settings.get_item(key)?)?;
-    }
-    for key in ["keep_elites", "nominal", "knots", "interp", "gradient_iters"] {
-        out.set_item(key, settings.get_item(key)?)?;
-    }
-    if c.derivatives != mpc_core::Derivatives::TaskStep {
-        out.set_item("derivatives", c.derivatives.name())?; // as the CLI: only when it is not the default
-    }
-    if c.derivative_skip > 0 {
-        out.set_item("derivative_skip", c.derivative_skip)?; // as the CLI: only when it skips
-    }
-    out.set_item("compensate_latency", settings.get_item("compensate_latency")?)?;
     out.set_item("steps", played.steps)?;
     out.set_item("model", &loaded.source)?;
     out.set_item("mujoco", mpc_core::engine::loaded_version())?;

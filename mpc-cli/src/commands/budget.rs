@@ -8,7 +8,7 @@ use mpc_core::{Method, Preset, Task};
 use serde::Serialize;
 
 use crate::batch::{parse_seeds, progress_bar};
-use crate::episode_args::{EpisodeArgs, MethodArg, PresetArg};
+use crate::episode_args::EpisodeArgs;
 use crate::play::{play, validated_config, Setup};
 
 /// Find the fewest samples N that still do the task on every seed.
@@ -19,10 +19,10 @@ pub struct BudgetArgs {
     pub seeds: std::vec::Vec<u64>,
     /// Methods, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "cem,mppi,ps")]
-    pub methods: Vec<MethodArg>,
+    pub methods: Vec<Method>,
     /// Presets, comma-separated: each row is a method with one preset's settings.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "chapter,spline,icem")]
-    pub presets: Vec<PresetArg>,
+    pub presets: Vec<Preset>,
     /// Sample counts N to try, smallest first.
     #[arg(long, value_delimiter = ',', default_value = "2,3,4,6,8,12,16,24,32,64")]
     pub sample_grid: Vec<usize>,
@@ -78,31 +78,34 @@ struct Passed {
 /// One row to find: `method` with `preset`'s settings at `iters`, over N in `grid`.
 struct Search {
     label: &'static str,
-    preset: PresetArg,
-    method: MethodArg,
+    preset: Preset,
+    method: Method,
     iters: usize,
     grid: Vec<usize>,
 }
 
 /// The episode flags of one try: `preset` with N and iters as given on the command line.
-fn run_for(args: &BudgetArgs, preset: PresetArg, samples: usize, iters: usize) -> EpisodeArgs {
+fn run_for(args: &BudgetArgs, preset: Preset, samples: usize, iters: usize) -> EpisodeArgs {
     let mut run = args.episode.clone();
-    (run.preset, run.samples, run.iters) = (Some(preset), samples, iters);
-    run.given.extend(["samples".to_string(), "iters".to_string()]);
+    (run.preset, run.planner.samples, run.planner.iters) = (Some(preset), Some(samples), Some(iters));
     run
 }
 
 fn try_samples(
     run: &EpisodeArgs,
-    method: MethodArg,
+    method: Method,
     seeds: &[u64],
     setup: &Setup,
     bar: &ProgressBar,
 ) -> Result<Option<Passed>, String> {
     let (mut cost, mut first, mut wall, mut model_mj_steps) = (0.0, 0.0, 0.0, 0);
     for &seed in seeds {
-        bar.set_message(format!("{} N {} iters {} seed {seed}", Method::from(method), run.samples, run.iters));
-        let played = play(setup, run, method.into(), seed, &mut ())?;
+        bar.set_message(format!(
+            "{method} N {} iters {} seed {seed}",
+            run.planner.samples.unwrap_or(0),
+            run.planner.iters.unwrap_or(0)
+        ));
+        let played = play(setup, run, method, seed, &mut ())?;
         let metrics = played.mpc.metrics(setup.task.success_threshold());
         if !setup.task.succeeded(&played.mpc.steps) {
             return Ok(None);
@@ -121,7 +124,10 @@ fn try_samples(
 }
 
 pub fn run(args: &BudgetArgs) -> Result<(), String> {
-    if let Some(flag) = args.episode.given.iter().find(|g| *g == "samples" || *g == "iters" || *g == "preset") {
+    let (planner, preset) = (&args.episode.planner, args.episode.preset);
+    let given =
+        [("samples", planner.samples.is_some()), ("iters", planner.iters.is_some()), ("preset", preset.is_some())];
+    if let Some((flag, _)) = given.iter().find(|(_, given)| *given) {
         return Err(format!("budget sets --{flag} itself: use --sample-grid, --iter-grid and --presets"));
     }
     if args.sample_grid.is_empty() || args.iter_grid.is_empty() {
@@ -130,7 +136,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     let default = args.episode.task_defaults()?.config;
     let defaults = (!args.no_default).then(|| args.methods.iter()).into_iter().flatten().map(|&method| Search {
         label: "default",
-        preset: PresetArg::Chapter,
+        preset: Preset::Chapter,
         method,
         iters: default.iters,
         grid: vec![default.samples],
@@ -138,7 +144,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     let searches: Vec<Search> = (defaults)
         .chain(args.presets.iter().flat_map(|&preset| {
             args.methods.iter().flat_map(move |&method| {
-                let label = Preset::from(preset).name();
+                let label = preset.name();
                 args.iter_grid.iter().map(move |&iters| Search {
                     label,
                     preset,
@@ -151,7 +157,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
         .collect();
     for search in &searches {
         for &samples in &search.grid {
-            validated_config(&run_for(args, search.preset, samples, search.iters), search.method.into())?;
+            validated_config(&run_for(args, search.preset, samples, search.iters), search.method)?;
         }
     }
     let setup = Setup::load(&args.episode)?.with_plan_model(&args.episode)?;
@@ -160,7 +166,7 @@ pub fn run(args: &BudgetArgs) -> Result<(), String> {
     // measured, which is the same number unless a gradient step adds its own.
     // (in the planner's physics steps: fewer at a coarser --plan-timestep)
     let mut default_steps =
-        (args.episode.steps * setup.plan_frame_skip()? * default.horizon * default.samples * default.iters) as f64;
+        (args.episode.steps() * setup.plan_frame_skip()? * default.horizon * default.samples * default.iters) as f64;
     let mut measured_default = false;
 
     let bar = progress_bar(searches.len());
@@ -208,7 +214,7 @@ fn row(search: &Search, found: Option<(usize, Passed)>, default_steps: f64, seed
         None => (None, None),
     };
     Row {
-        method: Method::from(search.method).name(),
+        method: search.method.name(),
         preset: search.label,
         iters: search.iters,
         samples,

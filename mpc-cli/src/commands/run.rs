@@ -5,12 +5,12 @@
 use std::path::{Path, PathBuf};
 
 use clap::Args as ClapArgs;
-use mpc_core::Observer;
 #[cfg(feature = "rerun")]
 use mpc_core::Task;
+use mpc_core::{Method, Observer};
 
 use crate::capture::FanOutCapture;
-use crate::episode_args::{EpisodeArgs, MethodArg};
+use crate::episode_args::EpisodeArgs;
 #[cfg(feature = "rerun")]
 use crate::model_scene::ModelScene;
 use crate::output::PendingFile;
@@ -39,7 +39,7 @@ pub struct RunArgs {
     pub seed: u64,
     /// How scores update the sampling mean: CEM refits to the elites, MPPI takes a softmax-weighted mean, PS keeps the best [default: the task's; cem].
     #[arg(long, value_enum)]
-    pub method: Option<MethodArg>,
+    pub method: Option<Method>,
     #[command(flatten)]
     pub episode: EpisodeArgs,
     /// Print one JSON object instead of the table.
@@ -92,8 +92,12 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     if args.plot.is_some() && episode.realtime {
         return Err("--plot draws the planner's fan-out, which a --realtime run does not record".into());
     }
-    if args.plot.is_some() && args.plot_step >= episode.steps {
-        return Err(format!("--plot-step {} is past the episode's last step ({})", args.plot_step, episode.steps - 1));
+    if args.plot.is_some() && args.plot_step >= episode.steps() {
+        return Err(format!(
+            "--plot-step {} is past the episode's last step ({})",
+            args.plot_step,
+            episode.steps() - 1
+        ));
     }
     // A bad viewer address fails first, before any output is reserved.
     #[cfg(feature = "rerun")]

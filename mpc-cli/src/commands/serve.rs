@@ -22,7 +22,7 @@ use mpc_core::{with_agent, Agent, Controller, Method, State, Task};
 use serde::Deserialize;
 use serde_json::json;
 
-use crate::episode_args::{EpisodeArgs, MethodArg};
+use crate::episode_args::EpisodeArgs;
 use crate::output::shutting_down;
 use crate::play::{validated_config, Setup};
 
@@ -34,7 +34,7 @@ pub struct ServeArgs {
     pub listen: String,
     /// How scores update the sampling mean [default: the task's; cem].
     #[arg(long, value_enum)]
-    pub method: Option<MethodArg>,
+    pub method: Option<Method>,
     /// Seed of every client's planner noise.
     #[arg(long, default_value_t = 0)]
     pub seed: u64,

@@ -8,10 +8,11 @@ use clap::Args as ClapArgs;
 
 use super::sweep_shard::ShardOutput;
 use crate::batch::{parse_seeds, progress_bar};
-use crate::episode_args::{EpisodeArgs, MethodArg};
+use crate::episode_args::EpisodeArgs;
 use crate::grid::shard::{parse_shard, ShardArg};
 use crate::sweep_grid::SweepGrid;
 use crate::sweep_table;
+use mpc_core::Method;
 
 /// Run a grid of tasks x seeds x methods.
 #[derive(Debug, ClapArgs)]
@@ -21,7 +22,7 @@ pub struct SweepArgs {
     pub seeds: std::vec::Vec<u64>,
     /// Methods, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "cem,mppi")]
-    pub methods: Vec<MethodArg>,
+    pub methods: Vec<Method>,
     /// Tasks, comma-separated, as `--task` names them: one grid of tasks x methods x seeds,
     /// each task with its own defaults (the table gains a task column with more than one).
     #[arg(long, value_name = "TASK,...", value_delimiter = ',', conflicts_with_all = ["task", "task_file"])]

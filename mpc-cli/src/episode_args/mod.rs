@@ -5,22 +5,15 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use clap::parser::ValueSource;
-use clap::ArgMatches;
-use mpc_core::{Method, PlanPhysics, PlannerConfig, Preset, TaskDefaults, TaskName};
+use mpc_core::{Method, PlanPhysics, PlannerConfig, PlannerSettings, Preset, TaskDefaults, TaskName};
 
 use crate::task_choice::{LoadedTask, TaskChoice};
 
-mod plan_physics_args;
 #[cfg(test)]
 mod tests;
 mod values;
-pub use plan_physics_args::PlanPhysicsArgs;
 use values::{parse_ensemble, parse_model_error, parse_range, parse_risk};
-pub use values::{
-    Break, ConeArg, DerivativesArg, Device, EstimateArg, InterpArg, MethodArg, ModelError, NoiseArg, PresetArg,
-    StdScaleArg,
-};
+pub use values::{Break, Device, EstimateArg, ModelError};
 
 /// The flags every episode takes, whichever command plays it.
 #[derive(Debug, Clone, clap::Args)]
@@ -31,30 +24,12 @@ pub struct EpisodeArgs {
     /// A task file (TOML) to play instead of a named task: its model, start, cost, success rule and planner defaults, over the names in its MJCF (docs/task-files.md).
     #[arg(long, value_name = "FILE.toml", conflicts_with = "task")]
     pub task_file: Option<PathBuf>,
-    /// Look-ahead H, control steps [default: the task's; the cartpole's is 25].
-    #[arg(long, default_value_t = 25, hide_default_value = true)]
-    pub horizon: usize,
-    /// Sampled sequences N per iteration [default: the task's; the cartpole's is 64].
-    #[arg(long, default_value_t = 64, hide_default_value = true)]
-    pub samples: usize,
-    /// Refinement iterations per control step [default: the task's; the cartpole's is 2].
-    #[arg(long, default_value_t = 2, hide_default_value = true)]
-    pub iters: usize,
-    /// Sampling std at the start of every plan call [default: the task's; the cartpole's is 1].
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true, hide_default_value = true)]
-    pub init_std: f64,
-    /// What --init-std is measured in: the actuators' own units (uniform), or a share of each actuator's half ctrlrange, as MJPC scales its noise (ctrl-range) [default: the task's; uniform].
-    #[arg(long, value_enum, default_value_t = StdScaleArg::Uniform, hide_default_value = true)]
-    pub std_scale: StdScaleArg,
-    /// CEM elite fraction, in (0, 1].
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
-    pub elite_frac: f64,
-    /// MPPI softmax temperature, > 0.
-    #[arg(long, default_value_t = 0.25, allow_negative_numbers = true)]
-    pub temperature: f64,
+    /// The planner's settings (`--horizon`, `--samples`, ...): each one given wins over the task's own and the preset's.
+    #[command(flatten)]
+    pub planner: PlannerSettings,
     /// Episode length, control steps [default: the task's; the cartpole's is 120, at 50 Hz].
-    #[arg(long, default_value_t = 120, hide_default_value = true)]
-    pub steps: usize,
+    #[arg(long)]
+    pub steps: Option<usize>,
     /// Cripple the planner: `horizon` sets H = 3, `samples` sets N = 3.
     #[arg(long = "break", value_enum)]
     pub break_: Option<Break>,
@@ -70,7 +45,7 @@ pub struct EpisodeArgs {
     pub model_error: Vec<(ModelError, f64)>,
     /// The planner's own physics (`--plan-timestep`, `--plan-cone`, `--plan-impratio`).
     #[command(flatten)]
-    pub physics: PlanPhysicsArgs,
+    pub physics: PlanPhysics,
     /// Where the physics runs. Only the CPU is bitwise deterministic, and the only one here.
     #[arg(long, value_enum, default_value_t = Device::Cpu)]
     pub device: Device,
@@ -79,34 +54,7 @@ pub struct EpisodeArgs {
     pub threads: Option<u32>,
     /// Start from a named bundle of planner settings (`icem`: N 3, iters 1, colored noise beta 1.25, the best elite kept); flags given explicitly override it.
     #[arg(long, value_enum)]
-    pub preset: Option<PresetArg>,
-    /// Where the planner's draws come from: white (the chapter's), or colored, correlated in time.
-    #[arg(long, value_enum, default_value_t = NoiseArg::White)]
-    pub noise: NoiseArg,
-    /// Colored noise: the power spectrum falls as 1/f^beta, beta in [0, 5] (0 white, 1 pink, 2 red).
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
-    pub beta: f64,
-    /// Share of the elites carried into the next iteration and, shifted one step, into the next control step, in [0, 1].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    pub keep_elites: f64,
-    /// Always evaluate the warm-started mean as one of the N candidates (`--nominal false` turns a preset's off).
-    #[arg(long, num_args = 0..=1, default_missing_value = "true", default_value_t = false, action = clap::ArgAction::Set)]
-    pub nominal: bool,
-    /// Knots per sampled sequence over the horizon; 0 is one value per step [default: the task's; the cartpole's is 0].
-    #[arg(long, default_value_t = 0, hide_default_value = true)]
-    pub knots: usize,
-    /// How the actions between knots are filled in: held (zero) or straight lines (linear).
-    #[arg(long, value_enum, default_value_t = InterpArg::Linear)]
-    pub interp: InterpArg,
-    /// iLQR iterations on the sampled plan at every control step (finite differences through the model); 0 samples only [default: the task's; the cartpole's is 0].
-    #[arg(long, default_value_t = 0, hide_default_value = true)]
-    pub gradient_iters: usize,
-    /// How the gradient step differentiates: finite differences through the task's step and of its cost (task-step), or MuJoCo's own (mjd_transitionFD) with a Gauss-Newton fit of a task file's residuals, about 12x less work on the Go1 (mujoco) [default: the task's; task-step].
-    #[arg(long, value_enum, default_value_t = DerivativesArg::TaskStep, hide_default_value = true)]
-    pub derivatives: DerivativesArg,
-    /// The gradient step linearises the dynamics at every (N+1)-th horizon step and the last, with straight lines between (MJPC's derivative_skip); the cost is fitted at every step; 0 linearises every step [default: the task's; 0].
-    #[arg(long, value_name = "N", default_value_t = 0, hide_default_value = true)]
-    pub derivative_skip: usize,
+    pub preset: Option<Preset>,
     /// Plan over an ensemble: a parameter of the planner's model and the range of factors
     /// its members span (repeatable; members take the j-th value of every range), e.g. `pole-length=0.5..2`.
     #[arg(long, value_name = "NAME=LO..HI", value_parser = parse_ensemble)]
@@ -145,19 +93,13 @@ pub struct EpisodeArgs {
     /// Each plan takes its own model work at this many microseconds per mj_step, in whole control steps.
     #[arg(long, value_name = "US_PER_STEP", allow_negative_numbers = true)]
     pub latency_from_work: Option<f64>,
-    /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured.
-    #[arg(long)]
-    pub compensate_latency: bool,
-    /// The task's defaults, resolved once when the flags are read ([`EpisodeArgs::note_given`]).
+    /// The task's defaults, resolved once when the flags are read ([`EpisodeArgs::resolve_defaults`]).
     #[arg(skip)]
     pub defaults: Option<Result<TaskDefaults, String>>,
     /// A task file's model and task, loaded once to read its defaults and kept for the
     /// episodes ([`crate::play::Setup::load`] copies the model instead of parsing it again).
     #[arg(skip)]
     pub loaded: Option<Arc<LoadedTask>>,
-    /// The flags given on the command line (filled in by [`EpisodeArgs::note_given`]); a preset yields to them.
-    #[arg(skip)]
-    pub given: Vec<String>,
 }
 
 impl EpisodeArgs {
@@ -178,18 +120,9 @@ impl EpisodeArgs {
         }
     }
 
-    /// Records which of `matches`' arguments came from the command line, and gives the
-    /// task's own episode length where `--steps` was not given.
-    pub fn note_given(&mut self, matches: &ArgMatches) {
-        self.given = (matches.ids())
-            .filter(|id| matches.value_source(id.as_str()) == Some(ValueSource::CommandLine))
-            .map(|id| id.to_string())
-            .collect();
-        self.resolve_defaults();
-    }
-
-    /// Resolves the task's defaults, and gives its own episode length where `--steps` was not given.
-    fn resolve_defaults(&mut self) {
+    /// Resolves the task's defaults once (a task file is loaded here, and kept), after
+    /// the flags are read.
+    pub fn resolve_defaults(&mut self) {
         self.loaded = None;
         let defaults = self.task_choice().and_then(|task| match task.builtin() {
             Some(name) => Ok(name.defaults()),
@@ -200,12 +133,13 @@ impl EpisodeArgs {
                 defaults
             }
         });
-        if let Ok(defaults) = &defaults {
-            if !self.given.iter().any(|g| g == "steps") {
-                self.steps = defaults.steps;
-            }
-        }
         self.defaults = Some(defaults);
+    }
+
+    /// The episode's length: `--steps`, else the task's own (the cartpole's when the
+    /// task's defaults cannot be read: that error is the run's, reported first).
+    pub fn steps(&self) -> usize {
+        self.steps.unwrap_or_else(|| self.task_defaults().map_or(TaskName::default().defaults().steps, |d| d.steps))
     }
 
     /// These flags with `--task NAME` instead (one task of `mpc sweep --tasks`): the named
@@ -233,61 +167,29 @@ impl EpisodeArgs {
     /// The planner's own physics: the task's (a task file's `plan-*` keys), changed by
     /// `--plan-timestep`, `--plan-cone` and `--plan-impratio`.
     pub fn plan_physics(&self) -> Result<PlanPhysics, String> {
-        Ok(self.physics.over(self.task_defaults()?.physics))
+        Ok(self.physics.or(self.task_defaults()?.physics))
     }
 
     /// The method `--method` names, else the task's own (a task file's `[planner] method`;
     /// CEM, the chapter's, for every built-in task).
-    pub fn method(&self, given: Option<MethodArg>) -> Result<Method, String> {
+    pub fn method(&self, given: Option<Method>) -> Result<Method, String> {
         Ok(match given {
-            Some(method) => method.into(),
+            Some(method) => method,
             None => self.task_defaults()?.config.method,
         })
     }
 
     /// The planner configuration these flags ask for with `method`, `--preset` and `--break` applied.
     pub fn planner_config(&self, method: Method) -> PlannerConfig {
-        self.planner_config_with(method, self.preset.map(Preset::from))
+        self.planner_config_with(method, self.preset)
     }
 
     /// [`EpisodeArgs::planner_config`] starting from `preset` instead of `--preset`: the
-    /// task's defaults, changed by the preset, then every flag given explicitly. The
-    /// cartpole's defaults are the chapter's, which are also the flags' own defaults
-    /// (the flags whose default differs between tasks say so in their help).
+    /// task's defaults, changed by the preset, then every flag given
+    /// ([`TaskDefaults::planner`]), then `--break`.
     pub fn planner_config_with(&self, method: Method, preset: Option<Preset>) -> PlannerConfig {
-        let flags = PlannerConfig {
-            method,
-            horizon: self.horizon,
-            samples: self.samples,
-            iters: self.iters,
-            init_std: self.init_std,
-            std_scale: self.std_scale.into(),
-            elite_frac: self.elite_frac,
-            temperature: self.temperature,
-            noise: self.noise.into(),
-            beta: self.beta,
-            keep_elites: self.keep_elites,
-            nominal: self.nominal,
-            knots: self.knots,
-            interp: self.interp.into(),
-            gradient_iters: self.gradient_iters,
-            compensate_latency: self.compensate_latency,
-            derivatives: self.derivatives.into(),
-            derivative_skip: self.derivative_skip,
-        };
         let defaults = self.task_defaults().unwrap_or_else(|_| TaskName::default().defaults());
-        let base = PlannerConfig { method, ..defaults.config };
-        let mut config = preset.map_or(base.clone(), |p| p.apply(base));
-        macro_rules! given_wins {
-            ($($field:ident),*) => {$(
-                if self.given.iter().any(|g| g == stringify!($field)) {
-                    config.$field = flags.$field;
-                }
-            )*};
-        }
-        given_wins!(horizon, samples, iters, init_std, std_scale, elite_frac, temperature);
-        given_wins!(noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency, derivatives);
-        given_wins!(derivative_skip);
+        let mut config = defaults.planner(preset, &PlannerSettings { method: Some(method), ..self.planner.clone() });
         match self.break_ {
             Some(Break::Horizon) => config.horizon = 3,
             Some(Break::Samples) => config.samples = 3,

@@ -1,27 +1,9 @@
-//! The values the flags take: methods, presets, noise, knots' fill, the parameters
-//! `--model-error`, `--ensemble` and `--identify` name, and the parsers of the flags whose
+//! The values the CLI's own flags take (the planner's settings name theirs in mpc-core:
+//! [`mpc_core::PlannerSettings`]): the parameters `--model-error`, `--ensemble` and
+//! `--identify` name, `--break`, `--device`, `--estimate`, and the parsers of the flags whose
 //! values have a shape of their own (NAME=FACTOR, NAME=LO..HI, LO..HI, a risk measure).
 
 use clap::ValueEnum;
-use mpc_core::{Cone, Derivatives, Interp, Method, NoiseKind, Preset, StdScale};
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum MethodArg {
-    Cem,
-    Mppi,
-    /// Predictive sampling, MJPC's default: the nominal is a candidate, the best wins.
-    Ps,
-}
-
-impl From<MethodArg> for Method {
-    fn from(m: MethodArg) -> Method {
-        match m {
-            MethodArg::Cem => Method::Cem,
-            MethodArg::Mppi => Method::Mppi,
-            MethodArg::Ps => Method::Ps,
-        }
-    }
-}
 
 /// A parameter `--model-error` can scale in the planner's model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -80,101 +62,6 @@ pub(super) fn parse_range(range: &str) -> Result<(f64, f64), String> {
 
 pub(super) fn parse_risk(s: &str) -> Result<mpc_core::Risk, String> {
     s.parse().map_err(|e: mpc_core::Error| e.to_string())
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PresetArg {
-    /// The chapter's defaults.
-    Chapter,
-    /// 5 linear knots, N 4, iters 1.
-    Spline,
-    /// iCEM-style: colored noise (beta 2), the best elite kept and shifted, the mean a candidate; N 3, iters 1.
-    Icem,
-}
-
-impl From<PresetArg> for Preset {
-    fn from(p: PresetArg) -> Preset {
-        match p {
-            PresetArg::Chapter => Preset::Chapter,
-            PresetArg::Spline => Preset::Spline,
-            PresetArg::Icem => Preset::Icem,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum NoiseArg {
-    White,
-    Colored,
-}
-
-impl From<NoiseArg> for NoiseKind {
-    fn from(n: NoiseArg) -> NoiseKind {
-        match n {
-            NoiseArg::White => NoiseKind::White,
-            NoiseArg::Colored => NoiseKind::Colored,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum ConeArg {
-    Pyramidal,
-    Elliptic,
-}
-
-impl From<ConeArg> for Cone {
-    fn from(c: ConeArg) -> Cone {
-        match c {
-            ConeArg::Pyramidal => Cone::Pyramidal,
-            ConeArg::Elliptic => Cone::Elliptic,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum DerivativesArg {
-    TaskStep,
-    Mujoco,
-}
-
-impl From<DerivativesArg> for Derivatives {
-    fn from(d: DerivativesArg) -> Derivatives {
-        match d {
-            DerivativesArg::TaskStep => Derivatives::TaskStep,
-            DerivativesArg::Mujoco => Derivatives::Mujoco,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum StdScaleArg {
-    Uniform,
-    CtrlRange,
-}
-
-impl From<StdScaleArg> for StdScale {
-    fn from(s: StdScaleArg) -> StdScale {
-        match s {
-            StdScaleArg::Uniform => StdScale::Uniform,
-            StdScaleArg::CtrlRange => StdScale::CtrlRange,
-        }
-    }
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum InterpArg {
-    Zero,
-    Linear,
-}
-
-impl From<InterpArg> for Interp {
-    fn from(i: InterpArg) -> Interp {
-        match i {
-            InterpArg::Zero => Interp::Zero,
-            InterpArg::Linear => Interp::Linear,
-        }
-    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

@@ -9,11 +9,12 @@ pub mod shard;
 pub mod store;
 pub mod writer;
 
-use clap::{Args, ValueEnum};
+use clap::ValueEnum;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-use crate::episode_args::{EpisodeArgs, MethodArg};
+use crate::episode_args::EpisodeArgs;
+use mpc_core::Method;
 
 /// What the grid spans; every shard line carries it, so `mpc merge` knows every cell.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -56,7 +57,7 @@ impl GridSpec {
 }
 
 /// The flag's own name of a method, e.g. `ps`.
-pub fn method_name(method: MethodArg) -> String {
+pub fn method_name(method: Method) -> String {
     method.to_possible_value().expect("no method is hidden").get_name().to_string()
 }
 
@@ -64,7 +65,7 @@ pub fn method_name(method: MethodArg) -> String {
 #[derive(Debug)]
 pub struct Grid {
     pub spec: GridSpec,
-    pub methods: Vec<MethodArg>,
+    pub methods: Vec<Method>,
     /// The episode flags of each task, in `spec.tasks`' order.
     pub runs: Vec<EpisodeArgs>,
     /// sha256 over every flag of every task (threads aside), every cell, and each file
@@ -78,7 +79,7 @@ impl Grid {
     pub fn new(
         tasks: Vec<String>,
         runs: Vec<EpisodeArgs>,
-        methods: &[MethodArg],
+        methods: &[Method],
         seeds: &[u64],
     ) -> mpc_core::Result<Grid> {
         let spec =
@@ -106,7 +107,7 @@ impl Grid {
     }
 
     /// The `i`-th cell's task flags, method and seed.
-    pub fn cell(&self, i: usize) -> (&EpisodeArgs, MethodArg, u64) {
+    pub fn cell(&self, i: usize) -> (&EpisodeArgs, Method, u64) {
         let per_method = self.spec.seeds.len();
         (
             &self.runs[self.task_index(i)],
@@ -125,25 +126,18 @@ impl Grid {
     /// time that needs no run; the split balances it.
     pub fn cost(&self, i: usize) -> u128 {
         let (run, method, _) = self.cell(i);
-        let config = run.planner_config(method.into());
+        let config = run.planner_config(method);
         let passes = (config.iters + config.gradient_iters).max(1);
         let members = if run.ensemble.is_empty() { 1 } else { run.members.max(1) };
-        [run.steps, config.samples, config.horizon, passes, members]
+        [run.steps(), config.samples, config.horizon, passes, members]
             .iter()
             .fold(1u128, |c, &x| c.saturating_mul(x as u128))
     }
 }
 
 /// The flags that make a task's episodes what they are: all of them but the thread
-/// count (any count gives the same bits), with the flags given in one order, and
-/// without what was loaded (its model holds an address: [`Grid::new`] hashes its bytes).
+/// count (any count gives the same bits), and without what was loaded (its model holds
+/// an address: [`Grid::new`] hashes its bytes).
 fn identity_of(run: &EpisodeArgs) -> EpisodeArgs {
-    let episode_ids: Vec<String> = EpisodeArgs::augment_args(clap::Command::new("episode"))
-        .get_arguments()
-        .map(|a| a.get_id().to_string())
-        .filter(|id| id != "threads")
-        .collect();
-    let mut given: Vec<String> = run.given.iter().filter(|g| episode_ids.contains(g)).cloned().collect();
-    given.sort();
-    EpisodeArgs { threads: None, given, loaded: None, ..run.clone() }
+    EpisodeArgs { threads: None, loaded: None, ..run.clone() }
 }

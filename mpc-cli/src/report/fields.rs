@@ -1,7 +1,7 @@
 //! Every parameter and result of a run ([`Report`]): the JSON object as it is printed,
 //! and what the table is drawn from.
 
-use mpc_core::{AnyTask, Task};
+use mpc_core::{AnyTask, ShownSettings, Task};
 use serde::Serialize;
 
 use super::sections::{EstimateJson, IdentifyJson, LatencyJson, MetricsJson, PlanPhysicsJson, RealtimeJson};
@@ -17,33 +17,10 @@ pub struct Report {
     pub method: String,
     #[serde(rename = "break")]
     pub break_: Option<&'static str>,
-    pub horizon: usize,
-    pub samples: usize,
-    pub iters: usize,
-    pub init_std: f64,
-    /// What `init_std` is measured in, when it is a share of each actuator's range (absent otherwise).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub std_scale: Option<&'static str>,
-    pub elite_frac: f64,
-    pub temperature: f64,
-    /// The preset the settings started from, if any (`--preset`).
-    pub preset: Option<&'static str>,
-    pub noise: &'static str,
-    pub beta: f64,
-    pub keep_elites: f64,
-    pub nominal: bool,
-    pub knots: usize,
-    pub interp: &'static str,
-    /// iLQR iterations after the sampling ones, per control step (0: sampling only).
-    pub gradient_iters: usize,
-    /// How the gradient step differentiates, when not through the task's step (absent otherwise).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub derivatives: Option<&'static str>,
-    /// The gradient step's derivative skip, when it skips (absent otherwise).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub derivative_skip: Option<usize>,
-    /// Whether plans that take time start from the state predicted for their use.
-    pub compensate_latency: bool,
+    /// The planner's settings and the preset they started from, in the JSON's order
+    /// (an opt-in setting only when it is not at its default).
+    #[serde(flatten)]
+    pub planner: ShownSettings,
     pub steps: usize,
     pub model: String,
     /// The MuJoCo release that ran it, e.g. "2.2.2".
@@ -120,25 +97,8 @@ impl Report {
             seed,
             method: config.method.to_string(),
             break_: run.break_.map(|b| b.name()),
-            horizon: config.horizon,
-            samples: config.samples,
-            iters: config.iters,
-            init_std: config.init_std,
-            std_scale: (config.std_scale != mpc_core::StdScale::Uniform).then(|| config.std_scale.name()),
-            elite_frac: config.elite_frac,
-            temperature: config.temperature,
-            preset: run.preset.map(|p| mpc_core::Preset::from(p).name()),
-            noise: config.noise.name(),
-            beta: config.beta,
-            keep_elites: config.keep_elites,
-            nominal: config.nominal,
-            knots: config.knots,
-            interp: config.interp.name(),
-            gradient_iters: config.gradient_iters,
-            derivatives: (config.derivatives != mpc_core::Derivatives::TaskStep).then(|| config.derivatives.name()),
-            derivative_skip: (config.derivative_skip > 0).then_some(config.derivative_skip),
-            compensate_latency: config.compensate_latency,
-            steps: run.steps,
+            planner: config.shown(run.preset),
+            steps: run.steps(),
             model: model.to_string(),
             mujoco: mpc_core::engine::loaded_version(),
             plan_model: run.plan_model.as_ref().map(|p| p.display().to_string()),

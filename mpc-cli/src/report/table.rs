@@ -5,7 +5,7 @@
 
 use std::fmt::Write;
 
-use mpc_core::TaskName;
+use mpc_core::{PlannerConfig, Shown, TaskName};
 
 use super::fields::Report;
 
@@ -32,35 +32,25 @@ impl Report {
             let (k, risk) = (self.members.unwrap_or(0), self.risk.as_deref().unwrap_or("mean"));
             let _ = write!(s, " ensemble={}(K={k},risk={risk})", self.ensemble.join(","));
         }
-        if let Some(preset) = self.preset {
+        // the planner's: the preset, then each setting off the chapter's default, a few
+        // in words of their own (`noise=colored(beta=2)`, `knots=5(linear)`, `nominal`)
+        let (planner, chapter) = (&self.planner, PlannerConfig::default().shown(None));
+        if let Some(Shown::Name(preset)) = planner.get("preset") {
             let _ = write!(s, " preset={preset}");
         }
-        if let Some(scale) = self.std_scale {
-            let _ = write!(s, " std_scale={scale}");
-        }
-        if self.noise != "white" {
-            let _ = write!(s, " noise={}(beta={})", self.noise, self.beta);
-        }
-        if self.keep_elites > 0.0 {
-            let _ = write!(s, " keep_elites={}", self.keep_elites);
-        }
-        if self.nominal {
-            s += " nominal";
-        }
-        if self.knots > 0 {
-            let _ = write!(s, " knots={}({})", self.knots, self.interp);
-        }
-        if self.gradient_iters > 0 {
-            let _ = write!(s, " gradient_iters={}", self.gradient_iters);
-        }
-        if let Some(derivatives) = self.derivatives {
-            let _ = write!(s, " derivatives={derivatives}");
-        }
-        if let Some(skip) = self.derivative_skip {
-            let _ = write!(s, " derivative_skip={skip}");
-        }
-        if self.compensate_latency {
-            s += " compensate_latency";
+        let heading = ["horizon", "samples", "iters", "init_std", "elite_frac", "temperature"];
+        let shown_within = ["preset", "beta", "interp"];
+        for setting in planner.0.iter().filter(|e| !heading.contains(&e.key) && !shown_within.contains(&e.key)) {
+            if chapter.get(setting.key) == Some(setting.value) {
+                continue;
+            }
+            let (key, value, of) = (setting.key, setting.value, |key| planner.get(key).unwrap_or(Shown::Nothing));
+            let _ = match (key, value) {
+                ("noise", _) => write!(s, " noise={value}(beta={})", of("beta")),
+                ("knots", _) => write!(s, " knots={value}({})", of("interp")),
+                (_, Shown::Flag(true)) => write!(s, " {key}"),
+                _ => write!(s, " {key}={value}"),
+            };
         }
         s
     }
@@ -70,6 +60,7 @@ impl Report {
     pub fn table(&self) -> String {
         let mut s = String::new();
         let brk = self.break_.map(|b| format!("  --break {b}")).unwrap_or_default();
+        let of = |key| self.planner.get(key).unwrap_or(Shown::Nothing);
         let _ = writeln!(
             s,
             "# mpc {} ({})  seed={} method={} H={} N={} iters={} init_std={} elite_frac={} temperature={} steps={}{}{brk}",
@@ -77,12 +68,12 @@ impl Report {
             self.model,
             self.seed,
             self.method,
-            self.horizon,
-            self.samples,
-            self.iters,
-            self.init_std,
-            self.elite_frac,
-            self.temperature,
+            of("horizon"),
+            of("samples"),
+            of("iters"),
+            of("init_std"),
+            of("elite_frac"),
+            of("temperature"),
             self.steps,
             self.options()
         );

@@ -11,6 +11,7 @@ use crate::error::{Error, Result};
 
 /// MuJoCo's friction cone (`opt.cone`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, strum::IntoStaticStr, strum::VariantArray)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum Cone {
     /// Pyramidal: cheaper, the contact forces a little less exact.

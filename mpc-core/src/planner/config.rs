@@ -9,6 +9,7 @@ use crate::planner::spline::{Interp, Spline};
 
 /// How the scores update the sampling distribution: the one place CEM and MPPI differ.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum Method {
     /// Cross-entropy method: refit a Gaussian to the elite fraction.
@@ -36,6 +37,7 @@ impl FromStr for Method {
 
 /// What [`PlannerConfig::init_std`] is measured in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum StdScale {
     /// In each actuator's own units, the same for all (the chapter's).
@@ -64,6 +66,7 @@ impl FromStr for StdScale {
 /// How the gradient step ([`PlannerConfig::gradient_iters`]) differentiates the model
 /// and the cost.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum Derivatives {
     /// Finite differences through the task's whole control step, a restore a column,

@@ -4,7 +4,9 @@
 //! - `plan.rs`: sample, roll, score, refine; CEM, MPPI and predictive sampling differ
 //!   in one `match`.
 //! - `config.rs` and `preset.rs`: its settings, their defaults and validation, and named
-//!   bundles of them; `task_defaults.rs`: what each built-in task runs with.
+//!   bundles of them; `task_defaults.rs`: what each built-in task runs with;
+//!   `settings.rs`: every setting a run may change, declared once for task files, flags
+//!   and Python, and how they resolve over a task's defaults and a preset.
 //! - `sim.rs`: the model it rolls through, one MuJoCo data per thread; `ensemble.rs`:
 //!   several models at once, and how their costs combine; `plan_physics.rs`: a cheaper
 //!   model to plan through (a coarser timestep, another friction cone).
@@ -21,6 +23,7 @@ pub mod observer;
 pub mod plan;
 pub mod plan_physics;
 pub mod preset;
+pub mod settings;
 pub mod sim;
 pub mod spline;
 pub mod task_defaults;
@@ -29,6 +32,7 @@ pub mod warm;
 pub use config::{Method, PlannerConfig};
 pub use plan::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, CEM_STD_FLOOR};
 pub use plan_physics::PlanPhysics;
+pub use settings::{PlannerSettings, Settings};
 pub use sim::{rollout_cost, Sim};
 pub use task_defaults::TaskDefaults;
 pub use warm::{shift_mean, Plan, WarmStart};

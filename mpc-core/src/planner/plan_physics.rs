@@ -11,19 +11,48 @@
 use crate::engine::model::Model;
 use crate::engine::options::Cone;
 use crate::error::{Error, Result};
+use crate::planner::settings::read::{self, Settings};
 
 /// What the planner's copy of the model changes from the world's; `None` keeps the world's.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+/// A task file's `plan-*` keys, and the CLI's `--plan-*` flags, as [`PlannerSettings`] is.
+///
+/// [`PlannerSettings`]: crate::planner::settings::PlannerSettings
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(deny_unknown_fields)]
 pub struct PlanPhysics {
-    /// The planner's timestep, seconds; it must divide the control period.
+    /// The planner's own timestep, seconds, coarser than the world's, as MJPC's agent plans: a rollout's control step takes fewer, longer physics steps (it must divide the control period) [default: the task's; the world's].
+    #[cfg_attr(
+        feature = "clap",
+        arg(id = "plan_timestep", long = "plan-timestep", value_name = "SECONDS", allow_negative_numbers = true)
+    )]
+    #[serde(rename = "plan-timestep", default, deserialize_with = "read::positive")]
     pub timestep: Option<f64>,
-    /// The planner's friction cone.
+    /// The planner's friction cone (pyramidal is cheaper than the elliptic cone of Menagerie's robots) [default: the task's; the world's].
+    #[cfg_attr(feature = "clap", arg(id = "plan_cone", long = "plan-cone", value_name = "PLAN_CONE", value_enum))]
+    #[serde(rename = "plan-cone", default, deserialize_with = "read::named")]
     pub cone: Option<Cone>,
-    /// The planner's ratio of frictional to normal contact impedance.
+    /// The planner's ratio of frictional to normal contact impedance, > 0 (lower is cheaper; Menagerie's Go1 has 100) [default: the task's; the world's].
+    #[cfg_attr(
+        feature = "clap",
+        arg(id = "plan_impratio", long = "plan-impratio", value_name = "RATIO", allow_negative_numbers = true)
+    )]
+    #[serde(rename = "plan-impratio", default, deserialize_with = "read::positive")]
     pub impratio: Option<f64>,
 }
 
+impl Settings for PlanPhysics {}
+
 impl PlanPhysics {
+    /// These changes over `base`'s (a task's own): each one given here wins.
+    pub fn or(self, base: PlanPhysics) -> PlanPhysics {
+        PlanPhysics {
+            timestep: self.timestep.or(base.timestep),
+            cone: self.cone.or(base.cone),
+            impratio: self.impratio.or(base.impratio),
+        }
+    }
+
     /// Whether it changes nothing.
     pub fn is_none(&self) -> bool {
         *self == PlanPhysics::default()

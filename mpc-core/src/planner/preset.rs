@@ -11,6 +11,7 @@ use crate::planner::spline::Interp;
 
 /// A named configuration; [`Preset::config`] gives it for a method.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum Preset {
     /// The chapter's defaults: N 64, H 25, iters 2, white noise, no memory.

@@ -11,6 +11,7 @@ use crate::named::parse_named;
 
 /// How the actions between two knots are filled in.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum Interp {
     /// Zero-order hold: a knot's value holds until the next knot.

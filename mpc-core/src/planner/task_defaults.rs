@@ -2,10 +2,10 @@
 //! chapter's for the cartpole; for the others, what they need (and why, beside each);
 //! for a task file, its `[planner]` table over the chapter's.
 
-use crate::engine::options::Cone;
 use crate::error::{Error, Result};
 use crate::planner::config::PlannerConfig;
 use crate::planner::plan_physics::PlanPhysics;
+use crate::planner::settings::{PlannerSettings, Settings};
 use crate::task::any::AnyTask;
 use crate::task::builtin::TaskName;
 use crate::task::file::file_task::FileTask;
@@ -62,89 +62,41 @@ impl TaskName {
     }
 }
 
-/// The `[planner]` keys a task file may set: the CLI's flag names.
-pub const TASK_FILE_PLANNER_KEYS: [&str; 20] = [
-    "method",
-    "horizon",
-    "samples",
-    "iters",
-    "init-std",
-    "std-scale",
-    "elite-frac",
-    "temperature",
-    "noise",
-    "beta",
-    "keep-elites",
-    "nominal",
-    "knots",
-    "interp",
-    "gradient-iters",
-    "derivatives",
-    "derivative-skip",
-    "plan-timestep",
-    "plan-cone",
-    "plan-impratio",
-];
+/// The `[planner]` keys a task file may set: the CLI's flag names, the planner's
+/// settings ([`PlannerSettings`]) and then its physics ([`PlanPhysics`]).
+pub fn task_file_planner_keys() -> Vec<&'static str> {
+    PlannerSettings::names().iter().chain(PlanPhysics::names()).copied().collect()
+}
 
 impl FileTask {
     /// Its defaults: its own episode length, and the chapter's planner changed by its
     /// `[planner]` table; a bad key or value is an error naming the file, line and key.
     pub fn defaults(&self) -> Result<TaskDefaults> {
-        let (mut config, mut physics) = (PlannerConfig::default(), PlanPhysics::default());
+        let fail = |key: &str, line: usize, message: String| Error::TaskFile {
+            file: self.path.clone(),
+            line,
+            key: format!("planner.{key}"),
+            message,
+        };
+        let (mut settings, mut physics) = (Vec::new(), Vec::new());
         for (key, value, line) in &self.planner {
-            let fail = |message: String| Error::TaskFile {
-                file: self.path.clone(),
-                line: *line,
-                key: format!("planner.{key}"),
-                message,
-            };
-            let count = || {
-                value
-                    .as_integer()
-                    .and_then(|i| usize::try_from(i).ok())
-                    .ok_or_else(|| fail(format!("a whole number >= 0, got {}", shown(value))))
-            };
-            let number = || {
-                value
-                    .as_float()
-                    .or_else(|| value.as_integer().map(|i| i as f64))
-                    .ok_or_else(|| fail(format!("a number, got {}", shown(value))))
-            };
-            let positive =
-                |x: f64| if x.is_finite() && x > 0.0 { Ok(x) } else { Err(fail(format!("a number > 0, got {x}"))) };
-            let word = || value.as_str().ok_or_else(|| fail(format!("a string, got {}", shown(value))));
-            match key.as_str() {
-                "method" => config.method = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
-                "horizon" => config.horizon = count()?,
-                "samples" => config.samples = count()?,
-                "iters" => config.iters = count()?,
-                "init-std" => config.init_std = number()?,
-                "std-scale" => config.std_scale = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
-                "elite-frac" => config.elite_frac = number()?,
-                "temperature" => config.temperature = number()?,
-                "noise" => config.noise = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
-                "beta" => config.beta = number()?,
-                "keep-elites" => config.keep_elites = number()?,
-                "nominal" => {
-                    config.nominal =
-                        value.as_bool().ok_or_else(|| fail(format!("true or false, got {}", shown(value))))?
-                }
-                "knots" => config.knots = count()?,
-                "interp" => config.interp = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
-                "gradient-iters" => config.gradient_iters = count()?,
-                "derivatives" => config.derivatives = word()?.parse().map_err(|e: Error| fail(e.to_string()))?,
-                "derivative-skip" => config.derivative_skip = count()?,
-                "plan-timestep" => physics.timestep = Some(positive(number()?)?),
-                "plan-cone" => physics.cone = Some(word()?.parse::<Cone>().map_err(|e| fail(e.to_string()))?),
-                "plan-impratio" => physics.impratio = Some(positive(number()?)?),
-                _ => {
-                    return Err(fail(format!(
-                        "not a planner setting (the settings: {})",
-                        TASK_FILE_PLANNER_KEYS.join(", ")
-                    )))
-                }
+            let entry = || [(key.clone(), value.clone())];
+            // each key alone first, so that a bad one is named with its line
+            if PlanPhysics::names().contains(&key.as_str()) {
+                PlanPhysics::read_all(entry()).map_err(|m| fail(key, *line, m))?;
+                physics.push((key.clone(), value.clone()));
+            } else if PlannerSettings::names().contains(&key.as_str()) {
+                PlannerSettings::read_all(entry()).map_err(|m| fail(key, *line, m))?;
+                settings.push((key.clone(), value.clone()));
+            } else {
+                let known = task_file_planner_keys().join(", ");
+                return Err(fail(key, *line, format!("not a planner setting (the settings: {known})")));
             }
         }
+        let whole = |m: String| fail("", 0, m);
+        let settings = PlannerSettings::read_all(settings).map_err(whole)?;
+        let physics = PlanPhysics::read_all(physics).map_err(whole)?;
+        let config = settings.over(PlannerConfig::default());
         config.validate().map_err(|e| Error::TaskFile {
             file: self.path.clone(),
             line: self.planner.first().map_or(0, |p| p.2),
@@ -168,16 +120,5 @@ impl AnyTask {
             AnyTask::Builtin(task) => Ok(task.name().defaults()),
             AnyTask::File(task) => task.defaults(),
         }
-    }
-}
-
-/// A TOML value as an error message quotes it.
-fn shown(value: &toml::Value) -> String {
-    match value {
-        toml::Value::String(s) => format!("\"{s}\""),
-        toml::Value::Integer(i) => i.to_string(),
-        toml::Value::Float(x) => x.to_string(),
-        toml::Value::Boolean(b) => b.to_string(),
-        other => format!("a {}", other.type_str()),
     }
 }

@@ -53,8 +53,8 @@ class Planner:
     "ctrl-range": init_std as a share of each actuator's half range), elite_frac, temperature,
     noise ("white", "colored"), beta, keep_elites, nominal, knots, interp ("zero", "linear"),
     gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates),
-    derivative_skip (the gradient step linearises every (n+1)-th step and the last).
-    Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
+    derivative_skip (the gradient step linearises every (n+1)-th step and the last),
+    compensate_latency (no effect in these lock-step episodes). Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
     """
 
@@ -82,6 +82,7 @@ class Planner:
         gradient_iters: int = ...,
         derivatives: str = ...,
         derivative_skip: int = ...,
+        compensate_latency: bool = ...,
     ) -> None: ...
     def plan(
         self,

@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use clap::Args as ClapArgs;
 use mpc_core::{
-    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlannerConfig, Preset, Sim, State, Task,
-    TaskName, WarmStart,
+    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlanPhysics, PlannerConfig, Preset, Sim,
+    State, Task, TaskName, WarmStart,
 };
 use ndarray::Array2;
 
@@ -23,7 +23,6 @@ use floors::{
 };
 use python_reference::{model_file, python_episode_s};
 
-use crate::episode_args::{MethodArg, PlanPhysicsArgs};
 use crate::output::PendingFile;
 use crate::play::Setup;
 use crate::report::PlanPhysicsJson;
@@ -46,10 +45,10 @@ pub struct BenchArgs {
     pub steps: Option<u64>,
     /// The methods whose episodes are timed, comma-separated.
     #[arg(long, value_enum, value_delimiter = ',', default_value = "cem,mppi")]
-    pub methods: Vec<MethodArg>,
+    pub methods: Vec<Method>,
     /// The planner's own physics, as an episode takes it (the task file's `plan-*` keys apply too).
     #[command(flatten)]
-    pub physics: PlanPhysicsArgs,
+    pub physics: PlanPhysics,
     /// Episodes timed per (method, threads); the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
     pub repeats: u32,
@@ -108,7 +107,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
     let err = |e: mpc_core::Error| e.to_string();
     let setup = Setup::load_task(args.model.as_deref(), &choice)?;
     let defaults = setup.task.defaults().map_err(err)?;
-    let setup = setup.with_plan_physics(args.physics.over(defaults.physics))?;
+    let setup = setup.with_plan_physics(args.physics.or(defaults.physics))?;
     let name = setup.task.label();
     let implementation = if chapter { "rust".to_string() } else { format!("rust:{name}") };
     let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(&name));
@@ -202,7 +201,7 @@ pub fn run(args: &BenchArgs) -> Result<(), String> {
 
     let mut rows = String::from("tier,implementation,method,threads,episode_s,mj_steps,us_per_mj_step\n");
     let mut python_s = Vec::new();
-    for method in args.methods.iter().map(|&m| Method::from(m)) {
+    for method in args.methods.iter().copied() {
         let config = PlannerConfig { method, ..config.clone() };
         let mut one_thread_s = None;
         let mut last_s = f64::NAN;

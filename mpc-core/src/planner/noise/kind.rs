@@ -10,6 +10,7 @@ use crate::planner::noise::white::SeededNoise;
 
 /// Which seeded source [`crate::run_mpc`] draws from (`PlannerConfig::noise`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, strum::IntoStaticStr, strum::VariantArray, strum::Display)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[strum(serialize_all = "kebab-case")]
 pub enum NoiseKind {
     /// Independent standard normals, [`SeededNoise`]: the chapter's.
