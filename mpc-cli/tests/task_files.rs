@@ -253,7 +253,7 @@ fn a_good_file_loads_and_its_mistakes_are_named_by_file_line_and_key() {
         }
     }
     let missing = TaskFile::read(task_file("no-such.toml")).unwrap_err();
-    assert!(matches!(missing, Error::TaskFile { .. }) && missing.to_string().contains("no-such.toml"), "{missing}");
+    assert!(matches!(missing, Error::Unreadable { .. }) && missing.to_string().contains("no-such.toml"), "{missing}");
 }
 
 #[test]

@@ -58,6 +58,15 @@ pub enum Error {
         /// The names of that kind the model has, comma-separated.
         have: String,
     },
+    /// A file could not be read at all (a task file): which, and why; `source.kind()`
+    /// says whether it is missing.
+    #[error("{}:0: (file): cannot read it: {source}", file.display())]
+    Unreadable {
+        /// The file.
+        file: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
     /// A task file is wrong: where, and what.
     #[error("{}:{line}: {key}: {message}", file.display())]
     TaskFile {

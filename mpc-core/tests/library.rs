@@ -80,6 +80,11 @@ fn missing_joints_and_files_are_named_errors() {
     std::fs::write(&bad, "<mujoco><worldbody><body></mujoco>").unwrap();
     let err = Model::from_xml(&bad).unwrap_err().to_string();
     assert!(err.contains("bad.xml") && err.len() > 30, "{err}");
+
+    // a task file that is not there is a typed error that says it is missing
+    let err = mpc_core::TaskFile::read(dir.path().join("absent.toml")).unwrap_err();
+    let missing = matches!(&err, Error::Unreadable { source, .. } if source.kind() == std::io::ErrorKind::NotFound);
+    assert!(missing && err.to_string().contains("absent.toml:0: (file): cannot read it"), "{err}");
 }
 
 #[test]

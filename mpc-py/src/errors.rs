@@ -14,6 +14,9 @@ pub fn to_py(error: mpc_core::Error) -> PyErr {
     match error {
         E::MujocoVersion { .. } => PyImportError::new_err(text),
         E::Load { ref path, .. } if !path.exists() => PyFileNotFoundError::new_err(text),
+        E::Unreadable { ref source, .. } if source.kind() == std::io::ErrorKind::NotFound => {
+            PyFileNotFoundError::new_err(text)
+        }
         E::Mujoco(_) | E::Task(_) => PyRuntimeError::new_err(text),
         _ => PyValueError::new_err(text),
     }

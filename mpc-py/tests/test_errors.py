@@ -45,6 +45,8 @@ def test_bad_tasks_and_files():
         mpc_py.Task("cartpol")
     with pytest.raises(FileNotFoundError, match="no-such.xml"):
         mpc_py.Task("cartpole", model="no-such.xml")
+    with pytest.raises(FileNotFoundError, match="no-such.toml:0: \\(file\\): cannot read it"):
+        mpc_py.Task(file="no-such.toml")
     with tempfile.NamedTemporaryFile("w", suffix=".xml") as f:
         f.write("<mujoco><worldbody><body></mujoco>")
         f.flush()

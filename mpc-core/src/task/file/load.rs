@@ -24,12 +24,8 @@ impl TaskFile {
     /// type is an error that names the file, the line and the key.
     pub fn read(path: impl AsRef<Path>) -> Result<TaskFile> {
         let path = path.as_ref();
-        let text = std::fs::read_to_string(path).map_err(|e| Error::TaskFile {
-            file: path.to_path_buf(),
-            line: 0,
-            key: "(file)".into(),
-            message: format!("cannot read it: {e}"),
-        })?;
+        let text =
+            std::fs::read_to_string(path).map_err(|source| Error::Unreadable { file: path.to_path_buf(), source })?;
         TaskFile::parse(path, text)
     }
 
