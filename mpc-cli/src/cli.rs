@@ -67,7 +67,7 @@ pub fn parse() -> Cli {
 
 #[cfg(test)]
 mod tests {
-    use clap::CommandFactory;
+    use clap::{Args, CommandFactory};
     use mpc_core::TaskName;
 
     use super::Cli;
@@ -89,6 +89,62 @@ mod tests {
         assert!(about.contains("--task-file"), "{about}");
         for method in ["CEM", "MPPI", "predictive sampling", "MuJoCo"] {
             assert!(about.contains(method), "{method} is missing from: {about}");
+        }
+    }
+
+    /// Every `--flag` in `text`.
+    fn flags_in(text: &str) -> std::collections::BTreeSet<String> {
+        let mut out = std::collections::BTreeSet::new();
+        for (i, _) in text.match_indices("--") {
+            let name: String =
+                text[i + 2..].chars().take_while(|c| c.is_ascii_alphanumeric() || *c == '-' || *c == '_').collect();
+            if !name.is_empty() {
+                out.insert(name);
+            }
+        }
+        out
+    }
+
+    /// The long flags of `command` (without `--help` and `--version`).
+    fn flags_of(command: &clap::Command) -> std::collections::BTreeSet<String> {
+        let flags = command.get_arguments().filter_map(|a| a.get_long()).map(str::to_string);
+        flags.filter(|f| f != "help" && f != "version").collect()
+    }
+
+    #[test]
+    fn docs_command_md_names_every_flag_and_no_other() {
+        let docs = include_str!("../../docs/command.md");
+        let synopsis = docs.split("```").nth(1).expect("docs/command.md opens with the synopsis");
+        let mut commands: Vec<String> = Vec::new();
+        for line in synopsis.lines().filter(|l| !l.trim().is_empty()) {
+            match line.starts_with("mpc ") {
+                true => commands.push(line.to_string()),
+                false => commands.last_mut().expect("a synopsis line under a command").push_str(line),
+            }
+        }
+        let cli = Cli::command();
+        let episode = flags_of(&crate::episode_args::EpisodeArgs::augment_args(clap::Command::new("episode")));
+        assert!(episode.contains("derivative-skip") && episode.contains("plan-cone"), "{episode:?}");
+        let mut seen = Vec::new();
+        for text in &commands {
+            let word = text.split_whitespace().nth(1).unwrap_or_default();
+            let (name, command) = match cli.find_subcommand(word) {
+                Some(sub) => (word.to_string(), sub.clone()),
+                None => ("mpc".to_string(), cli.clone()),
+            };
+            let mut documented = flags_in(text);
+            if text.contains("[any episode flag") {
+                documented.extend(episode.iter().cloned());
+            }
+            let flags = flags_of(&command);
+            let undocumented: Vec<_> = flags.difference(&documented).collect();
+            let unknown: Vec<_> = documented.difference(&flags).collect();
+            assert!(undocumented.is_empty(), "`{name}` has flags docs/command.md leaves out: {undocumented:?}");
+            assert!(unknown.is_empty(), "docs/command.md gives `{name}` flags it does not take: {unknown:?}");
+            seen.push(name);
+        }
+        for sub in cli.get_subcommands().map(|s| s.get_name().to_string()).filter(|s| s != "help") {
+            assert!(seen.contains(&sub), "docs/command.md has no synopsis of `mpc {sub}`");
         }
     }
 }
