@@ -44,7 +44,7 @@ pub fn shutting_down() -> bool {
 
 /// On SIGINT or SIGTERM: remove every pending temporary file, then exit with 130 (or,
 /// after [`stop_gracefully`], ask the command to stop).
-pub fn clean_up_on_interrupt() -> Result<(), String> {
+pub fn clean_up_on_interrupt() -> anyhow::Result<()> {
     ctrlc::set_handler(|| {
         if GRACEFUL.load(Ordering::SeqCst) {
             SHUTDOWN.store(true, Ordering::SeqCst);
@@ -54,7 +54,7 @@ pub fn clean_up_on_interrupt() -> Result<(), String> {
         eprintln!("error: interrupted; outputs left as they were");
         std::process::exit(130);
     })
-    .map_err(|e| format!("cannot install the interrupt handler: {e}"))
+    .map_err(|e| anyhow::anyhow!("cannot install the interrupt handler: {e}"))
 }
 
 /// Writes `text` to stdout and flushes it. When the reader has gone (a closed pipe:
@@ -83,8 +83,8 @@ pub struct PendingFile {
 impl PendingFile {
     /// Checks the target and reserves a temporary file beside it, creating missing
     /// parent directories. Fails if the target is a directory or cannot be written.
-    pub fn reserve(target: &Path) -> Result<Self, String> {
-        let fail = |why: String| format!("cannot write {}: {why}", target.display());
+    pub fn reserve(target: &Path) -> anyhow::Result<Self> {
+        let fail = |why: String| anyhow::anyhow!("cannot write {}: {why}", target.display());
         if target.is_dir() {
             return Err(fail("it is a directory".into()));
         }
@@ -109,16 +109,16 @@ impl PendingFile {
     }
 
     /// Writes `bytes` and renames the file into place.
-    pub fn commit_bytes(mut self, bytes: &[u8]) -> Result<(), String> {
-        let fail = |e: io::Error| format!("cannot write {}: {e}", self.target.display());
+    pub fn commit_bytes(mut self, bytes: &[u8]) -> anyhow::Result<()> {
+        let fail = |e: io::Error| anyhow::anyhow!("cannot write {}: {e}", self.target.display());
         let temp = self.temp.as_mut().expect("present until committed");
         temp.write_all(bytes).and_then(|_| temp.as_file().sync_all()).map_err(fail)?;
         self.commit()
     }
 
     /// Renames what was written to the temporary path into place.
-    pub fn commit(mut self) -> Result<(), String> {
-        let fail = |e: io::Error| format!("cannot write {}: {e}", self.target.display());
+    pub fn commit(mut self) -> anyhow::Result<()> {
+        let fail = |e: io::Error| anyhow::anyhow!("cannot write {}: {e}", self.target.display());
         let temp = self.temp.take().expect("present until committed");
         // tempfile creates 0600 files; an output is an ordinary file for its user.
         #[cfg(unix)]

@@ -32,8 +32,8 @@ pub struct Setup {
 }
 
 /// The model parameter `--model-error` and `--ensemble` name, in `model`.
-fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
-    let body = |name: &str| model.body_index(name).map_err(|e| e.to_string());
+fn parameter(model: &Model, error: ModelError) -> anyhow::Result<Parameter> {
+    let body = |name: &str| model.body_index(name).map_err(anyhow::Error::from);
     Ok(match error {
         ModelError::PoleMass => Parameter::BodyMass(body("pole")?),
         ModelError::PoleLength => Parameter::BodyLength(body("pole")?),
@@ -46,10 +46,10 @@ fn parameter(model: &Model, error: ModelError) -> Result<Parameter, String> {
 impl Setup {
     /// Loads the model of `run` (`--model`, or the task's own) and builds its task; a
     /// task file's, loaded already to read its defaults, is copied, not parsed again.
-    pub fn load(run: &EpisodeArgs) -> Result<Setup, String> {
+    pub fn load(run: &EpisodeArgs) -> anyhow::Result<Setup> {
         match &run.loaded {
             Some(loaded) => {
-                let model = loaded.model.try_clone().map_err(|e| e.to_string())?;
+                let model = loaded.model.try_clone()?;
                 Ok(Setup::of(loaded.source.clone(), model, loaded.task.clone()))
             }
             None => Setup::load_task(run.model.as_deref(), &run.task_choice()?),
@@ -57,7 +57,7 @@ impl Setup {
     }
 
     /// Loads `model` (or the task's own) and builds the task over it.
-    pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> Result<Setup, String> {
+    pub fn load_task(model: Option<&std::path::Path>, task: &TaskChoice) -> anyhow::Result<Setup> {
         let LoadedTask { source, model, task, .. } = task.load(model)?;
         Ok(Setup::of(source, model, task))
     }
@@ -71,7 +71,7 @@ impl Setup {
     /// the chapter's honest ceiling, a plan dreamed through a model the world does not follow.
     /// With `--ensemble`, the planner's model is that model scaled, member by member.
     /// Planning physics of its own (`--plan-timestep`, ...) are set in that model.
-    pub fn with_plan_model(mut self, run: &EpisodeArgs) -> Result<Setup, String> {
+    pub fn with_plan_model(mut self, run: &EpisodeArgs) -> anyhow::Result<Setup> {
         self.physics = run.plan_physics()?;
         self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
         if run.plan_model.is_none() && run.model_error.is_empty() && run.ensemble.is_empty() && self.physics.is_none() {
@@ -81,12 +81,12 @@ impl Setup {
             let factors = run
                 .ensemble
                 .iter()
-                .map(|&(error, lo, hi)| Ok((error, member_factors(lo, hi, run.members).map_err(|e| e.to_string())?)))
-                .collect::<Result<Vec<_>, String>>()?;
+                .map(|&(error, lo, hi)| Ok((error, member_factors(lo, hi, run.members)?)))
+                .collect::<anyhow::Result<Vec<_>>>()?;
             for j in 0..run.members {
                 let mut member = self.believed_model(run)?;
                 for (error, values) in &factors {
-                    member.scale(parameter(&member, *error)?, values[j]).map_err(|e| e.to_string())?;
+                    member.scale(parameter(&member, *error)?, values[j])?;
                 }
                 self.members.push(member);
             }
@@ -96,11 +96,11 @@ impl Setup {
     }
 
     /// The model the planner believes: `--plan-model` (or the world's) with `--model-error` applied.
-    fn believed_model(&self, run: &EpisodeArgs) -> Result<Model, String> {
+    fn believed_model(&self, run: &EpisodeArgs) -> anyhow::Result<Model> {
         let source = run.plan_model.as_ref().map_or(self.source.clone(), |path| ModelSource::File(path.clone()));
         let mut plan_model = match &run.plan_model {
             Some(_) => source.load()?,
-            None => self.model.try_clone().map_err(|e| e.to_string())?, // the world's, copied
+            None => self.model.try_clone()?, // the world's, copied
         };
         let same_shape =
             (plan_model.nq(), plan_model.nv(), plan_model.nu()) == (self.model.nq(), self.model.nv(), self.model.nu());
@@ -109,23 +109,23 @@ impl Setup {
             AnyTask::File(_) => true, // a task file's names are resolved on the world's model
         };
         if !same_shape || !same_task {
-            return Err(format!("the plan model {} does not have the world's joints and actuators", source));
+            return Err(anyhow::anyhow!("the plan model {} does not have the world's joints and actuators", source));
         }
         for &(error, factor) in &run.model_error {
-            plan_model.scale(parameter(&plan_model, error)?, factor).map_err(|e| e.to_string())?;
+            plan_model.scale(parameter(&plan_model, error)?, factor)?;
         }
-        self.physics.apply(&mut plan_model).map_err(|e| e.to_string())?;
+        self.physics.apply(&mut plan_model)?;
         Ok(plan_model)
     }
 
     /// Gives the planner a copy of the world's model with `physics` set in it (none: the
     /// world's own model), for a command that takes no other planning model (`mpc bench`).
-    pub fn with_plan_physics(mut self, physics: PlanPhysics) -> Result<Setup, String> {
+    pub fn with_plan_physics(mut self, physics: PlanPhysics) -> anyhow::Result<Setup> {
         self.physics = physics;
         self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
         if !self.physics.is_none() {
-            let mut plan_model = self.model.try_clone().map_err(|e| e.to_string())?;
-            self.physics.apply(&mut plan_model).map_err(|e| e.to_string())?;
+            let mut plan_model = self.model.try_clone()?;
+            self.physics.apply(&mut plan_model)?;
             self.plan_model = Some(plan_model);
         }
         Ok(self)
@@ -133,31 +133,31 @@ impl Setup {
 
     /// The planner's rollouts: through the ensemble's members when there are any, else
     /// through the planner's one model.
-    pub fn sim(&self, run: &EpisodeArgs) -> Result<Sim<&Model>, String> {
+    pub fn sim(&self, run: &EpisodeArgs) -> anyhow::Result<Sim<&Model>> {
         if self.members.is_empty() {
             return self.planner_sim(run.threads());
         }
         let sim = Sim::ensemble(self.members.iter().collect(), run.threads(), run.risk);
-        self.retimed(sim.map_err(|e| e.to_string())?)
+        self.retimed(sim?)
     }
 
     /// The planner's rollouts through its one model on `threads` threads.
-    pub fn planner_sim(&self, threads: usize) -> Result<Sim<&Model>, String> {
-        self.retimed(Sim::new(self.planner_model(), threads).map_err(|e| e.to_string())?)
+    pub fn planner_sim(&self, threads: usize) -> anyhow::Result<Sim<&Model>> {
+        self.retimed(Sim::new(self.planner_model(), threads)?)
     }
 
     /// `sim` stepping the planner's own frame skip, when it has a timestep of its own.
-    fn retimed<'m>(&self, sim: Sim<&'m Model>) -> Result<Sim<&'m Model>, String> {
+    fn retimed<'m>(&self, sim: Sim<&'m Model>) -> anyhow::Result<Sim<&'m Model>> {
         match self.physics.timestep {
             None => Ok(sim),
-            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(|e| e.to_string()),
+            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(anyhow::Error::from),
         }
     }
 
     /// Physics steps per control step in the planner's model: the task's, or fewer at a
     /// coarser planning timestep.
-    pub fn plan_frame_skip(&self) -> Result<usize, String> {
-        self.physics.frame_skip(self.model.timestep(), self.task.frame_skip()).map_err(|e| e.to_string())
+    pub fn plan_frame_skip(&self) -> anyhow::Result<usize> {
+        self.physics.frame_skip(self.model.timestep(), self.task.frame_skip()).map_err(anyhow::Error::from)
     }
 
     /// The model the planner rolls through.
@@ -185,25 +185,25 @@ pub struct Played {
 }
 
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
-pub fn validated_config(run: &EpisodeArgs, method: Method) -> Result<PlannerConfig, String> {
+pub fn validated_config(run: &EpisodeArgs, method: Method) -> anyhow::Result<PlannerConfig> {
     run.task_choice()?; // an unknown task is named before anything else
     run.task_defaults()?; // and a bad task file
     let config = run.planner_config(method);
-    config.validate().map_err(|e| e.to_string())?;
+    config.validate()?;
     if run.steps() == 0 {
-        return Err("invalid configuration: steps must be at least 1".into());
+        return Err(anyhow::anyhow!("invalid configuration: steps must be at least 1"));
     }
     if let Some(latency) = run.latency() {
-        latency.validate(&config).map_err(|e| e.to_string())?;
+        latency.validate(&config)?;
     }
     if !(run.sensor_noise.is_finite() && run.sensor_noise >= 0.0) {
-        return Err("invalid configuration: --sensor-noise must be finite and >= 0".into());
+        return Err(anyhow::anyhow!("invalid configuration: --sensor-noise must be finite and >= 0"));
     }
     if !run.identify.is_empty() && run.plan_physics()?.timestep.is_some() {
-        return Err("--identify replays the world's steps at the world's timestep: it cannot take a planning timestep of its own".into());
+        return Err(anyhow::anyhow!("--identify replays the world's steps at the world's timestep: it cannot take a planning timestep of its own"));
     }
     if config.compensate_latency && run.latency().is_none() && !run.realtime {
-        return Err("--compensate-latency needs --latency-steps, --latency-from-work or --realtime".into());
+        return Err(anyhow::anyhow!("--compensate-latency needs --latency-steps, --latency-from-work or --realtime"));
     }
     Ok(config)
 }
@@ -215,9 +215,9 @@ pub fn play(
     method: Method,
     seed: u64,
     observer: &mut dyn Observer,
-) -> Result<Played, String> {
+) -> anyhow::Result<Played> {
     let config = validated_config(run, method)?;
-    let err = |e: mpc_core::Error| e.to_string();
+    let err = anyhow::Error::from;
     // Two separate handles: `env` is the real world, `sim` the model the planner rolls through.
     let mut env = Data::new(&setup.model).map_err(err)?;
     let mut sim = setup.sim(run)?;
@@ -231,7 +231,7 @@ pub fn play(
             run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps(), noise(), period, &stop, observer)
                 .map_err(err)?;
         if crate::output::shutting_down() {
-            return Err("interrupted; outputs left as they were".into());
+            return Err(anyhow::anyhow!("interrupted; outputs left as they were"));
         }
         let wall_s = stats.wall_s;
         let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;

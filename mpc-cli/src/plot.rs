@@ -82,8 +82,8 @@ impl Readout {
     }
 }
 
-fn err(e: impl std::fmt::Display) -> String {
-    format!("cannot draw the poster: {e}")
+fn err(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow::anyhow!("cannot draw the poster: {e}")
 }
 
 /// Writes the poster to `file` (SVG), renamed into place once complete.
@@ -94,7 +94,7 @@ pub fn poster(
     random: &Episode,
     plan_step: usize,
     report: &Report,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let threshold = readout.threshold;
     let (lo, hi) = readout.y_range(mpc, random);
     let method = report.method.to_uppercase();

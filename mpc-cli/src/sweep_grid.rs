@@ -22,7 +22,7 @@ impl SweepGrid {
         episode: &EpisodeArgs,
         methods: &[Method],
         seeds: &[u64],
-    ) -> Result<SweepGrid, String> {
+    ) -> anyhow::Result<SweepGrid> {
         let (names, runs): (Vec<String>, Vec<EpisodeArgs>) = if tasks.is_empty() {
             let name = match &episode.task_file {
                 Some(path) => path.display().to_string(),
@@ -38,12 +38,12 @@ impl SweepGrid {
             }
         }
         let setups = runs.iter().map(|run| Setup::load(run)?.with_plan_model(run)).collect::<Result<_, _>>()?;
-        let grid = Grid::new(names, runs, methods, seeds).map_err(|e| e.to_string())?;
+        let grid = Grid::new(names, runs, methods, seeds)?;
         Ok(SweepGrid { grid, setups })
     }
 
     /// Plays cell `i`: its episode and report, and the table's row for it.
-    pub fn play(&self, i: usize) -> Result<(Played, Report, String), String> {
+    pub fn play(&self, i: usize) -> anyhow::Result<(Played, Report, String)> {
         let (run, method, seed) = self.grid.cell(i);
         let task = self.grid.task_index(i);
         let setup = &self.setups[task];

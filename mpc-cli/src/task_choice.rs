@@ -28,7 +28,7 @@ pub fn task_names() -> Vec<&'static str> {
 impl TaskChoice {
     /// The task `--task NAME` or `--task-file PATH` names; an unknown name is an error
     /// that lists the known ones.
-    pub fn of(task: &str, task_file: Option<&Path>) -> Result<TaskChoice, String> {
+    pub fn of(task: &str, task_file: Option<&Path>) -> anyhow::Result<TaskChoice> {
         if let Some(path) = task_file {
             return Ok(TaskChoice::File(path.to_path_buf()));
         }
@@ -36,7 +36,10 @@ impl TaskChoice {
             return Ok(TaskChoice::Builtin(name));
         }
         Shipped::find(task).map(TaskChoice::Shipped).ok_or_else(|| {
-            format!("invalid configuration: unknown task `{task}` (expected one of {})", task_names().join(", "))
+            anyhow::anyhow!(
+                "invalid configuration: unknown task `{task}` (expected one of {})",
+                task_names().join(", ")
+            )
         })
     }
 
@@ -49,11 +52,11 @@ impl TaskChoice {
     }
 
     /// The task file, read (for a file task).
-    fn file(&self) -> Result<Option<TaskFile>, String> {
+    fn file(&self) -> anyhow::Result<Option<TaskFile>> {
         match self {
             TaskChoice::Builtin(_) => Ok(None),
-            TaskChoice::Shipped(s) => s.file().map(Some).map_err(|e| e.to_string()),
-            TaskChoice::File(path) => TaskFile::read(path).map(Some).map_err(|e| e.to_string()),
+            TaskChoice::Shipped(s) => s.file().map(Some).map_err(anyhow::Error::from),
+            TaskChoice::File(path) => TaskFile::read(path).map(Some).map_err(anyhow::Error::from),
         }
     }
 
@@ -71,13 +74,13 @@ impl TaskChoice {
     }
 
     /// Loads the model (`--model`, or the task's own) and builds the task over it.
-    pub fn load(&self, model: Option<&Path>) -> Result<LoadedTask, String> {
+    pub fn load(&self, model: Option<&Path>) -> anyhow::Result<LoadedTask> {
         let file = self.file()?;
         let source = self.source(model, file.as_ref());
         let world = source.load()?;
         let task = match (self, &file) {
-            (TaskChoice::Builtin(name), _) => AnyTask::Builtin(name.build(&world).map_err(|e| e.to_string())?),
-            (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world).map_err(|e| e.to_string())?)),
+            (TaskChoice::Builtin(name), _) => AnyTask::Builtin(name.build(&world)?),
+            (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world)?)),
             (_, None) => unreachable!("a file task has its file"),
         };
         let file_text = file.as_ref().map(|f| f.text().to_string());
@@ -86,10 +89,10 @@ impl TaskChoice {
 
     /// The task's defaults (episode length and planner settings), reading its file and
     /// model for a file task.
-    pub fn defaults(&self, model: Option<&Path>) -> Result<TaskDefaults, String> {
+    pub fn defaults(&self, model: Option<&Path>) -> anyhow::Result<TaskDefaults> {
         match self {
             TaskChoice::Builtin(name) => Ok(name.defaults()),
-            _ => self.load(model)?.task.defaults().map_err(|e| e.to_string()),
+            _ => self.load(model)?.task.defaults().map_err(anyhow::Error::from),
         }
     }
 }
@@ -121,13 +124,13 @@ pub enum ModelSource {
 
 impl ModelSource {
     /// Compiles it.
-    pub fn load(&self) -> Result<Model, String> {
+    pub fn load(&self) -> anyhow::Result<Model> {
         match self {
             ModelSource::BuiltIn(task) => task.model(),
             ModelSource::Shipped(s) => s.model(),
             ModelSource::File(path) => Model::from_xml(path),
         }
-        .map_err(|e| e.to_string())
+        .map_err(anyhow::Error::from)
     }
 }
 

@@ -19,12 +19,12 @@ pub struct AgentServerArgs {
     pub seed: u64,
 }
 
-pub fn run(args: &AgentServerArgs) -> Result<(), String> {
+pub fn run(args: &AgentServerArgs) -> anyhow::Result<()> {
     let workers = args.workers.unwrap_or_else(mpc_agent::default_workers);
     if workers == 0 {
-        return Err("invalid configuration: --mjpc_workers must be at least 1".into());
+        return Err(anyhow::anyhow!("invalid configuration: --mjpc_workers must be at least 1"));
     }
     let options = mpc_agent::AgentOptions { workers, seed: args.seed };
-    mpc_agent::run(args.port, options, mpc_agent::Stop::When(shutting_down))?;
-    Err("interrupted; the agent server stopped".into())
+    mpc_agent::run(args.port, options, mpc_agent::Stop::When(shutting_down)).map_err(anyhow::Error::msg)?;
+    Err(anyhow::anyhow!("interrupted; the agent server stopped"))
 }

@@ -97,7 +97,7 @@ fn try_samples(
     seeds: &[u64],
     setup: &Setup,
     bar: &ProgressBar,
-) -> Result<Option<Passed>, String> {
+) -> anyhow::Result<Option<Passed>> {
     let (mut cost, mut first, mut wall, mut model_mj_steps) = (0.0, 0.0, 0.0, 0);
     for &seed in seeds {
         bar.set_message(format!(
@@ -123,15 +123,15 @@ fn try_samples(
     }))
 }
 
-pub fn run(args: &BudgetArgs) -> Result<(), String> {
+pub fn run(args: &BudgetArgs) -> anyhow::Result<()> {
     let (planner, preset) = (&args.episode.planner, args.episode.preset);
     let given =
         [("samples", planner.samples.is_some()), ("iters", planner.iters.is_some()), ("preset", preset.is_some())];
     if let Some((flag, _)) = given.iter().find(|(_, given)| *given) {
-        return Err(format!("budget sets --{flag} itself: use --sample-grid, --iter-grid and --presets"));
+        return Err(anyhow::anyhow!("budget sets --{flag} itself: use --sample-grid, --iter-grid and --presets"));
     }
     if args.sample_grid.is_empty() || args.iter_grid.is_empty() {
-        return Err("--sample-grid and --iter-grid need at least one value each".into());
+        return Err(anyhow::anyhow!("--sample-grid and --iter-grid need at least one value each"));
     }
     let default = args.episode.task_defaults()?.config;
     let defaults = (!args.no_default).then(|| args.methods.iter()).into_iter().flatten().map(|&method| Search {

@@ -23,11 +23,11 @@ pub struct MergeArgs {
     pub mixed_builds: bool,
 }
 
-pub fn run(args: &MergeArgs) -> Result<(), String> {
+pub fn run(args: &MergeArgs) -> anyhow::Result<()> {
     let files = store::shard_files(&args.paths)?;
     if files.is_empty() {
         let named: Vec<String> = args.paths.iter().map(|p| p.display().to_string()).collect();
-        return Err(format!("no shard files (*.jsonl) in {}", named.join(" ")));
+        return Err(anyhow::anyhow!("no shard files (*.jsonl) in {}", named.join(" ")));
     }
     let store = store::read(&files)?;
     let merged = merge(&store, args.mixed_builds)?;

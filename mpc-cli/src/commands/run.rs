@@ -72,28 +72,28 @@ pub struct RunArgs {
 }
 
 /// The recording to write, reserved before the episode runs.
-fn reserve_recording(args: &RunArgs) -> Result<Option<PendingFile>, String> {
+fn reserve_recording(args: &RunArgs) -> anyhow::Result<Option<PendingFile>> {
     if args.no_rrd {
         return Ok(None);
     }
     if cfg!(feature = "rerun") {
         PendingFile::reserve(&args.rrd).map(Some)
     } else if args.rrd != Path::new(DEFAULT_RRD) {
-        Err("this mpc was built without the `rerun` feature: --rrd is not available".into())
+        Err(anyhow::anyhow!("this mpc was built without the `rerun` feature: --rrd is not available"))
     } else {
         Ok(None)
     }
 }
 
-pub fn run(args: &RunArgs) -> Result<(), String> {
+pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let episode = &args.episode;
     let method = episode.method(args.method)?;
     validated_config(episode, method)?;
     if args.plot.is_some() && episode.realtime {
-        return Err("--plot draws the planner's fan-out, which a --realtime run does not record".into());
+        return Err(anyhow::anyhow!("--plot draws the planner's fan-out, which a --realtime run does not record"));
     }
     if args.plot.is_some() && args.plot_step >= episode.steps() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "--plot-step {} is past the episode's last step ({})",
             args.plot_step,
             episode.steps() - 1
@@ -104,7 +104,9 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     let viewer = recording::viewer("mpc-swingup", args.connect.as_deref(), args.spawn)?;
     #[cfg(not(feature = "rerun"))]
     if args.connect.is_some() || args.spawn {
-        return Err("this mpc was built without the `rerun` feature: --connect and --spawn are not available".into());
+        return Err(anyhow::anyhow!(
+            "this mpc was built without the `rerun` feature: --connect and --spawn are not available"
+        ));
     }
     // Reserve every output before the episode, so a bad path fails in milliseconds.
     let trajectory = args.trajectory.as_deref().map(PendingFile::reserve).transpose()?;
@@ -119,7 +121,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
     let pictures = recording.is_some() || poster.is_some();
     let mut capture = FanOutCapture::new(args.fan_out);
     #[cfg(feature = "rerun")]
-    let scene = Scene::of(&setup.model, &task).map_err(|e| e.to_string())?;
+    let scene = Scene::of(&setup.model, &task)?;
     #[cfg(feature = "rerun")]
     let mut live = match &viewer {
         Some(rec) => {
@@ -159,8 +161,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         file.commit_bytes(csv.as_bytes())?;
     }
     if let Some(file) = poster {
-        let readout =
-            plot::Readout::of(&setup.model, &task, &capture.steps[args.plot_step]).map_err(|e| e.to_string())?;
+        let readout = plot::Readout::of(&setup.model, &task, &capture.steps[args.plot_step])?;
         plot::poster(file, &readout, mpc, random, args.plot_step, &report)?;
     }
     #[cfg(feature = "rerun")]
@@ -169,7 +170,7 @@ pub fn run(args: &RunArgs) -> Result<(), String> {
         let task = task.builtin();
         let model_scene = match scene {
             Some(_) => None,
-            None => Some(ModelScene::recorded(&setup.model, &setup.task, mpc).map_err(|e| e.to_string())?),
+            None => Some(ModelScene::recorded(&setup.model, &setup.task, mpc)?),
         };
         let fans = &capture.steps;
         let summary = report.table();

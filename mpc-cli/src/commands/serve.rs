@@ -67,21 +67,22 @@ struct Request {
     act: Vec<f64>,
 }
 
-pub fn run(args: &ServeArgs) -> Result<(), String> {
+pub fn run(args: &ServeArgs) -> anyhow::Result<()> {
     let method: Method = args.episode.method(args.method)?;
     let config = validated_config(&args.episode, method)?;
     if config.compensate_latency {
-        return Err(
-            "mpc serve answers with plans for the state it is sent: --compensate-latency is for an episode".into()
-        );
+        return Err(anyhow::anyhow!(
+            "mpc serve answers with plans for the state it is sent: --compensate-latency is for an episode"
+        ));
     }
     if args.max_clients == 0 {
-        return Err("invalid configuration: max_clients must be at least 1".into());
+        return Err(anyhow::anyhow!("invalid configuration: max_clients must be at least 1"));
     }
     let setup = Setup::load(&args.episode)?.with_plan_model(&args.episode)?;
-    let listener = TcpListener::bind(&args.listen).map_err(|e| format!("cannot listen on {}: {e}", args.listen))?;
-    let address = listener.local_addr().map_err(|e| e.to_string())?;
-    listener.set_nonblocking(true).map_err(|e| e.to_string())?;
+    let listener =
+        TcpListener::bind(&args.listen).map_err(|e| anyhow::anyhow!("cannot listen on {}: {e}", args.listen))?;
+    let address = listener.local_addr()?;
+    listener.set_nonblocking(true)?;
     outln!("listening on {address}");
     let _ = std::io::stdout().flush();
     let clients = AtomicUsize::new(0);
@@ -114,7 +115,7 @@ pub fn run(args: &ServeArgs) -> Result<(), String> {
             });
         }
     });
-    Err("interrupted; every connection closed".into())
+    Err(anyhow::anyhow!("interrupted; every connection closed"))
 }
 
 fn refuse(mut stream: TcpStream, max: usize) {
@@ -127,26 +128,26 @@ fn serve_client(
     setup: &Setup,
     config: &mpc_core::PlannerConfig,
     args: &ServeArgs,
-) -> Result<(), String> {
-    stream.set_read_timeout(Some(POLL)).map_err(|e| e.to_string())?;
+) -> anyhow::Result<()> {
+    stream.set_read_timeout(Some(POLL))?;
     // a client that stops reading cannot hold its thread (or Ctrl-C) forever
-    stream.set_write_timeout(Some(Duration::from_secs(5))).map_err(|e| e.to_string())?;
+    stream.set_write_timeout(Some(Duration::from_secs(5)))?;
     // one small reply per request: send it now, not after Nagle's wait for more
-    stream.set_nodelay(true).map_err(|e| e.to_string())?;
-    let writer = stream.try_clone().map_err(|e| e.to_string())?;
+    stream.set_nodelay(true)?;
+    let writer = stream.try_clone()?;
     let reader = BufReader::new(stream);
     let model = setup.planner_model();
     let dims = (model.nq(), model.nv(), model.na());
     let mut sim = setup.sim(&args.episode)?; // its ensemble and planning timestep, as an episode's
     let noise = config.noise.seeded(args.seed, config.beta);
     if !args.asynchronous {
-        let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise).map_err(|e| e.to_string())?;
-        let mut answer = |state: State| agent.act(&state, &mut ()).map(|a| (a, 0.0)).map_err(|e| e.to_string());
+        let mut agent = Controller::new(&mut sim, &setup.task, config.clone(), noise)?;
+        let mut answer = |state: State| agent.act(&state, &mut ()).map(|a| (a, 0.0)).map_err(anyhow::Error::from);
         return requests(reader, writer, dims, &mut answer);
     }
     let period = setup.model.timestep() * setup.task.frame_skip() as f64; // the world's control period
     let served = with_agent(&mut sim, &setup.task, config, noise, |agent| {
-        let mut answer = |state: State| -> Result<(Vec<f64>, f64), String> {
+        let mut answer = |state: State| -> anyhow::Result<(Vec<f64>, f64)> {
             let tick = (state.time.max(0.0) / period).round() as usize;
             let newest = agent.action_at(tick); // read before this state is handed over
             agent.observe(tick, state);
@@ -158,18 +159,18 @@ fn serve_client(
         };
         requests(reader, writer, dims, &mut answer)
     });
-    served.map_err(|e| e.to_string())?.0
+    served?.0
 }
 
 /// With no plan covering `tick` yet, waits for the agent's plan from the state at `tick`.
-fn first_plan_for(agent: &Agent<'_>, tick: usize) -> Result<(Vec<f64>, usize), String> {
+fn first_plan_for(agent: &Agent<'_>, tick: usize) -> anyhow::Result<(Vec<f64>, usize)> {
     let t0 = std::time::Instant::now();
     loop {
         if let Some(found) = agent.action_at(tick).filter(|_| agent.newest_plan_tick() >= Some(tick)) {
             return Ok(found);
         }
         if agent.failed() || shutting_down() || t0.elapsed() > Duration::from_secs(30) {
-            return Err("the agent has no plan for this time".into());
+            return Err(anyhow::anyhow!("the agent has no plan for this time"));
         }
         std::thread::sleep(Duration::from_millis(1));
     }
@@ -181,8 +182,8 @@ fn requests(
     mut reader: BufReader<TcpStream>,
     mut writer: TcpStream,
     dims: (usize, usize, usize),
-    answer: &mut dyn FnMut(State) -> Result<(Vec<f64>, f64), String>,
-) -> Result<(), String> {
+    answer: &mut dyn FnMut(State) -> anyhow::Result<(Vec<f64>, f64)>,
+) -> anyhow::Result<()> {
     let mut last_time = f64::NEG_INFINITY;
     let mut line = Vec::new();
     loop {
@@ -191,19 +192,19 @@ fn requests(
         }
         match (&mut reader).take(MAX_LINE + 1 - line.len() as u64).read_until(b'\n', &mut line) {
             Ok(0) if line.is_empty() => return Ok(()), // the client closed between requests
-            Ok(0) => return Err("disconnected in the middle of a line".into()),
+            Ok(0) => return Err(anyhow::anyhow!("disconnected in the middle of a line")),
             Ok(_) if !line.ends_with(b"\n") && line.len() as u64 > MAX_LINE => {
                 let _ = writeln!(writer, "{}", json!({ "error": "line over 1 MiB; closing" }));
-                return Err("a line over 1 MiB".into());
+                return Err(anyhow::anyhow!("a line over 1 MiB"));
             }
             Ok(_) if !line.ends_with(b"\n") => continue, // more of this line to come
             Ok(_) => {}
             Err(e) if matches!(e.kind(), ErrorKind::WouldBlock | ErrorKind::TimedOut) => continue,
-            Err(e) => return Err(e.to_string()),
+            Err(e) => return Err(e.into()),
         }
         let Ok(text) = std::str::from_utf8(&line) else {
             let _ = writeln!(writer, "{}", json!({ "error": "the line is not UTF-8; closing" }));
-            return Err("a line that is not UTF-8".into());
+            return Err(anyhow::anyhow!("a line that is not UTF-8"));
         };
         let reply = match parse(text.trim(), dims, last_time) {
             Ok(state) => {
@@ -213,32 +214,32 @@ fn requests(
                         last_time = time;
                         json!({ "action": action, "time": time, "plan_age_s": age_s })
                     }
-                    Err(e) => json!({ "error": e }),
+                    Err(e) => json!({ "error": e.to_string() }),
                 }
             }
-            Err(e) => json!({ "error": e }),
+            Err(e) => json!({ "error": e.to_string() }),
         };
         line.clear();
-        writeln!(writer, "{reply}").map_err(|e| e.to_string())?;
+        writeln!(writer, "{reply}")?;
     }
 }
 
 /// The state a request line holds, checked against the model's sizes and the client's clock.
-fn parse(text: &str, (nq, nv, na): (usize, usize, usize), last_time: f64) -> Result<State, String> {
-    let request: Request = serde_json::from_str(text).map_err(|e| format!("not a state: {e}"))?;
+fn parse(text: &str, (nq, nv, na): (usize, usize, usize), last_time: f64) -> anyhow::Result<State> {
+    let request: Request = serde_json::from_str(text).map_err(|e| anyhow::anyhow!("not a state: {e}"))?;
     for (name, values, n) in [("qpos", &request.qpos, nq), ("qvel", &request.qvel, nv), ("act", &request.act, na)] {
         if values.len() != n {
-            return Err(format!("{name} has {} values, the model has {n}", values.len()));
+            return Err(anyhow::anyhow!("{name} has {} values, the model has {n}", values.len()));
         }
         if let Some(i) = values.iter().position(|v| !v.is_finite()) {
-            return Err(format!("{name}[{i}] is not a finite number"));
+            return Err(anyhow::anyhow!("{name}[{i}] is not a finite number"));
         }
     }
     if !request.time.is_finite() {
-        return Err("time is not a finite number".into());
+        return Err(anyhow::anyhow!("time is not a finite number"));
     }
     if request.time < last_time {
-        return Err(format!("time went backwards: {} after {last_time}", request.time));
+        return Err(anyhow::anyhow!("time went backwards: {} after {last_time}", request.time));
     }
     Ok(State {
         time: request.time,

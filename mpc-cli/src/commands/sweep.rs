@@ -57,7 +57,7 @@ impl SweepArgs {
     }
 }
 
-pub fn run(args: &SweepArgs) -> Result<(), String> {
+pub fn run(args: &SweepArgs) -> anyhow::Result<()> {
     let prepared = SweepGrid::prepare(&args.tasks, &args.episode, &args.methods, &args.seeds)?;
     if args.sharded() {
         let shard = args.shard.unwrap_or(ShardArg::Fixed { index: 0, count: 1 });

@@ -21,9 +21,11 @@ pub struct ShardOutput<'a> {
     pub resume: Option<&'a Path>,
 }
 
-pub fn run(args: &ShardOutput<'_>, realtime: bool, prepared: &SweepGrid) -> Result<(), String> {
+pub fn run(args: &ShardOutput<'_>, realtime: bool, prepared: &SweepGrid) -> anyhow::Result<()> {
     if realtime {
-        return Err("--realtime episodes are not bitwise repeatable: they cannot be sharded or merged".into());
+        return Err(anyhow::anyhow!(
+            "--realtime episodes are not bitwise repeatable: they cannot be sharded or merged"
+        ));
     }
     let grid = &prepared.grid;
     let (index, count) = args.shard.resolve(|name| std::env::var(name).ok())?;
@@ -67,16 +69,16 @@ pub fn run(args: &ShardOutput<'_>, realtime: bool, prepared: &SweepGrid) -> Resu
 
 /// The cells of `grid` that `dir`'s shard files already hold whole lines of. Lines of
 /// another grid there are an error: the folder belongs to another sweep.
-fn complete_cells(dir: &Path, grid: &Grid) -> Result<HashSet<usize>, String> {
+fn complete_cells(dir: &Path, grid: &Grid) -> anyhow::Result<HashSet<usize>> {
     if !dir.is_dir() {
-        return Err(format!("--resume {}: no such folder", dir.display()));
+        return Err(anyhow::anyhow!("--resume {}: no such folder", dir.display()));
     }
     let found = store::read(&store::shard_files(&[dir.to_path_buf()])?)?.found;
     let cells = grid.spec.cells();
     let mut done = HashSet::new();
     for f in &found {
         if f.line.grid != grid.id || cells.get(f.line.cell) != Some(&f.line.named_cell()) {
-            return Err(format!(
+            return Err(anyhow::anyhow!(
                 "--resume {}: {} is a line of another grid ({}...); resume with the flags that made it, or into another folder",
                 dir.display(),
                 f.place(),

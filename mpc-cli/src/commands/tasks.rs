@@ -8,7 +8,7 @@ use clap::Args as ClapArgs;
 pub struct TasksArgs {}
 
 /// `mpc tasks`: each task's name, its defaults and what success means.
-pub fn run(_: &TasksArgs) -> Result<(), String> {
+pub fn run(_: &TasksArgs) -> anyhow::Result<()> {
     let width = mpc_core::TaskName::ALL.iter().map(|t| t.name().len()).max().unwrap_or(0);
     for task in mpc_core::TaskName::ALL {
         outln!("{}", line(task.name(), &task.defaults(), task.summary(), width));
@@ -19,7 +19,7 @@ pub fn run(_: &TasksArgs) -> Result<(), String> {
     outln!("task files shipped inside the binary (mpc-core/tasks/; --task-file takes your own):");
     let width = mpc_core::SHIPPED.iter().map(|s| s.name.len()).max().unwrap_or(0).max(width);
     for shipped in mpc_core::SHIPPED {
-        let err = |e: mpc_core::Error| e.to_string();
+        let err = anyhow::Error::from;
         let model = shipped.model().map_err(err)?;
         let task = shipped.file().and_then(|f| f.build(&model)).map_err(err)?;
         outln!("{}", line(shipped.name, &task.defaults().map_err(err)?, &task.description, width));

@@ -128,12 +128,13 @@ impl EpisodeArgs {
             Some(name) => Ok(name.defaults()),
             None => {
                 let loaded = task.load(self.model.as_deref())?;
-                let defaults = loaded.task.defaults().map_err(|e| e.to_string());
+                let defaults = loaded.task.defaults();
                 self.loaded = Some(Arc::new(loaded));
-                defaults
+                Ok(defaults?)
             }
         });
-        self.defaults = Some(defaults);
+        // kept as its message: the flags are cloned for every cell of a sweep
+        self.defaults = Some(defaults.map_err(|e| e.to_string()));
     }
 
     /// The episode's length: `--steps`, else the task's own (the cartpole's when the
@@ -151,28 +152,28 @@ impl EpisodeArgs {
     }
 
     /// The task `--task` or `--task-file` names; an unknown name is an error that lists the known ones.
-    pub fn task_choice(&self) -> Result<TaskChoice, String> {
+    pub fn task_choice(&self) -> anyhow::Result<TaskChoice> {
         TaskChoice::of(&self.task, self.task_file.as_deref())
     }
 
     /// The task's own defaults: the episode length and the planner's settings; a task
     /// file that cannot be read or whose `[planner]` is wrong is the error.
-    pub fn task_defaults(&self) -> Result<TaskDefaults, String> {
+    pub fn task_defaults(&self) -> anyhow::Result<TaskDefaults> {
         match &self.defaults {
-            Some(resolved) => resolved.clone(),
+            Some(resolved) => resolved.clone().map_err(anyhow::Error::msg),
             None => self.task_choice()?.defaults(self.model.as_deref()),
         }
     }
 
     /// The planner's own physics: the task's (a task file's `plan-*` keys), changed by
     /// `--plan-timestep`, `--plan-cone` and `--plan-impratio`.
-    pub fn plan_physics(&self) -> Result<PlanPhysics, String> {
+    pub fn plan_physics(&self) -> anyhow::Result<PlanPhysics> {
         Ok(self.physics.or(self.task_defaults()?.physics))
     }
 
     /// The method `--method` names, else the task's own (a task file's `[planner] method`;
     /// CEM, the chapter's, for every built-in task).
-    pub fn method(&self, given: Option<Method>) -> Result<Method, String> {
+    pub fn method(&self, given: Option<Method>) -> anyhow::Result<Method> {
         Ok(match given {
             Some(method) => method,
             None => self.task_defaults()?.config.method,

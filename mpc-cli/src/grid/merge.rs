@@ -29,7 +29,7 @@ fn some_of(names: &[String], n: usize) -> String {
 }
 
 /// The grid `store` holds, checked whole; `mixed_builds` lets lines of different builds through.
-pub fn merge(store: &Store, mixed_builds: bool) -> Result<Merged<'_>, String> {
+pub fn merge(store: &Store, mixed_builds: bool) -> anyhow::Result<Merged<'_>> {
     let mut problems: Vec<String> = store.flaws.iter().map(|f| f.to_string()).collect();
     let mut grids: BTreeMap<&str, Vec<&Found>> = BTreeMap::new();
     store.found.iter().for_each(|f| grids.entry(f.line.grid.as_str()).or_default().push(f));
@@ -49,7 +49,7 @@ pub fn merge(store: &Store, mixed_builds: bool) -> Result<Merged<'_>, String> {
         if problems.is_empty() {
             problems.push("no shard lines".into());
         }
-        return Err(refusal(problems));
+        return Err(anyhow::Error::msg(refusal(problems)));
     };
     let spec = lines[0].line.spec.clone();
     let wanted = spec.cells();
@@ -108,7 +108,7 @@ pub fn merge(store: &Store, mixed_builds: bool) -> Result<Merged<'_>, String> {
         ));
     }
     if !problems.is_empty() {
-        return Err(refusal(problems));
+        return Err(anyhow::Error::msg(refusal(problems)));
     }
     Ok(Merged { spec, grid: grid.to_string(), cells, builds, cpus })
 }
@@ -171,7 +171,7 @@ mod tests {
     }
 
     fn refusal(store: &Store) -> String {
-        merge(store, false).map(|_| ()).expect_err("the merge went through")
+        merge(store, false).map(|_| ()).expect_err("the merge went through").to_string()
     }
 
     #[test]

@@ -12,15 +12,15 @@ pub enum ShardArg {
 }
 
 /// `--shard I/N` (0 <= I < N) or `--shard slurm`.
-pub fn parse_shard(s: &str) -> Result<ShardArg, String> {
+pub fn parse_shard(s: &str) -> anyhow::Result<ShardArg> {
     if s == "slurm" {
         return Ok(ShardArg::Slurm);
     }
-    let (i, n) = s.split_once('/').ok_or_else(|| format!("`{s}` is not I/N (e.g. 0/4) or `slurm`"))?;
-    let num = |t: &str| t.trim().parse::<usize>().map_err(|e| format!("`{t}` in `{s}` is not a count: {e}"));
+    let (i, n) = s.split_once('/').ok_or_else(|| anyhow::anyhow!("`{s}` is not I/N (e.g. 0/4) or `slurm`"))?;
+    let num = |t: &str| t.trim().parse::<usize>().map_err(|e| anyhow::anyhow!("`{t}` in `{s}` is not a count: {e}"));
     let (index, count) = (num(i)?, num(n)?);
     if index >= count {
-        return Err(format!("shard {index} of {count}: I counts from 0 and must be below N"));
+        return Err(anyhow::anyhow!("shard {index} of {count}: I counts from 0 and must be below N"));
     }
     Ok(ShardArg::Fixed { index, count })
 }
@@ -29,22 +29,22 @@ impl ShardArg {
     /// `(I, N)`, reading Slurm's variables through `env` for `slurm`. A job array that does
     /// not number its tasks 0, 1, ..., N-1 (`--array=0-K`) is refused: its IDs would not
     /// name the slices.
-    pub fn resolve(self, env: impl Fn(&str) -> Option<String>) -> Result<(usize, usize), String> {
+    pub fn resolve(self, env: impl Fn(&str) -> Option<String>) -> anyhow::Result<(usize, usize)> {
         let (index, count) = match self {
             ShardArg::Fixed { index, count } => return Ok((index, count)),
             ShardArg::Slurm => ("SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT"),
         };
-        let var = |name: &str| -> Result<usize, String> {
+        let var = |name: &str| -> anyhow::Result<usize> {
             let value = env(name).ok_or_else(|| {
-                format!("--shard slurm needs {name}, which Slurm sets in a job array's tasks (sbatch --array=0-K); it is not set")
+                anyhow::anyhow!("--shard slurm needs {name}, which Slurm sets in a job array's tasks (sbatch --array=0-K); it is not set")
             })?;
-            value.trim().parse().map_err(|e| format!("{name}=`{value}` is not a count: {e}"))
+            value.trim().parse().map_err(|e| anyhow::anyhow!("{name}=`{value}` is not a count: {e}"))
         };
         let (i, n) = (var(index)?, var(count)?);
         let step_ok = env("SLURM_ARRAY_TASK_STEP").is_none_or(|s| s.trim() == "1");
         let min_ok = env("SLURM_ARRAY_TASK_MIN").is_none_or(|s| s.trim() == "0");
         if i >= n || !step_ok || !min_ok {
-            return Err(format!(
+            return Err(anyhow::anyhow!(
                 "--shard slurm: task {i} of an array of {n} tasks; number the array 0, 1, ..., N-1 (sbatch --array=0-{})",
                 n.max(1) - 1
             ));
@@ -91,17 +91,17 @@ mod tests {
 
     #[test]
     fn the_flag_and_slurms_variables() {
-        assert_eq!(parse_shard("2/4"), Ok(ShardArg::Fixed { index: 2, count: 4 }));
-        assert!(parse_shard("4/4").unwrap_err().contains("below N"));
+        assert_eq!(parse_shard("2/4").unwrap(), ShardArg::Fixed { index: 2, count: 4 });
+        assert!(parse_shard("4/4").unwrap_err().to_string().contains("below N"));
         assert!(parse_shard("x").is_err());
         let env = |vars: &'static [(&'static str, &'static str)]| {
             move |k: &str| vars.iter().find(|(n, _)| *n == k).map(|(_, v)| v.to_string())
         };
         let ok = env(&[("SLURM_ARRAY_TASK_ID", "3"), ("SLURM_ARRAY_TASK_COUNT", "4"), ("SLURM_ARRAY_TASK_MIN", "0")]);
-        assert_eq!(ShardArg::Slurm.resolve(ok), Ok((3, 4)));
-        let unset = ShardArg::Slurm.resolve(env(&[])).unwrap_err();
+        assert_eq!(ShardArg::Slurm.resolve(ok).unwrap(), (3, 4));
+        let unset = ShardArg::Slurm.resolve(env(&[])).unwrap_err().to_string();
         assert!(unset.contains("SLURM_ARRAY_TASK_ID") && unset.contains("not set"), "{unset}");
         let from_one = env(&[("SLURM_ARRAY_TASK_ID", "4"), ("SLURM_ARRAY_TASK_COUNT", "4")]);
-        assert!(ShardArg::Slurm.resolve(from_one).unwrap_err().contains("--array=0-3"));
+        assert!(ShardArg::Slurm.resolve(from_one).unwrap_err().to_string().contains("--array=0-3"));
     }
 }

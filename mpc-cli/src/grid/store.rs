@@ -50,11 +50,12 @@ pub struct Store {
 }
 
 /// The shard files `paths` name: each folder's `*.jsonl` files (sorted by name), each file itself.
-pub fn shard_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
+pub fn shard_files(paths: &[PathBuf]) -> anyhow::Result<Vec<PathBuf>> {
     let mut files = Vec::new();
     for path in paths {
         if path.is_dir() {
-            let entries = std::fs::read_dir(path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            let entries =
+                std::fs::read_dir(path).map_err(|e| anyhow::anyhow!("cannot read {}: {e}", path.display()))?;
             let mut here: Vec<PathBuf> = entries
                 .filter_map(|e| e.ok().map(|e| e.path()))
                 .filter(|p| p.is_file() && p.extension().is_some_and(|x| x == "jsonl"))
@@ -64,17 +65,17 @@ pub fn shard_files(paths: &[PathBuf]) -> Result<Vec<PathBuf>, String> {
         } else if path.is_file() {
             files.push(path.clone());
         } else {
-            return Err(format!("{}: no such file or folder", path.display()));
+            return Err(anyhow::anyhow!("{}: no such file or folder", path.display()));
         }
     }
     Ok(files)
 }
 
 /// Reads every line of `files`.
-pub fn read(files: &[PathBuf]) -> Result<Store, String> {
+pub fn read(files: &[PathBuf]) -> anyhow::Result<Store> {
     let mut store = Store::default();
     for file in files {
-        let text = std::fs::read_to_string(file).map_err(|e| format!("cannot read {}: {e}", file.display()))?;
+        let text = std::fs::read_to_string(file).map_err(|e| anyhow::anyhow!("cannot read {}: {e}", file.display()))?;
         let whole = text.ends_with('\n');
         let lines: Vec<&str> = text.lines().collect();
         for (i, line) in lines.iter().enumerate() {
@@ -94,13 +95,13 @@ pub fn read(files: &[PathBuf]) -> Result<Store, String> {
 
 /// Cuts a truncated last line off `path` (everything after its last newline); a missing
 /// file is left missing. Returns whether there was one.
-pub fn cut_truncated_tail(path: &Path) -> Result<bool, String> {
+pub fn cut_truncated_tail(path: &Path) -> anyhow::Result<bool> {
     let Ok(bytes) = std::fs::read(path) else { return Ok(false) };
     if bytes.is_empty() || bytes.ends_with(b"\n") {
         return Ok(false);
     }
     let keep = bytes.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1);
-    let err = |e: std::io::Error| format!("cannot cut the truncated last line off {}: {e}", path.display());
+    let err = |e: std::io::Error| anyhow::anyhow!("cannot cut the truncated last line off {}: {e}", path.display());
     let file = OpenOptions::new().write(true).open(path).map_err(err)?;
     file.set_len(keep as u64).map_err(err)?;
     file.sync_data().map_err(err)?;

@@ -14,9 +14,9 @@ pub enum ShardOut {
 impl ShardOut {
     /// `--out FILE` (`append`: after `--resume`, keeping the lines there, a truncated last
     /// one cut off first), or stdout.
-    pub fn open(out: Option<&Path>, append: bool) -> Result<ShardOut, String> {
+    pub fn open(out: Option<&Path>, append: bool) -> anyhow::Result<ShardOut> {
         let Some(path) = out else { return Ok(ShardOut::Stdout) };
-        let err = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
+        let err = |e: std::io::Error| anyhow::anyhow!("cannot write {}: {e}", path.display());
         if append {
             super::store::cut_truncated_tail(path)?;
         }
@@ -26,14 +26,14 @@ impl ShardOut {
     }
 
     /// Writes `line` and its newline in one write, then waits until it is on disk.
-    pub fn write_line(&mut self, line: &str) -> Result<(), String> {
+    pub fn write_line(&mut self, line: &str) -> anyhow::Result<()> {
         match self {
             ShardOut::Stdout => {
                 outln!("{line}");
                 Ok(())
             }
             ShardOut::File { path, file } => {
-                let err = |e: std::io::Error| format!("cannot write {}: {e}", path.display());
+                let err = |e: std::io::Error| anyhow::anyhow!("cannot write {}: {e}", path.display());
                 file.write_all(format!("{line}\n").as_bytes()).map_err(err)?;
                 file.sync_data().map_err(err)
             }

@@ -63,7 +63,7 @@ pub fn layout(panels: Panels) -> Blueprint {
 }
 
 /// Sends `blueprint` with the recording, as the layout it opens to and returns to on reset.
-pub fn send(rec: &RecordingStream, blueprint: &Blueprint) -> Result<(), String> {
+pub fn send(rec: &RecordingStream, blueprint: &Blueprint) -> anyhow::Result<()> {
     let activation = BlueprintActivation { make_active: true, make_default: true };
-    blueprint.send(rec, activation).map_err(|e| format!("cannot write the recording's layout: {e}"))
+    blueprint.send(rec, activation).map_err(|e| anyhow::anyhow!("cannot write the recording's layout: {e}"))
 }

@@ -35,7 +35,7 @@ pub fn log_geoms<'a>(
     base: &str,
     geoms: impl IntoIterator<Item = (&'a Geom, Pose)>,
     is_static: bool,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let (mut boxes, mut ellipsoids, mut capsules, mut cylinders) =
         (Batch::default(), Batch::default(), Batch::default(), Batch::default());
     for (geom, (pos, quat)) in geoms {
@@ -71,7 +71,7 @@ pub fn log_geoms<'a>(
     let log = |path: &str, archetype: &dyn rerun::AsComponents| {
         let path = format!("{base}/{path}");
         let logged = if is_static { rec.log_static(path, archetype) } else { rec.log(path, archetype) };
-        logged.map_err(|e| format!("cannot write the recording: {e}"))
+        logged.map_err(|e| anyhow::anyhow!("cannot write the recording: {e}"))
     };
     if !boxes.centers.is_empty() {
         log(

@@ -41,7 +41,7 @@ impl<'a> LiveView<'a> {
         threshold: f64,
         nu: usize,
         scene: Option<Scene>,
-    ) -> Result<Self, String> {
+    ) -> anyhow::Result<Self> {
         rec.set_log_time_enabled(false);
         let panels = Panels {
             progress: progress_path(task),
@@ -67,7 +67,8 @@ impl Observer for LiveView<'_> {
     fn on_step(&mut self, step: usize, record: &StepRecord) {
         if self.error.is_none() {
             self.rec.set_time_sequence("step", step as i64);
-            self.error = log_step(self.rec, self.task, self.threshold, self.scene.as_ref(), record).err();
+            self.error =
+                log_step(self.rec, self.task, self.threshold, self.scene.as_ref(), record).err().map(|e| e.to_string());
             if self.error.is_none() && step == self.steps_sent {
                 self.steps_sent += 1;
             }

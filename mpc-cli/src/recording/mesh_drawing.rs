@@ -22,7 +22,7 @@ pub fn log_meshes<'a>(
     base: &str,
     geoms: impl IntoIterator<Item = &'a Geom>,
     meshes: &[Mesh],
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let drawn = geoms.into_iter().filter_map(|g| mesh_of(g, meshes).map(|m| (g, m)));
     for (k, (geom, mesh)) in drawn.enumerate() {
         let [r, g, b, a] = geom.rgba.map(|c| (c.clamp(0.0, 1.0) * 255.0).round() as u8);
@@ -30,7 +30,8 @@ pub fn log_meshes<'a>(
             .with_triangle_indices(mesh.triangles.iter().copied())
             .with_vertex_normals(vertex_normals(mesh))
             .with_albedo_factor(Rgba32::from_unmultiplied_rgba(r, g, b, a));
-        rec.log_static(mesh_path(base, k), &archetype).map_err(|e| format!("cannot write the recording: {e}"))?;
+        rec.log_static(mesh_path(base, k), &archetype)
+            .map_err(|e| anyhow::anyhow!("cannot write the recording: {e}"))?;
     }
     Ok(())
 }
@@ -42,7 +43,7 @@ pub fn log_mesh_poses<'a>(
     base: &str,
     geoms: impl IntoIterator<Item = (&'a Geom, Pose)>,
     is_static: bool,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let posed = geoms.into_iter().filter(|(g, _)| matches!(g.shape, GeomShape::Mesh(_)));
     for (k, (_, (pos, quat))) in posed.enumerate() {
         let [w, x, y, z] = quat.map(|q| q as f32);
@@ -50,7 +51,7 @@ pub fn log_mesh_poses<'a>(
             Transform3D::from_translation_rotation(pos.map(|p| p as f32), Quaternion::from_xyzw([x, y, z, w]));
         let path = mesh_path(base, k);
         let logged = if is_static { rec.log_static(path, &transform) } else { rec.log(path, &transform) };
-        logged.map_err(|e| format!("cannot write the recording: {e}"))?;
+        logged.map_err(|e| anyhow::anyhow!("cannot write the recording: {e}"))?;
     }
     Ok(())
 }

@@ -18,8 +18,8 @@ pub(super) const FAINT: Color = Color(rerun::datatypes::Rgba32(0x96969630));
 /// Half the width of the 2-D scene's frame, m.
 const FRAME_HALF_WIDTH: f32 = 4.5;
 
-pub(super) fn err(e: impl std::fmt::Display) -> String {
-    format!("cannot write the recording: {e}")
+pub(super) fn err(e: impl std::fmt::Display) -> anyhow::Error {
+    anyhow::anyhow!("cannot write the recording: {e}")
 }
 
 /// Rerun's 2-D views put y down: flip z so that up is up.
@@ -52,7 +52,7 @@ pub(super) fn log_series_styles(
     task: Option<TaskName>,
     threshold: f64,
     nu: usize,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let progress = progress_path(task);
     let threshold_name =
         if task == Some(TaskName::Cartpole) { "upright (cos 0.9)".into() } else { format!("threshold ({threshold})") };
@@ -73,7 +73,7 @@ pub(super) fn log_series_styles(
 }
 
 /// The cartpole scene's fixed parts: the rail in 2-D and 3-D, and the 2-D frame.
-pub(super) fn log_cartpole_statics(rec: &RecordingStream) -> Result<(), String> {
+pub(super) fn log_cartpole_statics(rec: &RecordingStream) -> anyhow::Result<()> {
     rec.log_static("scene3d", &ViewCoordinates::RIGHT_HAND_Z_UP()).map_err(err)?;
     rec.log_static("scene/rail", &LineStrips2D::new([[[-4.0f32, 0.0], [4.0, 0.0]]]).with_colors([GREY]))
         .map_err(err)?;
@@ -90,7 +90,7 @@ pub(super) fn log_cartpole_statics(rec: &RecordingStream) -> Result<(), String> 
     Ok(())
 }
 
-pub(super) fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> Result<(), String> {
+pub(super) fn log_scene(rec: &RecordingStream, scene: &Scene, qpos: &[f64]) -> anyhow::Result<()> {
     let (x, tip) = (scene.cart_x(qpos), scene.tip(qpos));
     rec.log("scene/cart", &Boxes2D::from_centers_and_half_sizes([(x as f32, 0.0)], [(0.2, 0.1)]).with_colors([BLUE]))
         .map_err(err)?;
@@ -114,7 +114,7 @@ pub(super) fn log_step(
     threshold: f64,
     scene: Option<&Scene>,
     r: &StepRecord,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let progress = progress_path(task);
     rec.log(format!("{progress}/mpc"), &Scalars::single(r.progress)).map_err(err)?;
     rec.log(format!("{progress}/threshold"), &Scalars::single(threshold)).map_err(err)?;

@@ -37,7 +37,7 @@ pub struct RunData<'a> {
     pub estimates: Option<(Vec<&'static str>, Vec<Vec<f64>>)>,
 }
 
-fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), String> {
+fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> anyhow::Result<()> {
     let nu = data.mpc.steps.first().map_or(1, |s| s.action.len());
     log_series_styles(rec, data.task, data.threshold, nu)?;
     if let Some((scene, _)) = &data.model_scene {
@@ -53,7 +53,7 @@ fn log_static_styles(rec: &RecordingStream, data: &RunData<'_>) -> Result<(), St
     Ok(())
 }
 
-fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), String> {
+fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> anyhow::Result<()> {
     let start = flat(scene.tip(&fan.start_qpos));
     let strip = |path: &ndarray::Array2<f64>| -> Vec<[f32; 2]> {
         std::iter::once(start).chain(path.outer_iter().map(|q| flat(scene.tip(q.as_slice().unwrap())))).collect()
@@ -68,14 +68,14 @@ fn log_fan(rec: &RecordingStream, scene: &Scene, fan: &StepFan) -> Result<(), St
     Ok(())
 }
 
-fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) -> Result<(), String> {
+fn log_model_scene(rec: &RecordingStream, scene: &ModelScene, poses: &[Pose]) -> anyhow::Result<()> {
     let posed = || scene.moving.iter().map(|(g, _)| g).zip(poses.iter().copied());
     log_geoms(rec, "scene3d/bodies", posed(), false)?;
     log_mesh_poses(rec, "scene3d/bodies", posed(), false)
 }
 
 /// Writes the whole recording to `file`'s temporary path, then renames it into place.
-pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> Result<(), String> {
+pub fn write(file: PendingFile, app_id: &'static str, data: &RunData<'_>) -> anyhow::Result<()> {
     let rec = RecordingStreamBuilder::new(app_id).save(file.temp_path()).map_err(err)?;
     log_all(&rec, data, None)?;
     // The footer is written when the last handle drops: flush, drop, then rename.
@@ -89,13 +89,13 @@ const VIEWER_TIMEOUT: Duration = Duration::from_secs(10);
 
 /// A stream to a viewer, opened before the episode so a bad address fails at once:
 /// `--connect URL` (a running viewer) or `--spawn` (start one, then connect).
-pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Result<Option<RecordingStream>, String> {
+pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> anyhow::Result<Option<RecordingStream>> {
     let builder = RecordingStreamBuilder::new(app_id);
     let rec = match (connect, spawn) {
         (Some(url), _) => {
-            builder.connect_grpc_opts(url).map_err(|e| format!("cannot connect to the viewer at {url}: {e}"))?
+            builder.connect_grpc_opts(url).map_err(|e| anyhow::anyhow!("cannot connect to the viewer at {url}: {e}"))?
         }
-        (None, true) => builder.spawn().map_err(|e| format!("cannot start a viewer (`rerun` on PATH): {e}"))?,
+        (None, true) => builder.spawn().map_err(|e| anyhow::anyhow!("cannot start a viewer (`rerun` on PATH): {e}"))?,
         (None, false) => return Ok(None),
     };
     Ok(Some(rec))
@@ -104,7 +104,7 @@ pub fn viewer(app_id: &'static str, connect: Option<&str>, spawn: bool) -> Resul
 /// Logs the whole recording to a viewer's stream, less what a live view on that stream
 /// already `sent` (its layout, if it is the same, and its steps), and waits (at most ten
 /// seconds) until the viewer has it.
-pub fn send(rec: RecordingStream, data: &RunData<'_>, sent: Option<&Sent>, to: &str) -> Result<(), String> {
+pub fn send(rec: RecordingStream, data: &RunData<'_>, sent: Option<&Sent>, to: &str) -> anyhow::Result<()> {
     log_all(&rec, data, sent)?;
     match rec.flush_with_timeout(VIEWER_TIMEOUT) {
         Ok(()) => Ok(()),
@@ -113,7 +113,7 @@ pub fn send(rec: RecordingStream, data: &RunData<'_>, sent: Option<&Sent>, to: &
             // waits for that viewer without end (seen once in CI: a 9-minute hang). The
             // run is about to exit with this error: leave the stream to the exit.
             std::mem::forget(rec);
-            Err(format!("the viewer at {to} did not take the recording: {e}"))
+            Err(anyhow::anyhow!("the viewer at {to} did not take the recording: {e}"))
         }
     }
 }
@@ -130,7 +130,7 @@ fn panels(data: &RunData<'_>) -> Panels {
 
 /// Everything a recording holds: the layout, the styles, the summary and every step;
 /// after a live view, less what that view has `sent` already.
-fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&Sent>) -> Result<(), String> {
+fn log_all(rec: &RecordingStream, data: &RunData<'_>, sent: Option<&Sent>) -> anyhow::Result<()> {
     rec.set_log_time_enabled(false);
     let panels = panels(data);
     if sent.map(|s| s.panels) != Some(panels) {

@@ -101,10 +101,10 @@ fn mid_path(model: &Model, task: &impl Task, episode: &Episode) -> mpc_core::Res
     Ok(data.snapshot())
 }
 
-pub fn run(args: &BenchArgs) -> Result<(), String> {
+pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let choice = TaskChoice::of(&args.task, args.task_file.as_deref())?;
     let chapter = choice.builtin() == Some(TaskName::Cartpole);
-    let err = |e: mpc_core::Error| e.to_string();
+    let err = anyhow::Error::from;
     let setup = Setup::load_task(args.model.as_deref(), &choice)?;
     let defaults = setup.task.defaults().map_err(err)?;
     let setup = setup.with_plan_physics(args.physics.or(defaults.physics))?;
