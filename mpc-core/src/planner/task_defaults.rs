@@ -93,7 +93,10 @@ impl FileTask {
                 return Err(fail(key, *line, format!("not a planner setting (the settings: {known})")));
             }
         }
-        let whole = |m: String| fail("", 0, m);
+        // each key read alone above, so all of them together read too
+        let first = self.planner.first().map_or(0, |p| p.2);
+        let whole =
+            |message: String| Error::TaskFile { file: self.path.clone(), line: first, key: "planner".into(), message };
         let settings = PlannerSettings::read_all(settings).map_err(whole)?;
         let physics = PlanPhysics::read_all(physics).map_err(whole)?;
         let config = settings.over(PlannerConfig::default());
