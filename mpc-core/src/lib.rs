@@ -71,7 +71,7 @@ pub use planner::observer::{Both, Iteration, Observer};
 pub use planner::plan::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update};
 pub use planner::plan_physics::PlanPhysics;
 pub use planner::preset::Preset;
-pub use planner::settings::{PlannerSettings, Settings, Shown, ShownSetting, ShownSettings};
+pub use planner::settings::{PlannerSettings, ReadSettings, Shown, ShownSetting, ShownSettings};
 pub use planner::sim::{rollout_cost, Sim};
 pub use planner::spline::{Interp, Spline};
 pub use planner::task_defaults::TaskDefaults;

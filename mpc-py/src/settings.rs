@@ -2,7 +2,7 @@
 //! is `init_std=`): the task's defaults, then the preset, then every setting given, as
 //! the CLI resolves them. An unknown name or a bad value is one exception saying which.
 
-use mpc_core::{Method, PlannerConfig, PlannerSettings, Preset, Settings as _, TaskDefaults};
+use mpc_core::{Method, PlannerConfig, PlannerSettings, Preset, ReadSettings as _, TaskDefaults};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict, PyFloat, PyInt, PyString};

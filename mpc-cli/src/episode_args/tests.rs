@@ -3,7 +3,7 @@
 //! task's; and a flag given wins over the task's defaults and the preset.
 
 use clap::{CommandFactory, Parser};
-use mpc_core::{Method, NoiseKind, PlanPhysics, PlannerConfig, PlannerSettings, Settings, Shown, TaskName};
+use mpc_core::{Method, NoiseKind, PlanPhysics, PlannerConfig, PlannerSettings, ReadSettings, Shown, TaskName};
 
 use super::EpisodeArgs;
 

@@ -1,5 +1,5 @@
 //! The receding-horizon loop, the no-plan baseline, and the numbers they are judged by;
-//! and the [`Recorder`] every episode runner keeps them with: a runner differs from
+//! and the `Recorder` every episode runner keeps them with: a runner differs from
 //! another only in where each step's action comes from (a plan made now, one made L steps
 //! ago, the agent's thread, a model it re-identifies), the record of what the world did
 //! is this one.

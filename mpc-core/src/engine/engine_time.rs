@@ -3,7 +3,7 @@
 
 use std::time::Duration;
 
-/// Wall time spent inside MuJoCo by one [`Data`] (or summed over several), measured
+/// Wall time spent inside MuJoCo by one [`Data`](crate::engine::data::Data) (or summed over several), measured
 /// around each call: what a benchmark weighs the rest of the work against, on the very
 /// states the work visited.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]

@@ -1,4 +1,4 @@
-//! The planner: [`plan`] with its three methods side by side (`plan.rs`), and what it
+//! The planner: [`plan()`] with its three methods side by side (`plan.rs`), and what it
 //! is made of.
 //!
 //! - `plan.rs`: sample, roll, score, refine; CEM, MPPI and predictive sampling differ
@@ -32,7 +32,7 @@ pub mod warm;
 pub use config::{Method, PlannerConfig};
 pub use plan::{cem_update, elite_indices, mppi_update, mppi_weights, plan, ps_update, CEM_STD_FLOOR};
 pub use plan_physics::PlanPhysics;
-pub use settings::{PlannerSettings, Settings};
+pub use settings::{PlannerSettings, ReadSettings};
 pub use sim::{rollout_cost, Sim};
 pub use task_defaults::TaskDefaults;
 pub use warm::{shift_mean, Plan, WarmStart};

@@ -11,7 +11,7 @@
 use crate::engine::model::Model;
 use crate::engine::options::Cone;
 use crate::error::{Error, Result};
-use crate::planner::settings::read::{self, Settings};
+use crate::planner::settings::read::{self, ReadSettings};
 
 /// What the planner's copy of the model changes from the world's; `None` keeps the world's.
 /// A task file's `plan-*` keys, and the CLI's `--plan-*` flags, as [`PlannerSettings`] is.
@@ -41,7 +41,7 @@ pub struct PlanPhysics {
     pub impratio: Option<f64>,
 }
 
-impl Settings for PlanPhysics {}
+impl ReadSettings for PlanPhysics {}
 
 impl PlanPhysics {
     /// These changes over `base`'s (a task's own): each one given here wins.

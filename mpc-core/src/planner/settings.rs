@@ -3,12 +3,14 @@
 //! keyword arguments (serde, kebab-case: `init-std`, `init_std=`) and the CLI's flags
 //! (clap, with the `clap` feature: `--init-std`); its doc comments are the flags' help.
 //!
-//! A run's settings resolve in one place, [`TaskDefaults::planner`]: the task's own
+//! A run's settings resolve in one place, [`TaskDefaults::planner`] (`task_defaults.rs`): the task's own
 //! defaults, then a preset, then every setting given. A new setting is a field of
 //! [`PlannerConfig`] (`config.rs`: its default and validation) and one here, with its
 //! line in [`PlannerSettings::over`] and in the report ([`PlannerConfig::shown`]): two
 //! files. Flags, task-file keys, Python's keyword arguments, the JSON and the table
 //! follow.
+//!
+//! [`TaskDefaults::planner`]: crate::planner::task_defaults::TaskDefaults::planner
 
 use serde::Deserialize;
 
@@ -16,12 +18,11 @@ use crate::planner::config::{Derivatives, Method, PlannerConfig, StdScale};
 use crate::planner::noise::kind::NoiseKind;
 use crate::planner::preset::Preset;
 use crate::planner::spline::Interp;
-use crate::planner::task_defaults::TaskDefaults;
 
 pub mod read;
 mod shown;
 
-pub use read::Settings;
+pub use read::ReadSettings;
 pub use shown::{Shown, ShownSetting, ShownSettings};
 
 /// The planner's settings a run changes; each `None` keeps the task's own (or the
@@ -121,17 +122,7 @@ impl PlannerSettings {
     }
 }
 
-impl Settings for PlannerSettings {}
-
-impl TaskDefaults {
-    /// The planner's settings of a run: these defaults, changed by `preset`, then by
-    /// every setting `given` (its method too, else the task's own). Not yet validated:
-    /// [`PlannerConfig::validate`].
-    pub fn planner(&self, preset: Option<Preset>, given: &PlannerSettings) -> PlannerConfig {
-        let base = PlannerConfig { method: given.method.unwrap_or(self.config.method), ..self.config.clone() };
-        given.over(preset.map_or(base.clone(), |p| p.apply(base)))
-    }
-}
+impl ReadSettings for PlannerSettings {}
 
 impl PlannerConfig {
     /// Every setting but the method, and the preset it started from, as the report
@@ -172,6 +163,7 @@ impl PlannerConfig {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::planner::task_defaults::TaskDefaults;
 
     #[test]
     fn a_setting_given_wins_over_the_preset_and_the_preset_over_the_tasks() {

@@ -5,7 +5,8 @@
 use crate::error::{Error, Result};
 use crate::planner::config::PlannerConfig;
 use crate::planner::plan_physics::PlanPhysics;
-use crate::planner::settings::{PlannerSettings, Settings};
+use crate::planner::preset::Preset;
+use crate::planner::settings::{PlannerSettings, ReadSettings};
 use crate::task::any::AnyTask;
 use crate::task::builtin::TaskName;
 use crate::task::file::file_task::FileTask;
@@ -25,6 +26,16 @@ impl TaskDefaults {
     /// `steps` control steps with `config`, planning through the world's physics.
     pub fn new(steps: usize, config: PlannerConfig) -> TaskDefaults {
         TaskDefaults { steps, config, physics: PlanPhysics::default() }
+    }
+}
+
+impl TaskDefaults {
+    /// The planner's settings of a run: these defaults, changed by `preset`, then by
+    /// every setting `given` (its method too, else the task's own). Not yet validated:
+    /// [`PlannerConfig::validate`].
+    pub fn planner(&self, preset: Option<Preset>, given: &PlannerSettings) -> PlannerConfig {
+        let base = PlannerConfig { method: given.method.unwrap_or(self.config.method), ..self.config.clone() };
+        given.over(preset.map_or(base.clone(), |p| p.apply(base)))
     }
 }
 

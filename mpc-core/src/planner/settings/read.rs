@@ -12,14 +12,14 @@ use crate::error::Error;
 
 /// A struct of settings read by name: its names, and one setting or many read from
 /// values, a bad one refused with a message saying what it must be.
-pub trait Settings: DeserializeOwned {
+pub trait ReadSettings: DeserializeOwned {
     /// The settings' names, as a task file writes them (kebab-case), in declaration order.
     fn names() -> &'static [&'static str] {
         serde_aux::serde_introspection::serde_introspect::<Self>()
     }
 
     /// The settings `entries` give, every other one `None`; the first bad value, or a
-    /// name that is not one of [`Settings::names`], is the error's message.
+    /// name that is not one of [`ReadSettings::names`], is the error's message.
     fn read_all(entries: impl IntoIterator<Item = (String, toml::Value)>) -> Result<Self, String> {
         toml::Value::Table(entries.into_iter().collect())
             .try_into()
