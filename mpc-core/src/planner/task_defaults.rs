@@ -27,9 +27,7 @@ impl TaskDefaults {
     pub fn new(steps: usize, config: PlannerConfig) -> TaskDefaults {
         TaskDefaults { steps, config, physics: PlanPhysics::default() }
     }
-}
 
-impl TaskDefaults {
     /// The planner's settings of a run: these defaults, changed by `preset`, then by
     /// every setting `given` (its method too, else the task's own). Not yet validated:
     /// [`PlannerConfig::validate`].
@@ -75,7 +73,7 @@ impl TaskName {
 
 /// The `[planner]` keys a task file may set: the CLI's flag names, the planner's
 /// settings ([`PlannerSettings`]) and then its physics ([`PlanPhysics`]).
-pub fn task_file_planner_keys() -> Vec<&'static str> {
+fn task_file_planner_keys() -> Vec<&'static str> {
     PlannerSettings::names().iter().chain(PlanPhysics::names()).copied().collect()
 }
 
