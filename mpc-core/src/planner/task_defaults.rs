@@ -102,25 +102,18 @@ impl FileTask {
                 return Err(fail(key, *line, format!("not a planner setting (the settings: {known})")));
             }
         }
-        // each key read alone above, so all of them together read too
+        // each key read alone above, so all of them together read too; what is wrong with
+        // the table as a whole is named at its first line
         let first = self.planner.first().map_or(0, |p| p.2);
         let whole =
             |message: String| Error::TaskFile { file: self.path.clone(), line: first, key: "planner".into(), message };
         let settings = PlannerSettings::read_all(settings).map_err(whole)?;
         let physics = PlanPhysics::read_all(physics).map_err(whole)?;
         let config = settings.over(PlannerConfig::default());
-        config.validate().map_err(|e| Error::TaskFile {
-            file: self.path.clone(),
-            line: self.planner.first().map_or(0, |p| p.2),
-            key: "planner".into(),
-            message: e.to_string(),
-        })?;
-        physics.frame_skip(self.model.timestep(), self.frame_skip).map_err(|e| Error::TaskFile {
-            file: self.path.clone(),
-            line: self.planner.iter().find(|p| p.0 == "plan-timestep").map_or(0, |p| p.2),
-            key: "planner.plan-timestep".into(),
-            message: e.to_string(),
-        })?;
+        config.validate().map_err(|e| whole(e.to_string()))?;
+        let timestep_line = self.planner.iter().find(|p| p.0 == "plan-timestep").map_or(0, |p| p.2);
+        (physics.frame_skip(self.model.timestep(), self.frame_skip))
+            .map_err(|e| fail("plan-timestep", timestep_line, e.to_string()))?;
         Ok(TaskDefaults { steps: self.steps, config, physics })
     }
 }
