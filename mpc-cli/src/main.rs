@@ -31,7 +31,6 @@ mod report;
 mod scene;
 mod sweep_grid;
 mod sweep_table;
-mod task_choice;
 mod trajectory;
 
 use std::process::ExitCode;

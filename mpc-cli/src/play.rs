@@ -4,14 +4,14 @@
 use std::time::{Duration, Instant};
 
 use mpc_core::planner::ensemble::member_factors;
+use mpc_core::run::{LoadedTask, ModelSource, Played, TaskChoice};
 use mpc_core::{
-    run_mpc, run_mpc_identifying, run_mpc_realtime, run_mpc_sensing, run_mpc_with_latency, run_random, AnyTask, Data,
-    Episode, EstimatorConfig, Identified, Identify, LatencyStats, Method, Model, Observer, Parameter, PlanFrom,
-    PlanPhysics, PlannerConfig, RealtimeStats, Sensing, SensingStats, Sim, Task,
+    run_mpc_identifying, run_mpc_realtime, run_mpc_sensing, run_mpc_with_latency, run_random, AnyTask, Data,
+    EstimatorConfig, Identify, Method, Model, Observer, Parameter, PlanFrom, PlanPhysics, PlannerConfig, Sensing, Sim,
+    Task,
 };
 
 use crate::episode_args::{EpisodeArgs, EstimateArg, ModelError};
-use crate::task_choice::{LoadedTask, ModelSource, TaskChoice};
 
 /// The loaded model and task, shared by every episode of a command.
 #[derive(Debug)]
@@ -166,24 +166,6 @@ impl Setup {
     }
 }
 
-/// A played episode and its baseline.
-#[derive(Debug)]
-pub struct Played {
-    pub config: PlannerConfig,
-    pub mpc: Episode,
-    pub random: Episode,
-    /// Wall-clock seconds of the MPC episode alone.
-    pub wall_s: f64,
-    /// What the latency model did, when one was asked for.
-    pub latency: Option<LatencyStats>,
-    /// What `--identify` estimated.
-    pub identified: Option<Identified>,
-    /// What the clock saw (`--realtime`).
-    pub realtime: Option<RealtimeStats>,
-    /// How far the planner's states were from the world's (`--estimate`).
-    pub sensed: Option<SensingStats>,
-}
-
 /// Checks the flags for `method` before any work; `Err` names the bad setting.
 pub fn validated_config(run: &EpisodeArgs, method: Method) -> anyhow::Result<PlannerConfig> {
     run.task_choice()?; // an unknown task is named before anything else
@@ -233,10 +215,9 @@ pub fn play(
         if crate::output::shutting_down() {
             return Err(anyhow::anyhow!("interrupted; outputs left as they were"));
         }
-        let wall_s = stats.wall_s;
         let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
-        let realtime = Some(stats);
-        return Ok(Played { config, mpc, random, wall_s, latency: None, identified: None, realtime, sensed: None });
+        let wall_s = stats.wall_s;
+        return Ok(Played { realtime: Some(stats), ..Played::new(config, mpc, random, wall_s) });
     }
     let mut sensed = None;
     let (mpc, latency, identified) = match (run.latency(), run.identify.is_empty()) {
@@ -277,7 +258,8 @@ pub fn play(
             (mpc, None, None)
         }
         (None, true) => {
-            (run_mpc(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, observer).map_err(err)?, None, None)
+            // the chapter's lock step, as every front end plays it
+            return Ok(mpc_core::run::play(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, observer)?);
         }
         (Some(latency), _) => {
             let (mpc, stats) =
@@ -288,5 +270,5 @@ pub fn play(
     };
     let wall_s = t0.elapsed().as_secs_f64();
     let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
-    Ok(Played { config, mpc, random, wall_s, latency, identified, realtime: None, sensed })
+    Ok(Played { latency, identified, sensed, ..Played::new(config, mpc, random, wall_s) })
 }

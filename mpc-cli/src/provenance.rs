@@ -7,7 +7,7 @@ use mpc_core::StepRecord;
 use serde::{Deserialize, Serialize};
 use sha2::{Digest, Sha256};
 
-use crate::play::Played;
+use mpc_core::run::Played;
 
 /// The build and machine one shard ran on.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]

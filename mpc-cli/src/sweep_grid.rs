@@ -3,9 +3,10 @@
 
 use crate::episode_args::EpisodeArgs;
 use crate::grid::Grid;
-use crate::play::{play, validated_config, Played, Setup};
+use crate::play::{play, validated_config, Setup};
 use crate::report::Report;
 use crate::sweep_table;
+use mpc_core::run::Played;
 use mpc_core::Method;
 
 /// The grid and each task's loaded setup, every cell's settings checked first.
@@ -48,7 +49,7 @@ impl SweepGrid {
         let task = self.grid.task_index(i);
         let setup = &self.setups[task];
         let played = play(setup, run, method, seed, &mut ())?;
-        let report = Report::new(run, seed, &setup.source, &played, &setup.task);
+        let report = crate::report::of(run, seed, &setup.source, &played, &setup.task);
         let name = (self.grid.spec.tasks.len() > 1).then(|| self.grid.spec.tasks[task].as_str());
         let row = sweep_table::row(name, &report);
         Ok((played, report, row))

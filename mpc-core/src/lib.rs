@@ -14,7 +14,7 @@
 //! 4. **Execute** only the first action on the world, and re-plan from where it lands
 //!    ([`Controller`] in your own loop, or [`run_mpc`] for a whole episode).
 //!
-//! The crate is built in four floors, each a folder, every import pointing down:
+//! The crate is built in floors, each a folder, every import pointing down:
 //!
 //! - [`engine`]: the safe MuJoCo handles, [`Model`] and [`Data`] (the only `unsafe` of
 //!   the crate);
@@ -29,7 +29,8 @@
 //!   ([`run_mpc_identifying`]), which learns the model from the loop's transitions, and
 //!   a state from the model's sensors ([`Estimator`], planned from in [`run_mpc_sensing`]).
 //!
-//! [`error`] sits under all four.
+//! [`error`] sits under all four, and [`run`] over them: the run layer both front ends
+//! (the CLI and Python) stand on, from a task's name to an episode's report.
 //!
 //! ```
 //! use mpc_core::{run_mpc, Cartpole, Data, PlannerConfig, Sim, Task, TaskName};
@@ -49,6 +50,7 @@ pub mod engine;
 pub mod error;
 mod named;
 pub mod planner;
+pub mod run;
 pub mod task;
 
 pub use task::builtin::cartpole;

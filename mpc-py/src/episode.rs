@@ -1,16 +1,16 @@
 //! `episode()` and `sweep()`: whole episodes as the CLI plays them (`mpc --json`, `mpc
-//! sweep --json`): the MPC episode through `mpc_core::run_mpc`, then the no-plan
-//! baseline from the same start, the same seed giving the same bits.
+//! sweep --json`), through the run layer both stand on: the MPC episode, then the no-plan
+//! baseline from the same start (`mpc_core::run::play`), the same seed giving the same
+//! bits, and its report, the CLI's JSON object (`mpc_core::run::Report`).
 
-use std::time::Instant;
-
-use mpc_core::{run_mpc, run_random, Data};
+use mpc_core::run::{Asked, Played};
+use mpc_core::Data;
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 
 use crate::errors::{lib, value_error};
 use crate::planner::threads_of;
-use crate::report::{report, Played};
+use crate::report::report;
 use crate::settings::{method, Settings};
 use crate::task::{Loaded, Task};
 
@@ -41,18 +41,21 @@ struct Run {
     threads: usize,
 }
 
+impl Run {
+    /// What the report names of this run, as the CLI's would for the same flags.
+    fn asked(&self, loaded: &Loaded) -> Asked {
+        let plan_physics = loaded.defaults.physics;
+        let preset = self.settings.preset;
+        Asked { preset, plan_physics, ..Asked::new(self.seed, self.steps, self.threads) }
+    }
+}
+
 /// Plays one run, without the GIL.
 fn play(loaded: &Loaded, run: &Run) -> PyResult<Played> {
     lib(|| {
-        let config = &run.settings.config;
         let mut env = Data::new(loaded.model.clone())?;
         let mut sim = loaded.sim(run.threads)?;
-        let t0 = Instant::now();
-        let mpc = run_mpc(&mut env, &mut sim, &loaded.task, config, run.steps, run.seed, &mut ())?;
-        let wall_s = t0.elapsed().as_secs_f64();
-        let random = run_random(&mut env, &loaded.task, run.steps, run.seed)?;
-        let (seed, steps, threads, preset) = (run.seed, run.steps, run.threads, run.settings.preset);
-        Ok(Played { seed, steps, threads, config: config.clone(), preset, mpc, random, wall_s })
+        mpc_core::run::play(&mut env, &mut sim, &loaded.task, &run.settings.config, run.steps, run.seed, &mut ())
     })
 }
 
@@ -84,7 +87,7 @@ pub fn episode<'py>(
     let settings = Settings::resolve(&loaded.defaults, loaded.defaults.config.method, settings, &EPISODE_ARGS)?;
     let run = Run { settings, seed, steps: steps_of(loaded, steps)?, threads: threads_of(threads)? };
     let played = py.detach(|| play(loaded, &run))?;
-    let out = report(py, loaded, &played)?;
+    let out = report(py, loaded, run.asked(loaded), &played)?;
     if trajectory {
         out.set_item("trajectory", crate::report::trajectory(py, &played.mpc)?)?;
     }
@@ -119,8 +122,8 @@ pub fn sweep<'py>(
     }
     let played = py.detach(|| runs.iter().map(|run| play(loaded, run)).collect::<PyResult<Vec<_>>>())?;
     let out = PyList::empty(py);
-    for p in &played {
-        out.append(report(py, loaded, p)?)?;
+    for (run, p) in runs.iter().zip(&played) {
+        out.append(report(py, loaded, run.asked(loaded), p)?)?;
     }
     Ok(out)
 }

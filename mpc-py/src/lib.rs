@@ -38,7 +38,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<world::World>()?;
     m.add_function(wrap_pyfunction!(episode::episode, m)?)?;
     m.add_function(wrap_pyfunction!(episode::sweep, m)?)?;
-    m.add("TASKS", task::task_names())?;
+    m.add("TASKS", mpc_core::run::task_names())?;
     m.add("PLANNER_SETTINGS", settings::planner_settings())?;
     m.add("MUJOCO_VERSION", mpc_core::engine::built_version())?;
     Ok(())

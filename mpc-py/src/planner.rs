@@ -37,15 +37,10 @@ pub struct Planner {
     running: Mutex<Running>,
 }
 
-/// The machine's available parallelism, the CLI's default thread count.
-pub fn default_threads() -> usize {
-    std::thread::available_parallelism().map_or(1, |n| n.get())
-}
-
 /// `threads` checked: 1 to 256, as `--threads` takes.
 pub fn threads_of(threads: Option<usize>) -> PyResult<usize> {
     match threads {
-        None => Ok(default_threads()),
+        None => Ok(mpc_core::run::default_threads()),
         Some(n @ 1..=256) => Ok(n),
         Some(n) => Err(crate::errors::value_error(format!("threads must be in 1..=256, got {n}"))),
     }

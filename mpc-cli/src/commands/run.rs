@@ -18,7 +18,7 @@ use crate::play::{play, validated_config, Setup};
 use crate::plot;
 #[cfg(feature = "rerun")]
 use crate::recording;
-use crate::report::Report;
+use crate::report;
 #[cfg(feature = "rerun")]
 use crate::scene::Scene;
 #[cfg(feature = "rerun")]
@@ -151,7 +151,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     });
     let (mpc, random) = (&played.mpc, &played.random);
 
-    let report = Report::new(episode, args.seed, &setup.source, &played, &task);
+    let report = report::of(episode, args.seed, &setup.source, &played, &task);
     if let Some(file) = trajectory {
         let mut csv = trajectory_csv(&task, mpc);
         if let Some(identified) = &played.identified {
@@ -173,7 +173,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
             None => Some(ModelScene::recorded(&setup.model, &setup.task, mpc)?),
         };
         let fans = &capture.steps;
-        let summary = report.table();
+        let summary = report::table(&report);
         let estimates = played.identified.as_ref().map(|identified| {
             let names = episode.identify.iter().map(|e| e.name()).collect();
             (names, estimates_per_step(&identified.estimates, mpc.steps.len()))
@@ -195,7 +195,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     if args.json {
         outln!("{}", report.json());
     } else {
-        out!("{}", report.table());
+        out!("{}", report::table(&report));
     }
     Ok(())
 }

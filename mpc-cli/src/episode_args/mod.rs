@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use mpc_core::{Method, PlanPhysics, PlannerConfig, PlannerSettings, Preset, TaskDefaults, TaskName};
 
-use crate::task_choice::{LoadedTask, TaskChoice};
+use mpc_core::run::{LoadedTask, TaskChoice};
 
 #[cfg(test)]
 mod tests;
@@ -114,10 +114,7 @@ impl EpisodeArgs {
 
     /// The rollout thread count: `--threads`, or the machine's available parallelism.
     pub fn threads(&self) -> usize {
-        match self.threads {
-            Some(n) => n as usize,
-            None => std::thread::available_parallelism().map_or(1, |n| n.get()),
-        }
+        self.threads.map_or_else(mpc_core::run::default_threads, |n| n as usize)
     }
 
     /// Resolves the task's defaults once (a task file is loaded here, and kept), after
@@ -152,7 +149,7 @@ impl EpisodeArgs {
     }
 
     /// The task `--task` or `--task-file` names; an unknown name is an error that lists the known ones.
-    pub fn task_choice(&self) -> anyhow::Result<TaskChoice> {
+    pub fn task_choice(&self) -> mpc_core::Result<TaskChoice> {
         TaskChoice::of(&self.task, self.task_file.as_deref())
     }
 
@@ -161,7 +158,7 @@ impl EpisodeArgs {
     pub fn task_defaults(&self) -> anyhow::Result<TaskDefaults> {
         match &self.defaults {
             Some(resolved) => resolved.clone().map_err(anyhow::Error::msg),
-            None => self.task_choice()?.defaults(self.model.as_deref()),
+            None => Ok(self.task_choice()?.defaults(self.model.as_deref())?),
         }
     }
 

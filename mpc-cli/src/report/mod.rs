@@ -1,10 +1,9 @@
 //! What a run prints: the chapter's table (`table.rs`), or one JSON object of every
-//! parameter and result ([`Report`] in `fields.rs`, with its optional parts in
-//! `sections.rs`).
+//! parameter and result (the run layer's [`Report`], built from the flags in `fields.rs`).
 
 mod fields;
-mod sections;
 mod table;
 
-pub use fields::Report;
-pub use sections::PlanPhysicsJson;
+pub use fields::of;
+pub use mpc_core::run::Report;
+pub use table::table;

@@ -25,8 +25,7 @@ use python_reference::{model_file, python_episode_s};
 
 use crate::output::PendingFile;
 use crate::play::Setup;
-use crate::report::PlanPhysicsJson;
-use crate::task_choice::TaskChoice;
+use mpc_core::run::{PlanPhysicsJson, TaskChoice};
 
 /// Measure the floor, a rollout, a plan call and whole episodes; write the wall-clock table.
 #[derive(Debug, ClapArgs)]

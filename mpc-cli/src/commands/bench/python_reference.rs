@@ -6,7 +6,7 @@ use std::process::Command;
 use mpc_core::Method;
 
 use super::BenchArgs;
-use crate::task_choice::ModelSource;
+use mpc_core::run::ModelSource;
 
 /// A file the Python reference can read the world's model from: the user's, or the
 /// built-in text written out to a temporary file (removed when it drops).

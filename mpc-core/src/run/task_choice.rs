@@ -1,15 +1,21 @@
 //! Which task a run plays, and where its model comes from: a built-in task by name
-//! (`--task cartpole`), a task file shipped inside the binary by name (`--task
-//! go1-walk`), or a task file by path (`--task-file FILE`); `--model` replaces the
-//! task's own model in each case.
+//! (`--task cartpole`, `Task("cartpole")`), a task file shipped inside the library by
+//! name (`--task go1-walk`), or a task file by path (`--task-file FILE`, `Task(file=...)`);
+//! a model file (`--model`, `model=`) replaces the task's own in each case.
 
 use std::fmt;
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
-use mpc_core::{AnyTask, Model, Shipped, TaskDefaults, TaskFile, TaskName, SHIPPED};
+use crate::engine::model::Model;
+use crate::error::{Error, Result};
+use crate::planner::task_defaults::TaskDefaults;
+use crate::task::any::AnyTask;
+use crate::task::builtin::TaskName;
+use crate::task::file::load::TaskFile;
+use crate::task::file::shipped::{Shipped, SHIPPED};
 
-/// What `--task` or `--task-file` named.
+/// What a run's task names: `--task` or `--task-file`, `Task(name)` or `Task(file=...)`.
 #[derive(Debug, Clone, PartialEq)]
 pub enum TaskChoice {
     /// A built-in task.
@@ -20,7 +26,7 @@ pub enum TaskChoice {
     File(PathBuf),
 }
 
-/// Every name `--task` takes, built-in tasks first.
+/// Every task name, the built-in tasks first (as `mpc tasks` lists them).
 pub fn task_names() -> Vec<&'static str> {
     TaskName::ALL.iter().map(|t| t.name()).chain(SHIPPED.iter().map(|s| s.name)).collect()
 }
@@ -28,7 +34,7 @@ pub fn task_names() -> Vec<&'static str> {
 impl TaskChoice {
     /// The task `--task NAME` or `--task-file PATH` names; an unknown name is an error
     /// that lists the known ones.
-    pub fn of(task: &str, task_file: Option<&Path>) -> anyhow::Result<TaskChoice> {
+    pub fn of(task: &str, task_file: Option<&Path>) -> Result<TaskChoice> {
         if let Some(path) = task_file {
             return Ok(TaskChoice::File(path.to_path_buf()));
         }
@@ -36,10 +42,7 @@ impl TaskChoice {
             return Ok(TaskChoice::Builtin(name));
         }
         Shipped::find(task).map(TaskChoice::Shipped).ok_or_else(|| {
-            anyhow::anyhow!(
-                "invalid configuration: unknown task `{task}` (expected one of {})",
-                task_names().join(", ")
-            )
+            Error::InvalidConfig(format!("unknown task `{task}` (expected one of {})", task_names().join(", ")))
         })
     }
 
@@ -52,11 +55,11 @@ impl TaskChoice {
     }
 
     /// The task file, read (for a file task).
-    fn file(&self) -> anyhow::Result<Option<TaskFile>> {
+    fn file(&self) -> Result<Option<TaskFile>> {
         match self {
             TaskChoice::Builtin(_) => Ok(None),
-            TaskChoice::Shipped(s) => s.file().map(Some).map_err(anyhow::Error::from),
-            TaskChoice::File(path) => TaskFile::read(path).map(Some).map_err(anyhow::Error::from),
+            TaskChoice::Shipped(s) => s.file().map(Some),
+            TaskChoice::File(path) => TaskFile::read(path).map(Some),
         }
     }
 
@@ -74,7 +77,7 @@ impl TaskChoice {
     }
 
     /// Loads the model (`--model`, or the task's own) and builds the task over it.
-    pub fn load(&self, model: Option<&Path>) -> anyhow::Result<LoadedTask> {
+    pub fn load(&self, model: Option<&Path>) -> Result<LoadedTask> {
         let file = self.file()?;
         let source = self.source(model, file.as_ref());
         let world = source.load()?;
@@ -89,10 +92,10 @@ impl TaskChoice {
 
     /// The task's defaults (episode length and planner settings), reading its file and
     /// model for a file task.
-    pub fn defaults(&self, model: Option<&Path>) -> anyhow::Result<TaskDefaults> {
+    pub fn defaults(&self, model: Option<&Path>) -> Result<TaskDefaults> {
         match self {
             TaskChoice::Builtin(name) => Ok(name.defaults()),
-            _ => self.load(model)?.task.defaults().map_err(anyhow::Error::from),
+            _ => self.load(model)?.task.defaults(),
         }
     }
 }
@@ -111,26 +114,34 @@ pub struct LoadedTask {
 }
 
 /// Where the world's model comes from: the task's own, built into the binary, unless
-/// `--model` names a file (or the task file names one).
+/// a model file is given (or the task file names one).
 #[derive(Debug, Clone, PartialEq)]
 pub enum ModelSource {
     /// The task's MJCF carried inside `mpc-core` ([`TaskName::mjcf`]).
     BuiltIn(TaskName),
     /// A shipped task file's MJCF, carried inside `mpc-core`.
     Shipped(Shipped),
-    /// A file: the user's `--model`, or what a task file names.
+    /// A file: the user's model, or what a task file names.
     File(PathBuf),
 }
 
 impl ModelSource {
     /// Compiles it.
-    pub fn load(&self) -> anyhow::Result<Model> {
+    pub fn load(&self) -> Result<Model> {
         match self {
             ModelSource::BuiltIn(task) => task.model(),
             ModelSource::Shipped(s) => s.model(),
             ModelSource::File(path) => Model::from_xml(path),
         }
-        .map_err(anyhow::Error::from)
+    }
+
+    /// The model's MJCF text where it is built in (none for a file).
+    pub fn mjcf(&self) -> Option<&'static str> {
+        match self {
+            ModelSource::BuiltIn(task) => Some(task.mjcf()),
+            ModelSource::Shipped(s) => Some(s.mjcf),
+            ModelSource::File(_) => None,
+        }
     }
 }
 

@@ -1,15 +1,22 @@
 //! The report's parts that are objects of their own: the metrics of an episode, and the
-//! sections only some runs have (real time, identification, latency).
+//! sections only some runs have (real time, identification, latency, planning physics,
+//! planning from sensors).
 
-use mpc_core::{LatencyStats, Metrics, PlanPhysics, RealtimeStats};
 use serde::Serialize;
 
-use crate::episode_args::EpisodeArgs;
+use crate::control::latency::{Latency, LatencyStats};
+use crate::control::realtime::RealtimeStats;
+use crate::planner::plan_physics::PlanPhysics;
+use crate::task::record::Metrics;
 
+/// An episode's metrics ([`Metrics`]), as the JSON names them.
 #[derive(Debug, Serialize)]
 pub struct MetricsJson {
+    /// The mean cost per control step.
     pub mean_cost: f64,
+    /// The share of the last quarter at or above the task's threshold.
     pub upright_frac: f64,
+    /// The first step at or above it, if any.
     pub first_upright_step: Option<usize>,
 }
 
@@ -22,10 +29,13 @@ impl From<Metrics> for MetricsJson {
 /// A real-time episode against the wall clock.
 #[derive(Debug, Serialize)]
 pub struct RealtimeJson {
+    /// Plans finished.
     pub plans: usize,
+    /// Plans finished per wall-clock second.
     pub plans_per_s: f64,
     /// Age of the plan each tick's action came from, control steps: median and 99th percentile.
     pub plan_age_p50: Option<usize>,
+    /// The 99th percentile.
     pub plan_age_p99: Option<usize>,
     /// Ticks at which no plan newer than the last tick's was ready (the first ticks included).
     pub ticks_without_new_plan: usize,
@@ -34,7 +44,8 @@ pub struct RealtimeJson {
 }
 
 impl RealtimeJson {
-    pub(super) fn new(stats: &RealtimeStats) -> RealtimeJson {
+    /// What `stats` saw, its plan ages as quantiles.
+    pub fn new(stats: &RealtimeStats) -> RealtimeJson {
         let mut ages = stats.plan_age.clone();
         ages.sort_unstable();
         let at = |q: f64| ages.get(((q * (ages.len().max(1) - 1) as f64).round()) as usize).copied();
@@ -52,6 +63,7 @@ impl RealtimeJson {
 /// The identification over the episode.
 #[derive(Debug, Serialize)]
 pub struct IdentifyJson {
+    /// The parameters identified, by name.
     pub parameters: Vec<&'static str>,
     /// `(step, factors)`: the factors on the planner's belief from that step on (1 at step 0).
     pub estimates: Vec<(usize, Vec<f64>)>,
@@ -78,16 +90,22 @@ pub struct LatencyJson {
     pub steps_without_plan: usize,
     /// Age of the plan each action came from, control steps: median and largest.
     pub plan_age_p50: Option<usize>,
+    /// The same, the largest.
     pub plan_age_max: Option<usize>,
 }
 
 impl LatencyJson {
-    pub(super) fn new(run: &EpisodeArgs, stats: &LatencyStats) -> LatencyJson {
+    /// What the latency model `latency` did (`stats`).
+    pub fn new(latency: Latency, stats: &LatencyStats) -> LatencyJson {
         let mut ages = stats.plan_age.clone();
         ages.sort_unstable();
+        let (fixed_steps, us_per_mj_step) = match latency {
+            Latency::Steps(l) => (Some(l), None),
+            Latency::FromWork { us_per_mj_step } => (None, Some(us_per_mj_step)),
+        };
         LatencyJson {
-            fixed_steps: run.latency_steps,
-            us_per_mj_step: run.latency_from_work,
+            fixed_steps,
+            us_per_mj_step,
             max_steps: stats.latency_steps.iter().copied().max().unwrap_or(0),
             plans: stats.plans,
             steps_without_plan: stats.steps_without_plan,
@@ -101,12 +119,16 @@ impl LatencyJson {
 /// out of the JSON when it plans through the world's.
 #[derive(Debug, Serialize)]
 pub struct PlanPhysicsJson {
+    /// The planner's timestep, seconds.
     pub timestep: Option<f64>,
+    /// Its friction cone (`pyramidal`, `elliptic`).
     pub cone: Option<&'static str>,
+    /// Its `impratio`.
     pub impratio: Option<f64>,
 }
 
 impl PlanPhysicsJson {
+    /// `physics`, or none where the planner keeps the world's.
     pub fn new(physics: &PlanPhysics) -> Option<PlanPhysicsJson> {
         (!physics.is_none()).then(|| PlanPhysicsJson {
             timestep: physics.timestep,
@@ -140,5 +162,6 @@ pub struct EstimateJson {
     pub sensor_noise: f64,
     /// Root mean square error of the states planned from, positions (tangent space) and velocities.
     pub rms_qpos: f64,
+    /// The same, velocities.
     pub rms_qvel: f64,
 }
