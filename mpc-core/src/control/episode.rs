@@ -1,8 +1,9 @@
 //! The receding-horizon loop, the no-plan baseline, and the numbers they are judged by;
-//! and the `Recorder` every episode runner keeps them with: a runner differs from
-//! another only in where each step's action comes from (a plan made now, one made L steps
-//! ago, the agent's thread, a model it re-identifies), the record of what the world did
-//! is this one.
+//! and the one loop every episode runner is (`run_schedule`), with the `Recorder` it
+//! keeps: a runner differs from another only in its `Schedule`, where each step's
+//! action comes from (a plan made now, one made L steps ago, the agent's thread, a model
+//! it re-identifies, an estimate of the state); the loop and the record of what the world
+//! did are these.
 
 use std::ops::Deref;
 
@@ -85,50 +86,117 @@ where
     })
 }
 
-/// One tick of the receding-horizon loop: plan from the true state of `env`, show the
-/// plan to `observer`, apply its first action to `env`, score the realised step and show
-/// that too. Returns the state planned from, the step, and how many rollouts diverged.
-pub(crate) fn control_step<M, W, T, N>(
-    controller: &mut Controller<'_, M, T, N>,
-    env: &mut Data<W>,
-    task: &T,
-    step: usize,
-    observer: &mut dyn Observer,
-) -> Result<(State, StepRecord, usize)>
-where
-    M: Deref<Target = Model> + Send,
-    W: Deref<Target = Model>,
-    T: Task + Sync,
-    N: NoiseSource,
-{
-    let start = env.snapshot();
-    let (record, diverged) = control_step_from(controller, env, task, step, &start, observer)?;
-    Ok((start, record, diverged))
+/// Where each control step's action comes from: the one thing an episode runner adds
+/// to the loop every runner shares ([`run_schedule`]). A plan now (the chapter's, and
+/// identification's through the model it re-estimates), the newest finished plan at its
+/// age (latency, real time), a plan from an estimate of the state (sensing), or none (the
+/// baseline's random actions).
+pub(crate) trait Schedule<W: Deref<Target = Model>> {
+    /// Once the world is in the task's start state, before the first step.
+    fn begin(&mut self, _env: &mut Data<W>) -> Result<()> {
+        Ok(())
+    }
+
+    /// Whether the episode ends before its next step (real time, asked to stop).
+    fn stop(&mut self) -> bool {
+        false
+    }
+
+    /// The action the world takes at `step`, `env` as it is now; a plan made here shows
+    /// itself to `observer` and counts its diverged rollouts in `recorder`.
+    fn action(
+        &mut self,
+        step: usize,
+        env: &mut Data<W>,
+        recorder: &mut Recorder,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<f64>>;
+
+    /// After the world took `step`, realised as `record` (identification keeps the
+    /// transition, sensing reads the sensors).
+    fn after(&mut self, _step: usize, _env: &mut Data<W>, _record: &StepRecord) -> Result<()> {
+        Ok(())
+    }
 }
 
-/// [`control_step`] planning from `belief` instead of the true state (an estimate of it,
-/// say). Returns the step and how many rollouts diverged.
-pub(crate) fn control_step_from<M, W, T, N>(
-    controller: &mut Controller<'_, M, T, N>,
+/// The one loop of every episode: the world put into the task's start state, then step
+/// by step the action `schedule` gives, the world advanced with it ([`advance_world`]),
+/// the step shown to `observer` and kept. The caller finishes the record with its
+/// planner's `mj_step`s ([`Recorder::finish`]).
+pub(crate) fn run_schedule<W, T, S>(
     env: &mut Data<W>,
     task: &T,
-    step: usize,
-    belief: &State,
+    steps: usize,
+    schedule: &mut S,
     observer: &mut dyn Observer,
-) -> Result<(StepRecord, usize)>
+) -> Result<Recorder>
+where
+    W: Deref<Target = Model>,
+    T: Task,
+    S: Schedule<W> + ?Sized,
+{
+    let mut recorder = Recorder::start(env, task, steps)?;
+    schedule.begin(env)?;
+    for step in 0..steps {
+        if schedule.stop() {
+            break;
+        }
+        let action = schedule.action(step, env, &mut recorder, observer)?;
+        let record = advance_world(env, task, &action, step)?;
+        observer.on_step(step, &record);
+        schedule.after(step, env, &record)?;
+        recorder.steps.push(record);
+    }
+    Ok(recorder)
+}
+
+/// The chapter's schedule: every step's action from a plan made now, by `controller`,
+/// from the world's state as measured (or from `belief`, an estimate of it, where the
+/// runner sets one before each step).
+pub(crate) struct LockStep<'a, M: Deref<Target = Model>, T, N> {
+    pub(crate) controller: Controller<'a, M, T, N>,
+    /// The state the next plan starts from instead of the world's, if any.
+    pub(crate) belief: Option<State>,
+}
+
+impl<M, W, T, N> Schedule<W> for LockStep<'_, M, T, N>
 where
     M: Deref<Target = Model> + Send,
     W: Deref<Target = Model>,
     T: Task + Sync,
     N: NoiseSource,
 {
-    let action = controller.act(belief, observer)?;
+    fn action(
+        &mut self,
+        step: usize,
+        env: &mut Data<W>,
+        recorder: &mut Recorder,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<f64>> {
+        let start = self.belief.take().unwrap_or_else(|| env.snapshot());
+        plan_step(&mut self.controller, &start, step, recorder, observer)
+    }
+}
+
+/// One plan of the lock step: `controller` plans from `start`, shows the plan to
+/// `observer` as `step`'s, and counts its diverged rollouts; its first action is returned.
+pub(crate) fn plan_step<M, T, N>(
+    controller: &mut Controller<'_, M, T, N>,
+    start: &State,
+    step: usize,
+    recorder: &mut Recorder,
+    observer: &mut dyn Observer,
+) -> Result<Vec<f64>>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    let action = controller.act(start, observer)?;
     let planned = controller.last_plan().expect("act just planned");
-    observer.on_plan(step, belief, planned);
-    let diverged = planned.diverged;
-    let record = advance_world(env, task, &action, step)?;
-    observer.on_step(step, &record);
-    Ok((record, diverged))
+    observer.on_plan(step, start, planned);
+    recorder.diverged(planned.diverged);
+    Ok(action)
 }
 
 /// One receding-horizon episode: plan from the TRUE state of `env`, execute the plan's
@@ -167,14 +235,10 @@ where
     T: Task + Sync,
     N: NoiseSource,
 {
-    let mut recorder = Recorder::start(env, task, steps)?;
     let sim_start = sim.mj_steps();
-    let mut controller = Controller::new(sim, task, config.clone(), noise)?;
-    for step in 0..steps {
-        let (_, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
-        recorder.keep(record, diverged);
-    }
-    let sim_mj_steps = controller.mj_steps() - sim_start;
+    let mut lock_step = LockStep { controller: Controller::new(sim, task, config.clone(), noise)?, belief: None };
+    let recorder = run_schedule(env, task, steps, &mut lock_step, observer)?;
+    let sim_mj_steps = lock_step.controller.mj_steps() - sim_start;
     Ok(recorder.finish(env, sim_mj_steps))
 }
 
@@ -186,19 +250,23 @@ where
     M: Deref<Target = Model>,
     T: Task,
 {
-    let mut rng = baseline_rng(seed);
-    let mut recorder = Recorder::start(env, task, steps)?;
-    let nu = env.model().nu();
-    let mut action = vec![0.0; nu];
-    for step in 0..steps {
-        for (a, &(lo, hi)) in action.iter_mut().zip(env.model().ctrl_ranges()) {
-            let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-1.0, 1.0) };
-            *a = rng.random_range(lo..=hi);
-        }
-        recorder.advance(env, task, &action, step, &mut ())?;
-    }
+    let recorder = run_schedule(env, task, steps, &mut RandomActions(baseline_rng(seed)), &mut ())?;
     Ok(recorder.finish(env, 0))
 }
+/// The baseline's schedule: each action uniform over its actuator's range.
+struct RandomActions(ChaCha8Rng);
+
+impl<W: Deref<Target = Model>> Schedule<W> for RandomActions {
+    fn action(&mut self, _: usize, env: &mut Data<W>, _: &mut Recorder, _: &mut dyn Observer) -> Result<Vec<f64>> {
+        let ranges = env.model().ctrl_ranges().iter();
+        let action = ranges.map(|&(lo, hi)| {
+            let (lo, hi) = if lo.is_finite() && hi.is_finite() { (lo, hi) } else { (-1.0, 1.0) };
+            self.0.random_range(lo..=hi)
+        });
+        Ok(action.collect())
+    }
+}
+
 // endregion: control
 
 /// The record of one episode of the world, from its start: the realised steps, the
@@ -222,33 +290,7 @@ impl Recorder {
         Ok(Recorder { steps: Vec::with_capacity(steps.min(PREALLOCATED_STEPS)), env_start, diverged_rollouts: 0 })
     }
 
-    /// Advances the world one control step with `action` ([`advance_world`]), shows the
-    /// step to `observer` and keeps it.
-    pub(crate) fn advance<W, T>(
-        &mut self,
-        env: &mut Data<W>,
-        task: &T,
-        action: &[f64],
-        step: usize,
-        observer: &mut dyn Observer,
-    ) -> Result<()>
-    where
-        W: Deref<Target = Model>,
-        T: Task,
-    {
-        let record = advance_world(env, task, action, step)?;
-        observer.on_step(step, &record);
-        self.steps.push(record);
-        Ok(())
-    }
-
-    /// Keeps a step the world already took, and the rollouts of its plan that diverged.
-    pub(crate) fn keep(&mut self, record: StepRecord, diverged_rollouts: usize) {
-        self.steps.push(record);
-        self.diverged_rollouts += diverged_rollouts;
-    }
-
-    /// Counts rollouts that diverged in a plan whose step is kept apart from it.
+    /// Counts the rollouts of a plan that diverged.
     pub(crate) fn diverged(&mut self, rollouts: usize) {
         self.diverged_rollouts += rollouts;
     }

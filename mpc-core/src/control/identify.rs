@@ -9,7 +9,7 @@ use std::ops::Deref;
 use std::sync::Arc;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step, Episode, Recorder};
+use crate::control::episode::{plan_step, run_schedule, Episode, Recorder, Schedule};
 use crate::engine::data::{Data, State};
 use crate::engine::model::{Model, Parameter};
 use crate::error::{Error, Result};
@@ -18,6 +18,7 @@ use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::sim::Sim;
 use crate::planner::warm::WarmStart;
+use crate::task::record::StepRecord;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
 
@@ -222,41 +223,84 @@ where
     identify.validate()?;
     let nu = base.nu();
     config.validate_for(nu, base.nq())?;
-    let mut recorder = Recorder::start(env, task, steps)?;
-    let mut sim = Sim::new(Arc::new(base.try_clone()?), threads)?;
-    let mut sim_mj_steps = 0;
-    let mut carried = (WarmStart::zeros(config.horizon, nu), noise);
     let k = identify.parameters.len();
-    let mut estimates = vec![(0, vec![1.0; k])];
-    let mut transitions: Vec<Transition> = Vec::new();
-    let mut identify_mj_steps = 0;
-    // Between re-estimates, one controller over one estimate; its warm start and noise
-    // carry over to the next.
-    for first in (0..steps).step_by(identify.every) {
-        if first > 0 {
-            let newest = &transitions[transitions.len().saturating_sub(identify.window)..];
-            let last = &estimates.last().expect("the belief is the first").1;
-            let (factors, evaluations) =
-                estimate_factors(base, task, &identify.parameters, identify.range, last, newest)?;
-            identify_mj_steps += (evaluations * newest.len() * task.frame_skip()) as u64;
-            sim_mj_steps += sim.mj_steps();
-            sim = Sim::new(Arc::new(scaled_all(base, &identify.parameters, &factors)?), threads)?;
-            estimates.push((first, factors));
-        }
-        let (warm, noise) = carried;
-        let mut controller = Controller::resume(&mut sim, task, config.clone(), noise, warm)?;
-        for step in first..(first + identify.every).min(steps) {
-            let (start, record, diverged) = control_step(&mut controller, env, task, step, observer)?;
-            transitions.push(Transition {
-                before: start,
-                action: record.action.clone(),
-                after: (record.qpos.clone(), record.qvel.clone()),
-            });
-            recorder.keep(record, diverged);
-        }
-        carried = controller.into_parts();
-    }
-    sim_mj_steps += sim.mj_steps();
+    let mut identifying = Identifying {
+        sim: Sim::new(Arc::new(base.try_clone()?), threads)?,
+        base,
+        threads,
+        task,
+        config,
+        identify,
+        carried: Some((WarmStart::zeros(config.horizon, nu), noise)),
+        estimates: vec![(0, vec![1.0; k])],
+        transitions: Vec::new(),
+        before: None,
+        earlier_sims_mj_steps: 0,
+        identify_mj_steps: 0,
+    };
+    let recorder = run_schedule(env, task, steps, &mut identifying, observer)?;
+    let sim_mj_steps = identifying.earlier_sims_mj_steps + identifying.sim.mj_steps();
     let episode = recorder.finish(env, sim_mj_steps);
-    Ok((episode, Identified { estimates, mj_steps: identify_mj_steps }))
+    Ok((episode, Identified { estimates: identifying.estimates, mj_steps: identifying.identify_mj_steps }))
+}
+
+/// The lock step through a model it re-estimates every `identify.every` steps from the
+/// world's newest transitions; the warm start and the noise carry over from estimate to
+/// estimate.
+struct Identifying<'a, T, N> {
+    sim: Sim<Arc<Model>>,
+    base: &'a Model,
+    threads: usize,
+    task: &'a T,
+    config: &'a PlannerConfig,
+    identify: Identify,
+    carried: Option<(WarmStart, N)>,
+    estimates: Vec<(usize, Vec<f64>)>,
+    transitions: Vec<Transition>,
+    /// The state the last plan started from, for its transition.
+    before: Option<State>,
+    /// The planner's `mj_step`s through the models it replaced.
+    earlier_sims_mj_steps: u64,
+    identify_mj_steps: u64,
+}
+
+impl<W, T, N> Schedule<W> for Identifying<'_, T, N>
+where
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    fn action(
+        &mut self,
+        step: usize,
+        env: &mut Data<W>,
+        recorder: &mut Recorder,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<f64>> {
+        let (identify, task) = (&self.identify, self.task);
+        if step > 0 && step % identify.every == 0 {
+            let newest = &self.transitions[self.transitions.len().saturating_sub(identify.window)..];
+            let last = &self.estimates.last().expect("the belief is the first").1;
+            let (factors, evaluations) =
+                estimate_factors(self.base, task, &identify.parameters, identify.range, last, newest)?;
+            self.identify_mj_steps += (evaluations * newest.len() * task.frame_skip()) as u64;
+            self.earlier_sims_mj_steps += self.sim.mj_steps();
+            self.sim = Sim::new(Arc::new(scaled_all(self.base, &identify.parameters, &factors)?), self.threads)?;
+            self.estimates.push((step, factors));
+        }
+        let start = env.snapshot();
+        let (warm, noise) = self.carried.take().expect("the warm start and noise carry over");
+        let mut controller = Controller::resume(&mut self.sim, task, self.config.clone(), noise, warm)?;
+        let action = plan_step(&mut controller, &start, step, recorder, observer);
+        self.carried = Some(controller.into_parts());
+        self.before = Some(start);
+        action
+    }
+
+    fn after(&mut self, _: usize, _: &mut Data<W>, record: &StepRecord) -> Result<()> {
+        let before = self.before.take().expect("a plan before every step");
+        let after = (record.qpos.clone(), record.qvel.clone());
+        self.transitions.push(Transition { before, action: record.action.clone(), after });
+        Ok(())
+    }
 }

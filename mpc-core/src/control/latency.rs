@@ -18,7 +18,7 @@ use std::ops::Deref;
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::{Episode, Recorder};
+use crate::control::episode::{run_schedule, Episode, Recorder, Schedule};
 use crate::engine::data::Data;
 use crate::engine::data::State;
 use crate::engine::model::Model;
@@ -29,6 +29,7 @@ use crate::planner::observer::Observer;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
 use crate::planner::warm::WarmStart;
+use crate::task::retimed::Retimed;
 use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
@@ -128,7 +129,7 @@ pub fn run_mpc_with_latency<M, T, N>(
     task: &T,
     config: &PlannerConfig,
     steps: usize,
-    mut noise: N,
+    noise: N,
     latency: Latency,
     observer: &mut dyn Observer,
 ) -> Result<(Episode, LatencyStats)>
@@ -140,23 +141,68 @@ where
     let nu = sim.model().nu();
     config.validate_for(nu, sim.model().nq())?;
     latency.validate(config)?;
-    let mut recorder = Recorder::start(env, task, steps)?;
-    let period_s = env.model().timestep() * task.frame_skip() as f64; // the world's control period
-    let planning = sim.planning_task(task); // the world's actions meanwhile, as the planner steps them
     let sim_start = sim.mj_steps();
-    let ranges = sim.model().ctrl_ranges().to_vec();
-    let mut stats = LatencyStats::default();
-    let (mut newest, mut in_flight): (Option<Finished>, Option<(usize, Finished)>) = (None, None);
-    for step in 0..steps {
-        if in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
-            newest = in_flight.take().map(|(_, plan)| plan);
+    let mut delayed = Delayed {
+        period_s: env.model().timestep() * task.frame_skip() as f64, // the world's control period
+        planning: sim.planning_task(task), // the world's actions meanwhile, as the planner steps them
+        ranges: sim.model().ctrl_ranges().to_vec(),
+        nu,
+        sim,
+        task,
+        config,
+        noise,
+        latency,
+        stats: LatencyStats::default(),
+        newest: None,
+        in_flight: None,
+    };
+    let recorder = run_schedule(env, task, steps, &mut delayed, observer)?;
+    let sim_mj_steps = delayed.sim.mj_steps() - sim_start;
+    Ok((recorder.finish(env, sim_mj_steps), delayed.stats))
+}
+
+/// The schedule of plans that take time: each step's action from the newest finished
+/// plan, a new plan started from the newest state as soon as the last is done.
+struct Delayed<'a, M: Deref<Target = Model>, T, N> {
+    sim: &'a mut Sim<M>,
+    task: &'a T,
+    planning: Retimed<'a, T>,
+    config: &'a PlannerConfig,
+    noise: N,
+    latency: Latency,
+    period_s: f64,
+    ranges: Vec<(f64, f64)>,
+    nu: usize,
+    stats: LatencyStats,
+    newest: Option<Finished>,
+    /// A plan started and the step it is ready at.
+    in_flight: Option<(usize, Finished)>,
+}
+
+impl<M, W, T, N> Schedule<W> for Delayed<'_, M, T, N>
+where
+    M: Deref<Target = Model> + Send,
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    fn action(
+        &mut self,
+        step: usize,
+        env: &mut Data<W>,
+        recorder: &mut Recorder,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<f64>> {
+        let (config, nu) = (self.config, self.nu);
+        if self.in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
+            self.newest = self.in_flight.take().map(|(_, plan)| plan);
         }
-        if in_flight.is_none() {
+        if self.in_flight.is_none() {
             let measured = env.snapshot();
             // with compensation, plan for the step the plan will be ready at: the last
             // plan's latency ahead (a fixed L is known), with the actions used until then
             let ahead = if config.compensate_latency {
-                stats.latency_steps.last().map_or(expected(latency), |&l| l)
+                self.stats.latency_steps.last().map_or(expected(self.latency), |&l| l)
             } else {
                 0
             };
@@ -164,35 +210,33 @@ where
                 measured
             } else {
                 let meanwhile: Vec<Vec<f64>> =
-                    (step..step + ahead).map(|k| action_of(newest.as_ref(), k, &ranges, nu)).collect();
-                predict(sim.data_mut(), &planning, &measured, &meanwhile)?
+                    (step..step + ahead).map(|k| action_of(self.newest.as_ref(), k, &self.ranges, nu)).collect();
+                predict(self.sim.data_mut(), &self.planning, &measured, &meanwhile)?
             };
             let started = step + ahead;
-            let warm = warm_start(newest.as_ref(), started, config.horizon, nu);
-            let work_before = sim.mj_steps();
-            let planned = plan(sim, task, &start, &warm, config, &mut noise, observer)?;
+            let warm = warm_start(self.newest.as_ref(), started, config.horizon, nu);
+            let work_before = self.sim.mj_steps();
+            let planned = plan(self.sim, self.task, &start, &warm, config, &mut self.noise, observer)?;
             observer.on_plan(started, &start, &planned); // the step its first action is for
             recorder.diverged(planned.diverged);
-            let l = latency.steps(sim.mj_steps() - work_before, period_s);
+            let l = self.latency.steps(self.sim.mj_steps() - work_before, self.period_s);
             covered(l, config.horizon)?;
-            stats.plans += 1;
-            stats.latency_steps.push(l);
+            self.stats.plans += 1;
+            self.stats.latency_steps.push(l);
             let finished = Finished { started, mean: planned.mean, elites: planned.elites };
             if l == 0 {
                 // only a fixed L of 0, which looks no step ahead: usable now
-                newest = Some(finished);
+                self.newest = Some(finished);
             } else {
-                in_flight = Some((step + l, finished));
+                self.in_flight = Some((step + l, finished));
             }
         }
-        match &newest {
-            Some(p) => stats.plan_age.push(step - p.started),
-            None => stats.steps_without_plan += 1,
+        match &self.newest {
+            Some(p) => self.stats.plan_age.push(step - p.started),
+            None => self.stats.steps_without_plan += 1,
         }
-        let action = action_of(newest.as_ref(), step, &ranges, nu);
-        recorder.advance(env, task, &action, step, observer)?;
+        Ok(action_of(self.newest.as_ref(), step, &self.ranges, nu))
     }
-    Ok((recorder.finish(env, sim.mj_steps() - sim_start), stats))
 }
 
 /// The action for `step`: the newest finished plan's at its age (zeros before the first).

@@ -1,8 +1,9 @@
 //! The loop: the receding-horizon control around the planner, and what it is run as.
 //!
 //! - `controller.rs`: [`Controller`], the handle for your own loop (state in, action out).
-//! - `episode.rs`: a whole episode ([`run_mpc`]), the no-plan baseline ([`run_random`]),
-//!   and the record every runner keeps of the world's episode.
+//! - `episode.rs`: the one loop every episode is, each runner only a schedule of where
+//!   a step's action comes from, with the record it keeps of the world; a whole episode
+//!   ([`run_mpc`]) and the no-plan baseline ([`run_random`]) are its first two.
 //! - `latency.rs`: planning that takes time, reproducibly (a plan used L steps late).
 //! - `realtime.rs`: the world against the wall clock, the planner on its own thread.
 //! - `identify.rs`: learning the model from the loop's own transitions while acting.

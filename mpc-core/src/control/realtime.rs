@@ -21,7 +21,7 @@ use std::time::{Duration, Instant};
 
 use ndarray::{Array2, Array3};
 
-use crate::control::episode::{Episode, Recorder};
+use crate::control::episode::{run_schedule, Episode, Recorder, Schedule};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::Result;
@@ -229,43 +229,64 @@ where
     T: Task + Sync,
     N: NoiseSource + Send,
 {
-    let mut recorder = Recorder::start(env, task, steps)?;
     let sim_start = sim.mj_steps();
     let nu = sim.model().nu();
     let mut stats = RealtimeStats::default();
-    let (world, plans) = with_agent(sim, task, config, noise, |agent| -> Result<()> {
-        let start = Instant::now();
-        let mut last_plan_tick = None;
-        for tick in 0..steps {
-            if stop() || agent.failed() {
-                break; // asked to stop, or the planner failed (with_agent returns its error)
-            }
-            let due = start + period * tick as u32;
-            match due.checked_duration_since(Instant::now()) {
-                Some(wait) => std::thread::sleep(wait),
-                None if Instant::now() - due > period => stats.late_ticks += 1,
-                None => {}
-            }
-            // This tick's action comes from a plan finished before now, read before the
-            // state measured now is handed over, so no plan is used at its own tick.
-            let (action, newest) = match agent.action_at(tick) {
-                Some((action, age)) => {
-                    stats.plan_age.push(age);
-                    (action, Some(tick - age))
-                }
-                None => (vec![0.0; nu], None),
-            };
-            agent.observe(tick, env.snapshot());
-            if newest == last_plan_tick {
-                stats.ticks_without_new_plan += 1;
-            }
-            last_plan_tick = newest;
-            recorder.advance(env, task, &action, tick, observer)?;
-        }
-        stats.wall_s = start.elapsed().as_secs_f64();
-        Ok(())
+    let (recorder, plans) = with_agent(sim, task, config, noise, |agent| -> Result<Recorder> {
+        let mut clock =
+            Clocked { agent, period, stop, nu, start: Instant::now(), last_plan_tick: None, stats: &mut stats };
+        let recorder = run_schedule(env, task, steps, &mut clock, observer);
+        stats.wall_s = clock.start.elapsed().as_secs_f64();
+        recorder
     })?;
-    world?;
+    let recorder = recorder?;
     stats.plans = plans;
     Ok((recorder.finish(env, sim.mj_steps() - sim_start), stats))
+}
+
+/// The schedule of the wall clock: each tick, on time, the action of the newest plan
+/// the agent finished by then, and the state measured now handed to it.
+struct Clocked<'a, 'b> {
+    agent: &'a Agent<'b>,
+    period: Duration,
+    stop: &'a (dyn Fn() -> bool + Sync),
+    nu: usize,
+    start: Instant,
+    last_plan_tick: Option<usize>,
+    stats: &'a mut RealtimeStats,
+}
+
+impl<W: Deref<Target = Model>> Schedule<W> for Clocked<'_, '_> {
+    fn begin(&mut self, _: &mut Data<W>) -> Result<()> {
+        self.start = Instant::now();
+        Ok(())
+    }
+
+    fn stop(&mut self) -> bool {
+        (self.stop)() || self.agent.failed() // asked to stop, or the planner failed (with_agent returns its error)
+    }
+
+    fn action(&mut self, tick: usize, env: &mut Data<W>, _: &mut Recorder, _: &mut dyn Observer) -> Result<Vec<f64>> {
+        let due = self.start + self.period * tick as u32;
+        match due.checked_duration_since(Instant::now()) {
+            Some(wait) => std::thread::sleep(wait),
+            None if Instant::now() - due > self.period => self.stats.late_ticks += 1,
+            None => {}
+        }
+        // This tick's action comes from a plan finished before now, read before the
+        // state measured now is handed over, so no plan is used at its own tick.
+        let (action, newest) = match self.agent.action_at(tick) {
+            Some((action, age)) => {
+                self.stats.plan_age.push(age);
+                (action, Some(tick - age))
+            }
+            None => (vec![0.0; self.nu], None),
+        };
+        self.agent.observe(tick, env.snapshot());
+        if newest == self.last_plan_tick {
+            self.stats.ticks_without_new_plan += 1;
+        }
+        self.last_plan_tick = newest;
+        Ok(action)
+    }
 }

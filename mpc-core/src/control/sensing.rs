@@ -12,15 +12,17 @@ use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 use crate::control::controller::Controller;
-use crate::control::episode::{control_step_from, Episode, Recorder};
+use crate::control::episode::{run_schedule, Episode, LockStep, Recorder, Schedule};
 use crate::control::estimator::{noisy_readings, Estimator, EstimatorConfig};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::engine::readouts::StateCoordinate;
 use crate::error::{Error, Result};
 use crate::planner::config::PlannerConfig;
+use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::sim::Sim;
+use crate::task::record::StepRecord;
 use crate::task::task_trait::Task;
 
 /// What the planner plans from.
@@ -105,39 +107,88 @@ where
     W: Deref<Target = Model>,
     T: Task + Sync,
 {
-    let mut recorder = Recorder::start(env, task, steps)?;
-    let start = env.snapshot();
-    let mut estimator = match sensing.plan_from {
-        PlanFrom::Estimate(filter) => Some(Estimator::new(estimation_model, &start, task.frame_skip(), filter)?),
-        PlanFrom::Readings => {
-            check_readings_cover_the_state(env.model())?;
-            None
-        }
-    };
-    let mut rng = readings_rng(seed);
     let sim_start = sim.mj_steps();
-    let mut controller = Controller::new(sim, task, config.clone(), config.noise.seeded(seed, config.beta))?;
-    let mut belief = start;
-    let (mut squares_q, mut squares_v, mut gap) = (0.0, 0.0, vec![0.0; env.model().nv()]);
-    for step in 0..steps {
+    let noise = config.noise.seeded(seed, config.beta);
+    let lock_step = LockStep { controller: Controller::new(sim, task, config.clone(), noise)?, belief: None };
+    let (nv, frame_skip) = (env.model().nv(), task.frame_skip());
+    let mut sensed = Sensed {
+        lock_step,
+        estimation_model,
+        frame_skip,
+        sensing,
+        estimator: None,
+        rng: readings_rng(seed),
+        belief: None,
+        squares: (0.0, 0.0),
+        gap: vec![0.0; nv],
+    };
+    let recorder = run_schedule(env, task, steps, &mut sensed, observer)?;
+    let sim_mj_steps = sensed.lock_step.controller.mj_steps() - sim_start;
+    let count = steps.max(1) as f64 * nv.max(1) as f64;
+    let (squares_q, squares_v) = sensed.squares;
+    let stats = SensingStats { rms_qpos: (squares_q / count).sqrt(), rms_qvel: (squares_v / count).sqrt() };
+    Ok((recorder.finish(env, sim_mj_steps), stats))
+}
+
+/// The lock-step schedule planning from what the sensors say: the filter's estimate, or
+/// the readings taken as the state; and how far that was from the world's state.
+struct Sensed<'a, 'm, M: Deref<Target = Model>, T, N> {
+    lock_step: LockStep<'a, M, T, N>,
+    estimation_model: &'m Model,
+    frame_skip: usize,
+    sensing: Sensing,
+    estimator: Option<Estimator<&'m Model>>,
+    rng: ChaCha8Rng,
+    /// What the next plan starts from (the known start, at first).
+    belief: Option<State>,
+    /// The sums of squared position and velocity errors so far.
+    squares: (f64, f64),
+    gap: Vec<f64>,
+}
+
+impl<M, W, T, N> Schedule<W> for Sensed<'_, '_, M, T, N>
+where
+    M: Deref<Target = Model> + Send,
+    W: Deref<Target = Model>,
+    T: Task + Sync,
+    N: NoiseSource,
+{
+    fn begin(&mut self, env: &mut Data<W>) -> Result<()> {
+        let start = env.snapshot();
+        self.estimator = match self.sensing.plan_from {
+            PlanFrom::Estimate(filter) => Some(Estimator::new(self.estimation_model, &start, self.frame_skip, filter)?),
+            PlanFrom::Readings => {
+                check_readings_cover_the_state(env.model())?;
+                None
+            }
+        };
+        self.belief = Some(start);
+        Ok(())
+    }
+
+    fn action(
+        &mut self,
+        step: usize,
+        env: &mut Data<W>,
+        recorder: &mut Recorder,
+        observer: &mut dyn Observer,
+    ) -> Result<Vec<f64>> {
+        let belief = self.belief.take().expect("a belief for every step");
         let truth = env.snapshot();
-        env.model().differentiate_pos(&mut gap, 1.0, &truth.qpos, &belief.qpos)?;
-        squares_q += gap.iter().map(|g| g * g).sum::<f64>();
-        squares_v += belief.qvel.iter().zip(&truth.qvel).map(|(b, t)| (b - t) * (b - t)).sum::<f64>();
-        let (record, diverged) = control_step_from(&mut controller, env, task, step, &belief, observer)?;
-        let readings = noisy_readings(env, sensing.noise_scale, &mut rng)?;
-        belief = match &mut estimator {
+        env.model().differentiate_pos(&mut self.gap, 1.0, &truth.qpos, &belief.qpos)?;
+        self.squares.0 += self.gap.iter().map(|g| g * g).sum::<f64>();
+        self.squares.1 += belief.qvel.iter().zip(&truth.qvel).map(|(b, t)| (b - t) * (b - t)).sum::<f64>();
+        self.lock_step.belief = Some(belief);
+        self.lock_step.action(step, env, recorder, observer)
+    }
+
+    fn after(&mut self, _: usize, env: &mut Data<W>, record: &StepRecord) -> Result<()> {
+        let readings = noisy_readings(env, self.sensing.noise_scale, &mut self.rng)?;
+        self.belief = Some(match &mut self.estimator {
             Some(filter) => filter.update(&record.action, &readings)?.clone(),
             // the world's time and solver warm start, every coordinate from its reading
             None => state_of_readings(env.model(), &readings, &env.snapshot()),
-        };
-        recorder.keep(record, diverged);
+        });
+        Ok(())
     }
-    let sim_mj_steps = controller.mj_steps() - sim_start;
-    let count = steps.max(1) as f64;
-    let stats = SensingStats {
-        rms_qpos: (squares_q / (count * env.model().nv().max(1) as f64)).sqrt(),
-        rms_qvel: (squares_v / (count * env.model().nv().max(1) as f64)).sqrt(),
-    };
-    Ok((recorder.finish(env, sim_mj_steps), stats))
 }
