@@ -306,3 +306,70 @@ impl Recorder {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::task::builtin::cartpole::Cartpole;
+    use crate::task::builtin::TaskName;
+
+    /// A schedule that pushes the cart one way, writes down what the loop asked of it,
+    /// and stops after `until` steps.
+    struct Scripted {
+        calls: Vec<String>,
+        until: usize,
+    }
+
+    impl<W: Deref<Target = Model>> Schedule<W> for Scripted {
+        fn begin(&mut self, env: &mut Data<W>) -> Result<()> {
+            self.calls.push(format!("begin at t={}", env.time()));
+            Ok(())
+        }
+        fn stop(&mut self) -> bool {
+            self.calls.iter().filter(|c| c.starts_with("after")).count() == self.until
+        }
+        fn action(
+            &mut self,
+            step: usize,
+            _: &mut Data<W>,
+            recorder: &mut Recorder,
+            _: &mut dyn Observer,
+        ) -> Result<Vec<f64>> {
+            recorder.diverged(step); // as a plan with `step` diverged rollouts would: 0 + 1 + 2
+            self.calls.push(format!("action {step}"));
+            Ok(vec![1.0])
+        }
+        fn after(&mut self, step: usize, env: &mut Data<W>, record: &StepRecord) -> Result<()> {
+            assert_eq!(record.qpos, env.qpos(), "after sees the world as the step left it");
+            self.calls.push(format!("after {step}"));
+            Ok(())
+        }
+    }
+
+    #[derive(Default)]
+    struct Steps(Vec<usize>);
+    impl Observer for Steps {
+        fn on_step(&mut self, step: usize, _: &StepRecord) {
+            self.0.push(step);
+        }
+    }
+
+    #[test]
+    fn the_loop_resets_then_asks_the_schedule_each_step_and_keeps_what_the_world_did() {
+        let model = TaskName::Cartpole.model().unwrap();
+        let task = Cartpole::new(&model).unwrap();
+        let mut env = Data::new(&model).unwrap();
+        crate::task::step::step_task(&mut env, &task, &[0.5]).unwrap(); // away from the start
+        let mut scripted = Scripted { calls: Vec::new(), until: 3 };
+        let mut seen = Steps::default();
+        let recorder = run_schedule(&mut env, &task, 10, &mut scripted, &mut seen).unwrap();
+        let episode = recorder.finish(&env, 7);
+        let order = ["begin at t=0", "action 0", "after 0", "action 1", "after 1", "action 2", "after 2"];
+        assert_eq!(scripted.calls, order, "reset first, then action and after a step, until it stops");
+        assert_eq!(seen.0, [0, 1, 2]);
+        assert_eq!(episode.steps.len(), 3);
+        assert!(episode.steps.iter().all(|s| s.action == [1.0]));
+        assert_eq!((episode.diverged_rollouts, episode.sim_mj_steps), (3, 7));
+        assert_eq!(episode.env_mj_steps, 3 * task.frame_skip() as u64, "the world's steps since the reset");
+    }
+}
