@@ -186,3 +186,86 @@ fn clip_to_ctrl_range(mut samples: Array3<f64>, model: &Model) -> Array3<f64> {
     }
     samples
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::engine::data::Data;
+    use crate::planner::noise::white::SeededNoise;
+    use crate::task::builtin::cartpole::Cartpole;
+    use crate::task::builtin::TaskName;
+
+    /// Each iteration as the observer saw it, owned.
+    #[derive(Default)]
+    struct Seen(Vec<(Array3<f64>, Array1<f64>, Array2<f64>)>);
+    impl Observer for Seen {
+        fn on_iteration(&mut self, it: &Iteration<'_>) {
+            self.0.push((it.samples.to_owned(), it.costs.to_owned(), it.mean.to_owned()));
+        }
+    }
+
+    fn setup() -> (Model, State) {
+        let model = TaskName::Cartpole.model().unwrap();
+        let task = Cartpole::new(&model).unwrap();
+        let start = {
+            let mut data = Data::new(&model).unwrap();
+            task.reset(&mut data).unwrap();
+            data.snapshot()
+        };
+        (model, start)
+    }
+
+    fn call(model: &Model, start: &State, config: &PlannerConfig, threads: usize, observer: &mut dyn Observer) -> Plan {
+        let task = Cartpole::new(model).unwrap();
+        let mut sim = Sim::new(model, threads).unwrap();
+        let warm = WarmStart::zeros(config.horizon, model.nu());
+        plan(&mut sim, &task, start, &warm, config, &mut SeededNoise::new(7), observer).unwrap()
+    }
+
+    #[test]
+    fn each_method_updates_the_mean_from_its_own_iteration_and_the_observer_sees_each() {
+        let (model, start) = setup();
+        for method in [Method::Cem, Method::Mppi, Method::Ps] {
+            let config = PlannerConfig { method, samples: 12, horizon: 6, iters: 3, ..PlannerConfig::default() };
+            let mut seen = Seen::default();
+            let planned = call(&model, &start, &config, 2, &mut seen);
+            assert_eq!(seen.0.len(), 3, "{method:?}: one look per iteration");
+            assert_eq!(planned.first_samples, seen.0[0].0, "{method:?}: the first iteration's samples");
+            let (samples, costs, mean) = seen.0.last().unwrap();
+            assert_eq!(&planned.mean, mean, "{method:?}: the plan is the last iteration's mean");
+            let expected = match method {
+                Method::Cem => cem_update(samples.view(), costs.view(), config.n_elite()).0,
+                Method::Mppi => mppi_update(samples.view(), costs.view(), config.temperature),
+                Method::Ps => samples.index_axis(Axis(0), elite_indices(costs.view(), 1)[0]).to_owned(),
+            };
+            assert_eq!(planned.mean, expected, "{method:?}: its own update, and nothing else");
+            assert!(samples.iter().all(|a| (-1.0..=1.0).contains(a)), "{method:?}: clipped to the ctrlrange");
+        }
+    }
+
+    #[test]
+    fn predictive_sampling_always_tries_the_plan_it_was_given() {
+        let (model, start) = setup();
+        let config = PlannerConfig { method: Method::Ps, samples: 6, horizon: 4, iters: 1, ..PlannerConfig::default() };
+        let planned = call(&model, &start, &config, 1, &mut ());
+        assert!(
+            planned.first_samples.index_axis(Axis(0), 0).iter().all(|&a| a == 0.0),
+            "the warm (zero) plan, un-noised"
+        );
+        assert!(planned.first_samples.index_axis(Axis(0), 1).iter().any(|&a| a != 0.0), "the others are drawn");
+    }
+
+    #[test]
+    fn a_plan_is_the_same_bits_on_any_thread_count_and_changes_with_the_noise() {
+        let (model, start) = setup();
+        let config = PlannerConfig { samples: 16, horizon: 8, ..PlannerConfig::default() };
+        let one = call(&model, &start, &config, 1, &mut ());
+        let three = call(&model, &start, &config, 3, &mut ());
+        assert_eq!(one.mean, three.mean);
+        let task = Cartpole::new(&model).unwrap();
+        let mut sim = Sim::new(&model, 1).unwrap();
+        let warm = WarmStart::zeros(config.horizon, model.nu());
+        let other = plan(&mut sim, &task, &start, &warm, &config, &mut SeededNoise::new(8), &mut ()).unwrap();
+        assert_ne!(one.mean, other.mean, "another seed, another plan");
+    }
+}

@@ -64,6 +64,8 @@ pub mod quantity;
 mod resolve;
 mod schema;
 pub mod shipped;
+#[cfg(test)]
+mod tests;
 
 pub use file_task::FileTask;
 pub use load::TaskFile;
