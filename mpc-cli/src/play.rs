@@ -123,11 +123,7 @@ impl Setup {
     pub fn with_plan_physics(mut self, physics: PlanPhysics) -> anyhow::Result<Setup> {
         self.physics = physics;
         self.plan_frame_skip()?; // a timestep that does not divide the control period stops here
-        if !self.physics.is_none() {
-            let mut plan_model = self.model.try_clone()?;
-            self.physics.apply(&mut plan_model)?;
-            self.plan_model = Some(plan_model);
-        }
+        self.plan_model = self.physics.planner_copy(&self.model)?;
         Ok(self)
     }
 

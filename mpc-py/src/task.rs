@@ -40,14 +40,7 @@ impl Loaded {
             // a task file's planning physics of its own, set in the planner's copy, as the CLI's
             let physics = defaults.physics;
             let plan_frame_skip = physics.frame_skip(world.timestep(), task.frame_skip())?;
-            let plan_model = match physics.is_none() {
-                true => None,
-                false => {
-                    let mut copy = world.try_clone()?;
-                    physics.apply(&mut copy)?;
-                    Some(Arc::new(copy))
-                }
-            };
+            let plan_model = physics.planner_copy(&world)?.map(Arc::new);
             Ok(Loaded { model: Arc::new(world), task, defaults, source, plan_model, plan_frame_skip })
         })
     }

@@ -72,6 +72,17 @@ impl PlanPhysics {
         Ok(())
     }
 
+    /// The planner's copy of `world` with it set, or none where it changes nothing (the
+    /// planner then rolls through `world` itself).
+    pub fn planner_copy(&self, world: &Model) -> Result<Option<Model>> {
+        if self.is_none() {
+            return Ok(None);
+        }
+        let mut copy = world.try_clone()?;
+        self.apply(&mut copy)?;
+        Ok(Some(copy))
+    }
+
     /// The physics steps a control step takes in the planner's model: the world's
     /// control period (`world_timestep` x `frame_skip`) over the planner's timestep, a
     /// whole number; `frame_skip` itself without a timestep of its own.
