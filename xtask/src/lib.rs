@@ -39,6 +39,7 @@ pub mod links;
 pub mod panels;
 pub mod regions;
 pub mod results;
+pub mod seed_table;
 
 pub use links::{anchors, check_links, links, slug};
 pub use panels::{
@@ -47,6 +48,7 @@ pub use panels::{
 };
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
+pub use seed_table::seed_table;
 
 /// The command that re-renders the docs' panels, quoted in every drift message.
 pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";

@@ -109,7 +109,18 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
     let mut open: Option<usize> = None;
     for (index, line) in doc.text.split_inclusive('\n').enumerate() {
         let number = index + 1;
-        if let Some(files) = marker(line, "<!-- results:", "-->") {
+        if let Some(files) = marker(line, "<!-- results by seed:", "-->") {
+            if open.is_some() {
+                return Err(format!("{}:{number}: a results block opens inside another", doc.path));
+            }
+            let texts = files.split_whitespace().map(|f| Ok((f, read(f)?))).collect::<Result<Vec<_>, String>>()?;
+            if texts.is_empty() {
+                return Err(format!("{}:{number}: a results block names no file", doc.path));
+            }
+            out.push_str(line);
+            out.push_str(&crate::seed_table::seed_table(&texts).map_err(|e| format!("{}:{number}: {e}", doc.path))?);
+            open = Some(number);
+        } else if let Some(files) = marker(line, "<!-- results:", "-->") {
             if open.is_some() {
                 return Err(format!("{}:{number}: a results block opens inside another", doc.path));
             }

@@ -73,3 +73,47 @@ fn bad_blocks_and_bad_files_are_refused_by_file_and_line() {
         assert!(e.contains(expected), "expected `{expected}` in: {e}");
     }
 }
+
+/// One `mpc sweep --json` line of the cartpole, as the seed table reads it.
+fn run(method: &str, brk: Option<&str>, seed: u32, cost: f64, first: Option<u32>, random: f64) -> String {
+    let brk = brk.map_or("null".to_string(), |b| format!("\"{b}\""));
+    let first = first.map_or("null".to_string(), |t| t.to_string());
+    format!(
+        r#"{{"method":"{method}","break":{brk},"seed":{seed},"mpc":{{"mean_cost":{cost},"upright_frac":1.0,"first_upright_step":{first}}},"random":{{"mean_cost":{random},"upright_frac":0.0,"first_upright_step":null}}}}"#
+    )
+}
+
+#[test]
+fn a_seed_table_has_a_row_a_method_and_the_baseline_before_the_broken_ones() {
+    let lines = [
+        run("cem", None, 0, 1.2861, Some(75), 2.136),
+        run("cem", None, 1, 1.294, Some(74), 1.99),
+        run("mppi", None, 0, 1.269, Some(80), 2.136),
+        run("cem", Some("horizon"), 0, 2.0, None, 2.136),
+    ]
+    .join("\n");
+    let table = xtask::seed_table(&[("r.jsonl", lines)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows[0], "| | seed 0 | seed 1 |");
+    assert_eq!(rows[2], "| CEM | 1.286 / 1.00 / 75 | 1.294 / 1.00 / 74 |");
+    assert_eq!(rows[3], "| MPPI | 1.269 / 1.00 / 80 | not run |");
+    assert_eq!(rows[4], "| random (no plan) | 2.136 / 0.00 | 1.990 / 0.00 |");
+    assert_eq!(rows[5], "| CEM `--break horizon` | 2.000 / 1.00 / never | not run |");
+    // a block of this layout renders so, and again to the same text
+    let text = "<!-- results by seed: r.jsonl -->\n| stale |\n<!-- /results -->\n";
+    let read = |_: &str| Ok([run("ps", None, 3, 1.3, Some(73), 2.0)].join("\n"));
+    let rendered = render_with(&Doc::new("d.md", text), &read).unwrap();
+    assert!(
+        rendered.text.contains("| PS | 1.300 / 1.00 / 73 |\n| random (no plan) | 2.000 / 0.00 |"),
+        "{}",
+        rendered.text
+    );
+    assert_eq!(render_with(&rendered, &read).unwrap().text, rendered.text);
+}
+
+#[test]
+fn a_seed_whose_baseline_differs_between_runs_is_refused() {
+    let lines = [run("cem", None, 0, 1.0, Some(1), 2.0), run("mppi", None, 0, 1.0, Some(1), 2.5)].join("\n");
+    let error = xtask::seed_table(&[("r.jsonl", lines)]).unwrap_err();
+    assert!(error.contains("r.jsonl:2") && error.contains("seed 0's random baseline differs"), "{error}");
+}
