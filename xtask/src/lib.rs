@@ -36,12 +36,14 @@
 use std::path::Path;
 
 pub mod links;
+pub mod method_table;
 pub mod panels;
 pub mod regions;
 pub mod results;
 pub mod seed_table;
 
 pub use links::{anchors, check_links, links, slug};
+pub use method_table::method_table;
 pub use panels::{
     check_docs, check_readme, doc_paths, parse_panels, read_docs, render_doc, render_docs, render_panel, render_readme,
     Doc, Panel,

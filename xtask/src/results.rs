@@ -11,7 +11,9 @@
 //! ten-seed sweep (`mpc merge DIR --json`, or `mpc sweep --json`). [`render_results`]
 //! rewrites each such block from its files; [`check_results`] names every block that
 //! differs from what rendering would write, so a table can no more drift from its runs
-//! than a code panel from its source.
+//! than a code panel from its source. Two other layouts read the same lines another way:
+//! `<!-- results by seed: FILES -->` ([`crate::seed_table`]) and `<!-- results by method:
+//! FILES -->` ([`crate::method_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -90,7 +92,7 @@ fn span(values: &[f64], show: impl Fn(f64) -> String) -> String {
 }
 
 /// `2751732` as `2,751,732`.
-fn thousands(n: u64) -> String {
+pub(crate) fn thousands(n: u64) -> String {
     let digits = n.to_string();
     let mut out = String::new();
     for (i, c) in digits.chars().enumerate() {
@@ -102,6 +104,9 @@ fn thousands(n: u64) -> String {
     out
 }
 
+/// A table layout: the table of the files a block names (each a name and its text).
+type Layout = fn(&[(&str, String)]) -> Result<String, String>;
+
 /// `doc` with every results block rendered from the files it names, read by `read`
 /// (a file's name, relative to [`RESULTS_DIR`], to its text).
 pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> Result<Doc, String> {
@@ -109,7 +114,13 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
     let mut open: Option<usize> = None;
     for (index, line) in doc.text.split_inclusive('\n').enumerate() {
         let number = index + 1;
-        if let Some(files) = marker(line, "<!-- results by seed:", "-->") {
+        let layout = [
+            ("<!-- results by seed:", crate::seed_table::seed_table as Layout),
+            ("<!-- results by method:", crate::method_table::method_table as Layout),
+        ]
+        .into_iter()
+        .find_map(|(opening, layout)| marker(line, opening, "-->").map(|files| (files, layout)));
+        if let Some((files, layout)) = layout {
             if open.is_some() {
                 return Err(format!("{}:{number}: a results block opens inside another", doc.path));
             }
@@ -118,7 +129,7 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
                 return Err(format!("{}:{number}: a results block names no file", doc.path));
             }
             out.push_str(line);
-            out.push_str(&crate::seed_table::seed_table(&texts).map_err(|e| format!("{}:{number}: {e}", doc.path))?);
+            out.push_str(&layout(&texts).map_err(|e| format!("{}:{number}: {e}", doc.path))?);
             open = Some(number);
         } else if let Some(files) = marker(line, "<!-- results:", "-->") {
             if open.is_some() {

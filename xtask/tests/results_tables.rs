@@ -117,3 +117,60 @@ fn a_seed_whose_baseline_differs_between_runs_is_refused() {
     let error = xtask::seed_table(&[("r.jsonl", lines)]).unwrap_err();
     assert!(error.contains("r.jsonl:2") && error.contains("seed 0's random baseline differs"), "{error}");
 }
+
+/// One line of `mpc sweep --json` as the by-method layout reads it.
+fn cell(task: &str, method: &str, seed: u64, won: bool, cost: f64, random: f64, extra: &str) -> String {
+    format!(
+        r#"{{"task":"{task}","seed":{seed},"method":"{method}","knots":3{extra},"mujoco":"2.2.2","mpc":{{"mean_cost":{cost}}},"random":{{"mean_cost":{random}}},"success":{won},"random_success":false,"sim_mj_steps":{},"wall_s":1.0}}"#,
+        1_600_000 + seed
+    )
+}
+
+#[test]
+fn a_method_table_has_a_row_a_file_labelled_by_the_flags_it_differs_in() {
+    let defaults = [
+        cell("particle", "cem", 0, true, 0.75, 9.5, ""),
+        cell("particle", "cem", 1, true, 0.77, 10.5, ""),
+        cell("particle", "ps", 0, false, 0.8, 9.5, ""),
+        cell("particle", "ps", 1, true, 0.78, 10.5, ""),
+    ]
+    .join("\n");
+    let other = [
+        cell("particle", "cem", 0, true, 12.0, 9.5, r#","gradient_iters":1,"nominal":true"#),
+        cell("particle", "ps", 0, false, 123.45, 9.5, r#","gradient_iters":1,"nominal":true"#),
+    ]
+    .join("\n")
+    .replace(r#""knots":3"#, r#""knots":0"#);
+    let table = xtask::method_table(&[("a.jsonl", defaults), ("b.jsonl", other)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(
+        rows[0],
+        "| task (MuJoCo 2.2.2) | CEM | PS | random | mean cost CEM / PS / random | planner's mj_steps an episode |"
+    );
+    assert_eq!(rows[2], "| particle | **2/2** | 1/2 | 0/2 | 0.760 / 0.790 / 10.00 | 1,600,000-1,600,001 |");
+    assert_eq!(
+        rows[3],
+        "| particle, `--gradient-iters 1 --knots 0 --nominal` | **1/1** | 0/1 | 0/1 | 12.00 / 123.5 / 9.500 | 1,600,000 |"
+    );
+    // a block of this layout renders so, and again to the same text
+    let text = "<!-- results by method: a.jsonl -->\n| stale |\n<!-- /results -->\n";
+    let read = |_: &str| Ok(cell("acrobot", "ps", 4, true, 4.8, 31.36, ""));
+    let rendered = render_with(&Doc::new("d.md", text), &read).unwrap();
+    assert!(
+        rendered.text.contains("| acrobot | **1/1** | 0/1 | 4.800 / 31.36 | 1,600,004 |\n<!-- /results -->"),
+        "{}",
+        rendered.text
+    );
+    assert_eq!(render_with(&rendered, &read).unwrap().text, rendered.text);
+}
+
+#[test]
+fn a_method_table_refuses_a_baseline_that_differs_and_a_row_that_repeats_its_task() {
+    let lines =
+        [cell("walker", "cem", 0, true, 1.0, 2.0, ""), cell("walker", "mppi", 0, true, 1.0, 2.5, "")].join("\n");
+    let error = xtask::method_table(&[("w.jsonl", lines)]).unwrap_err();
+    assert!(error.contains("w.jsonl:2") && error.contains("seed 0's random baseline differs"), "{error}");
+    let same = cell("walker", "ps", 0, true, 1.0, 2.0, "");
+    let error = xtask::method_table(&[("w.jsonl", same.clone()), ("v.jsonl", same)]).unwrap_err();
+    assert!(error.contains("v.jsonl:1") && error.contains("the same settings"), "{error}");
+}

@@ -1,0 +1,211 @@
+//! The third layout of a results table: one row per results file (a task at its defaults,
+//! or at the flags its row names), one column per method's successes, then the random
+//! baseline's, the mean costs and the planner's `mj_step`s an episode, as docs/tasks.md's
+//! "every task at its defaults" reads. A block `<!-- results by method: FILES -->` is
+//! rendered so; each file is the `mpc sweep --json` lines of one task over several methods.
+//!
+//! A row is labelled by its task; a later row of a task already shown adds the settings
+//! in which its lines differ from that first row's (`--knots 0 --gradient-iters 1`), read
+//! from the lines themselves, so a label cannot claim flags its runs did not have.
+
+use serde_json::{Map, Value};
+
+/// The keys of a line that are outcomes or provenance, not settings a label would name.
+const NOT_SETTINGS: &[&str] = &[
+    "task",
+    "seed",
+    "method",
+    "mpc",
+    "random",
+    "success",
+    "random_success",
+    "mj_steps",
+    "sim_mj_steps",
+    "env_mj_steps",
+    "diverged_rollouts",
+    "threads",
+    "wall_s",
+    "model",
+    "mujoco",
+    "device",
+];
+
+/// One file's lines, each with where it came from (`name:line`).
+struct File {
+    lines: Vec<(String, Map<String, Value>)>,
+}
+
+impl File {
+    fn read(name: &str, text: &str) -> Result<File, String> {
+        let mut lines = Vec::new();
+        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
+            let at = format!("{name}:{}", i + 1);
+            match serde_json::from_str(line).map_err(|e| format!("{at}: {e}"))? {
+                Value::Object(map) => lines.push((at, map)),
+                _ => return Err(format!("{at}: not a JSON object")),
+            }
+        }
+        if lines.is_empty() {
+            return Err(format!("{name}: no results"));
+        }
+        Ok(File { lines })
+    }
+
+    fn text(&self, key: &str) -> Result<&str, String> {
+        let (at, first) = &self.lines[0];
+        first.get(key).and_then(Value::as_str).ok_or_else(|| format!("{at}: no `{key}`"))
+    }
+
+    fn of_method<'a>(&'a self, method: &'a str) -> impl Iterator<Item = &'a (String, Map<String, Value>)> + 'a {
+        self.lines.iter().filter(move |(_, v)| v.get("method").and_then(Value::as_str) == Some(method))
+    }
+}
+
+/// The table of the files in `files` (each a name and its text), one row a file.
+pub fn method_table(files: &[(&str, String)]) -> Result<String, String> {
+    let files: Vec<File> = files.iter().map(|(name, text)| File::read(name, text)).collect::<Result<_, _>>()?;
+    let release = files[0].text("mujoco")?.to_string();
+    let mut methods: Vec<String> = Vec::new();
+    for file in &files {
+        if file.text("mujoco")? != release {
+            return Err(format!("{}: lines of another MuJoCo release than {release}", file.lines[0].0));
+        }
+        for (at, line) in &file.lines {
+            let method = line.get("method").and_then(Value::as_str).ok_or_else(|| format!("{at}: no `method`"))?;
+            if !methods.iter().any(|m| m == method) {
+                methods.push(method.to_string());
+            }
+        }
+    }
+    let upper: Vec<String> = methods.iter().map(|m| m.to_uppercase()).collect();
+    let mut out = format!(
+        "| task (MuJoCo {release}) | {} | random | mean cost {} / random | planner's mj_steps an episode |\n|---|{}---|---|---|\n",
+        upper.join(" | "),
+        upper.join(" / "),
+        "---|".repeat(methods.len()),
+    );
+    for (index, file) in files.iter().enumerate() {
+        let task = file.text("task")?;
+        let first_of_task = files[..index].iter().find(|f| f.text("task").ok() == Some(task));
+        let label = match first_of_task {
+            None => task.to_string(),
+            Some(base) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
+        };
+        let mut cells = Vec::new();
+        let mut costs = Vec::new();
+        for method in &methods {
+            let runs: Vec<_> = file.of_method(method).collect();
+            if runs.is_empty() {
+                cells.push("not run".to_string());
+                costs.push("-".to_string());
+                continue;
+            }
+            let won = runs.iter().filter(|(_, v)| v.get("success") == Some(&Value::Bool(true))).count();
+            let count = format!("{won}/{}", runs.len());
+            cells.push(if won == runs.len() { format!("**{count}**") } else { count });
+            costs.push(cost(mean(runs.iter().map(|(at, v)| number(at, v, &["mpc", "mean_cost"])))?));
+        }
+        let (random_won, random_seeds, random_cost) = baseline(file)?;
+        let steps: Vec<f64> =
+            file.lines.iter().map(|(at, v)| number(at, v, &["sim_mj_steps"])).collect::<Result<_, _>>()?;
+        out += &format!(
+            "| {label} | {} | {random_won}/{random_seeds} | {} / {} | {} |\n",
+            cells.join(" | "),
+            costs.join(" / "),
+            cost(random_cost),
+            span(&steps),
+        );
+    }
+    Ok(out)
+}
+
+/// The settings in which `file`'s lines differ from `base`'s, method by method, as flags.
+fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<String, String> {
+    let mut flags: Vec<String> = Vec::new();
+    for method in methods {
+        let (Some((_, ours)), Some((_, theirs))) = (file.of_method(method).next(), base.of_method(method).next())
+        else {
+            continue;
+        };
+        for (key, value) in ours {
+            if NOT_SETTINGS.contains(&key.as_str()) || theirs.get(key) == Some(value) {
+                continue;
+            }
+            let flag = flag(key, value);
+            if !flags.contains(&flag) {
+                flags.push(flag);
+            }
+        }
+    }
+    if flags.is_empty() {
+        return Err(format!("{}: the same settings as an earlier row of its task", file.lines[0].0));
+    }
+    // in the keys' order, whether or not serde_json keeps the lines' own
+    flags.sort();
+    Ok(flags.join(" "))
+}
+
+/// `--gradient-iters 1` for `gradient_iters: 1`; a true switch is the bare flag.
+fn flag(key: &str, value: &Value) -> String {
+    let name = key.replace('_', "-");
+    match value {
+        Value::Bool(true) => format!("--{name}"),
+        Value::String(s) => format!("--{name} {s}"),
+        Value::Null => format!("--{name} none"),
+        other => format!("--{name} {other}"),
+    }
+}
+
+/// The baseline's successes, its seeds and its mean cost: one run a seed (the baseline
+/// does not depend on the method), or an error naming a line whose baseline differs.
+fn baseline(file: &File) -> Result<(usize, usize, f64), String> {
+    let mut seen: Vec<(&String, &Map<String, Value>)> = Vec::new();
+    for (at, line) in &file.lines {
+        let seed = line.get("seed").ok_or_else(|| format!("{at}: no `seed`"))?;
+        match seen.iter().find(|(_, first)| first.get("seed") == Some(seed)) {
+            Some((first_at, first)) if first.get("random") != line.get("random") => {
+                return Err(format!("{at}: seed {seed}'s random baseline differs from {first_at}'s"));
+            }
+            Some(_) => {}
+            None => seen.push((at, line)),
+        }
+    }
+    let won = seen.iter().filter(|(_, line)| line.get("random_success") == Some(&Value::Bool(true))).count();
+    let costs = seen.iter().map(|(at, line)| number(at, line, &["random", "mean_cost"]));
+    Ok((won, seen.len(), mean(costs)?))
+}
+
+fn number(at: &str, line: &Map<String, Value>, path: &[&str]) -> Result<f64, String> {
+    let mut value = line.get(path[0]);
+    for key in &path[1..] {
+        value = value.and_then(|v| v.get(key));
+    }
+    value.and_then(Value::as_f64).ok_or_else(|| format!("{at}: no number at `{}`", path.join(".")))
+}
+
+fn mean(values: impl Iterator<Item = Result<f64, String>>) -> Result<f64, String> {
+    let values: Vec<f64> = values.collect::<Result<_, _>>()?;
+    Ok(values.iter().sum::<f64>() / values.len() as f64)
+}
+
+/// A mean cost to four significant figures, as the docs have always written them.
+fn cost(x: f64) -> String {
+    if x.abs() >= 100.0 {
+        format!("{x:.1}")
+    } else if x.abs() >= 10.0 {
+        format!("{x:.2}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+/// `low-high` of whole counts with thousands separators (one value when they agree).
+fn span(values: &[f64]) -> String {
+    let low = values.iter().copied().fold(f64::INFINITY, f64::min) as u64;
+    let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max) as u64;
+    if low == high {
+        crate::results::thousands(low)
+    } else {
+        format!("{}-{}", crate::results::thousands(low), crate::results::thousands(high))
+    }
+}
