@@ -1,14 +1,13 @@
 //! One episode as every command plays it: load the model once, then the MPC episode
 //! and the no-plan baseline from the same start.
 
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use mpc_core::planner::ensemble::member_factors;
-use mpc_core::run::{LoadedTask, ModelSource, Played, TaskChoice};
+use mpc_core::run::{play_as, LoadedTask, ModelSource, Played, Playing, TaskChoice};
 use mpc_core::{
-    run_mpc_identifying, run_mpc_realtime, run_mpc_sensing, run_mpc_with_latency, run_random, AnyTask, Data,
-    EstimatorConfig, Identify, Method, Model, Observer, Parameter, PlanFrom, PlanPhysics, PlannerConfig, Sensing, Sim,
-    Task,
+    AnyTask, Data, EstimatorConfig, Identify, Method, Model, Observer, Parameter, PlanFrom, PlanPhysics, PlannerConfig,
+    Sensing, Sim, Task,
 };
 
 use crate::episode_args::{EpisodeArgs, EstimateArg, ModelError};
@@ -195,76 +194,40 @@ pub fn play(
     observer: &mut dyn Observer,
 ) -> anyhow::Result<Played> {
     let config = validated_config(run, method)?;
-    let err = anyhow::Error::from;
     // Two separate handles: `env` is the real world, `sim` the model the planner rolls through.
-    let mut env = Data::new(&setup.model).map_err(err)?;
+    let mut env = Data::new(&setup.model)?;
     let mut sim = setup.sim(run)?;
-    let t0 = Instant::now();
-    let noise = || config.noise.seeded(seed, config.beta);
-    if run.realtime {
+    let stop = || crate::output::shutting_down();
+    let playing = if run.realtime {
         crate::output::stop_gracefully(); // Ctrl-C ends the episode; the threads are joined
         let period = Duration::from_secs_f64(setup.model.timestep() * setup.task.frame_skip() as f64);
-        let stop = || crate::output::shutting_down();
-        let (mpc, stats) =
-            run_mpc_realtime(&mut env, &mut sim, &setup.task, &config, run.steps(), noise(), period, &stop, observer)
-                .map_err(err)?;
-        if crate::output::shutting_down() {
-            return Err(anyhow::anyhow!("interrupted; outputs left as they were"));
+        Playing::Realtime { period, stop: &stop }
+    } else if let Some(latency) = run.latency() {
+        Playing::Latency(latency)
+    } else if !run.identify.is_empty() {
+        let base = setup.planner_model();
+        let identify = Identify {
+            parameters: run.identify.iter().map(|&name| parameter(base, name)).collect::<Result<_, _>>()?,
+            range: run.identify_range,
+            every: run.identify_every,
+            window: run.identify_window,
+        };
+        Playing::Identifying { base, threads: run.threads(), identify }
+    } else if let Some(estimate) = run.estimate {
+        let plan_from = match estimate {
+            EstimateArg::Readings => PlanFrom::Readings,
+            _ => PlanFrom::Estimate(EstimatorConfig::default()),
+        };
+        Playing::Sensing {
+            estimation_model: &setup.model,
+            sensing: Sensing { plan_from, noise_scale: run.sensor_noise },
         }
-        let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
-        let wall_s = stats.wall_s;
-        return Ok(Played { realtime: Some(stats), ..Played::new(config, mpc, random, wall_s) });
-    }
-    let mut sensed = None;
-    let (mpc, latency, identified) = match (run.latency(), run.identify.is_empty()) {
-        (None, false) => {
-            let base = setup.planner_model();
-            let identify = Identify {
-                parameters: run.identify.iter().map(|&name| parameter(base, name)).collect::<Result<_, _>>()?,
-                range: run.identify_range,
-                every: run.identify_every,
-                window: run.identify_window,
-            };
-            let threads = run.threads();
-            let (mpc, identified) = run_mpc_identifying(
-                &mut env,
-                base,
-                threads,
-                &setup.task,
-                &config,
-                run.steps(),
-                noise(),
-                identify,
-                observer,
-            )
-            .map_err(err)?;
-            (mpc, None, Some(identified))
-        }
-        (None, true) if run.estimate.is_some() => {
-            let plan_from = match run.estimate {
-                Some(EstimateArg::Readings) => PlanFrom::Readings,
-                _ => PlanFrom::Estimate(EstimatorConfig::default()),
-            };
-            let sensing = Sensing { plan_from, noise_scale: run.sensor_noise };
-            let (task, model) = (&setup.task, &setup.model);
-            let (mpc, stats) =
-                run_mpc_sensing(&mut env, model, &mut sim, task, &config, run.steps(), seed, sensing, observer)
-                    .map_err(err)?;
-            sensed = Some(stats);
-            (mpc, None, None)
-        }
-        (None, true) => {
-            // the chapter's lock step, as every front end plays it
-            return Ok(mpc_core::run::play(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, observer)?);
-        }
-        (Some(latency), _) => {
-            let (mpc, stats) =
-                run_mpc_with_latency(&mut env, &mut sim, &setup.task, &config, run.steps(), noise(), latency, observer)
-                    .map_err(err)?;
-            (mpc, Some(stats), None)
-        }
+    } else {
+        Playing::LockStep // the chapter's
     };
-    let wall_s = t0.elapsed().as_secs_f64();
-    let random = run_random(&mut env, &setup.task, run.steps(), seed).map_err(err)?;
-    Ok(Played { latency, identified, sensed, ..Played::new(config, mpc, random, wall_s) })
+    let played = play_as(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, playing, observer)?;
+    if run.realtime && crate::output::shutting_down() {
+        return Err(anyhow::anyhow!("interrupted; outputs left as they were"));
+    }
+    Ok(played)
 }

@@ -4,8 +4,10 @@
 mod common;
 
 use common::asset;
-use mpc_core::run::{play, Asked, ModelSource, Report, TaskChoice};
-use mpc_core::{run_mpc, run_random, Data, Error, PlanPhysics, PlannerConfig, Shipped, Sim, TaskName};
+use mpc_core::run::{play, play_as, Asked, ModelSource, Playing, Report, TaskChoice};
+use mpc_core::{
+    run_mpc, run_mpc_with_latency, run_random, Data, Error, Latency, PlanPhysics, PlannerConfig, Shipped, Sim, TaskName,
+};
 
 #[test]
 fn a_task_is_picked_by_name_or_by_file_and_an_unknown_name_lists_the_known_ones() {
@@ -58,6 +60,30 @@ fn play_is_the_lock_step_episode_then_the_baseline_bit_for_bit() {
     assert_eq!(played.random.steps, random.steps);
     assert_ne!(played.mpc.steps, played.random.steps);
     assert!(played.latency.is_none() && played.realtime.is_none() && played.identified.is_none());
+}
+
+#[test]
+fn play_as_another_schedule_is_that_runner_then_the_same_baseline() {
+    let loaded = TaskChoice::of("cartpole", None).unwrap().load(None).unwrap();
+    let config = PlannerConfig { samples: 16, horizon: 10, ..PlannerConfig::default() };
+    let (model, task) = (&loaded.model, &loaded.task);
+    let mut env = Data::new(model).unwrap();
+    let mut sim = Sim::new(model, 2).unwrap();
+    let playing = Playing::Latency(Latency::Steps(2));
+    let played = play_as(&mut env, &mut sim, task, &config, 12, 3, playing, &mut ()).unwrap();
+    let mut env = Data::new(model).unwrap();
+    let mut sim = Sim::new(model, 1).unwrap();
+    let noise = config.noise.seeded(3, config.beta);
+    let (mpc, stats) =
+        run_mpc_with_latency(&mut env, &mut sim, task, &config, 12, noise, Latency::Steps(2), &mut ()).unwrap();
+    assert_eq!(played.mpc.steps, mpc.steps);
+    assert_eq!(played.latency, Some(stats));
+    assert_eq!(played.random.steps, run_random(&mut env, task, 12, 3).unwrap().steps);
+    // two steps late is not the lock step
+    let mut env = Data::new(model).unwrap();
+    let lock_step = play(&mut env, &mut sim, task, &config, 12, 3, &mut ()).unwrap();
+    assert_ne!(played.mpc.steps, lock_step.mpc.steps);
+    assert_eq!(played.random.steps, lock_step.random.steps);
 }
 
 #[test]

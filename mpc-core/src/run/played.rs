@@ -1,15 +1,16 @@
 //! One episode as both front ends play it: the MPC episode, timed, then the no-plan
-//! baseline from the same start and seed ([`play`]); what the schedules other than lock
-//! step saw rides along in [`Played`].
+//! baseline from the same start and seed ([`play`] for the chapter's lock step,
+//! [`play_as`] for any [`Playing`]); what the schedules other than lock step saw rides
+//! along in [`Played`].
 
 use std::ops::Deref;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 use crate::control::episode::{run_mpc, run_random, Episode};
-use crate::control::identify::Identified;
-use crate::control::latency::LatencyStats;
-use crate::control::realtime::RealtimeStats;
-use crate::control::sensing::SensingStats;
+use crate::control::identify::{run_mpc_identifying, Identified, Identify};
+use crate::control::latency::{run_mpc_with_latency, Latency, LatencyStats};
+use crate::control::realtime::{run_mpc_realtime, RealtimeStats};
+use crate::control::sensing::{run_mpc_sensing, Sensing, SensingStats};
 use crate::engine::data::Data;
 use crate::engine::model::Model;
 use crate::error::Result;
@@ -39,11 +40,40 @@ pub struct Played {
     pub sensed: Option<SensingStats>,
 }
 
-impl Played {
-    /// `mpc` and its baseline `random`, `wall_s` the MPC episode's; nothing else seen.
-    pub fn new(config: PlannerConfig, mpc: Episode, random: Episode, wall_s: f64) -> Played {
-        Played { config, mpc, random, wall_s, latency: None, identified: None, realtime: None, sensed: None }
-    }
+/// How an episode is played: the chapter's lock step, or one of the other schedules of
+/// the one episode loop (`control::episode`).
+pub enum Playing<'a> {
+    /// Plan, act, step, re-plan: the chapter's loop (`mpc`).
+    LockStep,
+    /// Each plan lands `latency` control steps after the state it planned from
+    /// (`--latency-steps`, `--latency-from-work`).
+    Latency(Latency),
+    /// The world runs on the wall clock, one step a `period`, while the planner plans
+    /// beside it until `stop` says so (`--realtime`); not bit for bit.
+    Realtime {
+        /// One control step of the world's time.
+        period: Duration,
+        /// Asked every step: `true` ends the episode early (Ctrl-C).
+        stop: &'a (dyn Fn() -> bool + Sync),
+    },
+    /// The planner's model is re-estimated from the world's transitions (`--identify`),
+    /// planning through `base` scaled on `threads` threads rather than the `sim` given.
+    Identifying {
+        /// The model whose parameters are scaled.
+        base: &'a Model,
+        /// The rollout threads of the rebuilt models.
+        threads: usize,
+        /// What is estimated, how often and from how many transitions.
+        identify: Identify,
+    },
+    /// The planner plans from the world's sensors, read through `estimation_model`
+    /// (`--estimate`).
+    Sensing {
+        /// The model the readings are decoded (or filtered) with.
+        estimation_model: &'a Model,
+        /// What the planner plans from, and the readings' noise.
+        sensing: Sensing,
+    },
 }
 
 /// Plays the chapter's lock-step episode of `steps` control steps on the world `env`,
@@ -62,11 +92,58 @@ where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
 {
+    play_as(env, sim, task, config, steps, seed, Playing::LockStep, observer)
+}
+
+/// [`play`], the MPC episode played as `playing` says, then the same baseline; what the
+/// schedule saw is in the [`Played`]. Only [`Playing::Realtime`] is not bit for bit.
+#[allow(clippy::too_many_arguments)] // the lock step's six, and how it is played
+pub fn play_as<M, T>(
+    env: &mut Data<M>,
+    sim: &mut Sim<M>,
+    task: &T,
+    config: &PlannerConfig,
+    steps: usize,
+    seed: u64,
+    playing: Playing<'_>,
+    observer: &mut dyn Observer,
+) -> Result<Played>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+{
     let t0 = Instant::now();
-    let mpc = run_mpc(env, sim, task, config, steps, seed, observer)?;
-    let wall_s = t0.elapsed().as_secs_f64();
+    let noise = || config.noise.seeded(seed, config.beta);
+    let (mut latency, mut realtime, mut identified, mut sensed) = (None, None, None, None);
+    let mpc = match playing {
+        Playing::LockStep => run_mpc(env, sim, task, config, steps, seed, observer)?,
+        Playing::Latency(asked) => {
+            let (mpc, stats) = run_mpc_with_latency(env, sim, task, config, steps, noise(), asked, observer)?;
+            latency = Some(stats);
+            mpc
+        }
+        Playing::Realtime { period, stop } => {
+            let (mpc, stats) = run_mpc_realtime(env, sim, task, config, steps, noise(), period, stop, observer)?;
+            realtime = Some(stats);
+            mpc
+        }
+        Playing::Identifying { base, threads, identify } => {
+            let (mpc, estimated) =
+                run_mpc_identifying(env, base, threads, task, config, steps, noise(), identify, observer)?;
+            identified = Some(estimated);
+            mpc
+        }
+        Playing::Sensing { estimation_model, sensing } => {
+            let (mpc, stats) =
+                run_mpc_sensing(env, estimation_model, sim, task, config, steps, seed, sensing, observer)?;
+            sensed = Some(stats);
+            mpc
+        }
+    };
+    // the clock's own account of a real-time episode, the episode's wall time otherwise
+    let wall_s = realtime.as_ref().map_or_else(|| t0.elapsed().as_secs_f64(), |stats: &RealtimeStats| stats.wall_s);
     let random = run_random(env, task, steps, seed)?;
-    Ok(Played::new(config.clone(), mpc, random, wall_s))
+    Ok(Played { config: config.clone(), mpc, random, wall_s, latency, identified, realtime, sensed })
 }
 
 /// The rollout threads a run takes unless told: the machine's available parallelism.
