@@ -35,6 +35,7 @@
 
 use std::path::Path;
 
+pub mod budget_table;
 pub mod links;
 pub mod method_table;
 pub mod panels;
@@ -42,6 +43,7 @@ pub mod regions;
 pub mod results;
 pub mod seed_table;
 
+pub use budget_table::budget_table;
 pub use links::{anchors, check_links, links, slug};
 pub use method_table::method_table;
 pub use panels::{

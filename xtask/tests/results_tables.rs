@@ -174,3 +174,18 @@ fn a_method_table_refuses_a_baseline_that_differs_and_a_row_that_repeats_its_tas
     let error = xtask::method_table(&[("w.jsonl", same.clone()), ("v.jsonl", same)]).unwrap_err();
     assert!(error.contains("v.jsonl:1") && error.contains("the same settings"), "{error}");
 }
+
+#[test]
+fn a_budget_table_has_a_row_a_line_in_its_order() {
+    let lines = [
+        r#"{"method":"cem","preset":"default","iters":2,"samples":64,"model_mj_steps":768000,"share_of_default":1.0,"mean_cost":1.29454,"first_upright_mean":75.0,"wall_ms_mean":577.4,"seeds":10}"#,
+        r#"{"method":"ps","preset":"icem","iters":1,"samples":4,"model_mj_steps":24000,"share_of_default":0.03125,"mean_cost":1.2971,"first_upright_mean":76.3,"wall_ms_mean":19.44,"seeds":10}"#,
+    ]
+    .join("\n");
+    let table = xtask::budget_table(&[("b.jsonl", lines)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows[2], "| CEM | default | 2 | 64 | 768,000 | 100.0% | 1.295 | 75.0 | 577 |");
+    assert_eq!(rows[3], "| PS | icem | 1 | 4 | 24,000 | 3.1% | 1.297 | 76.3 | 19.4 |");
+    let error = xtask::budget_table(&[("b.jsonl", r#"{"method":"cem"}"#.to_string())]).unwrap_err();
+    assert!(error.contains("b.jsonl:1") && error.contains("preset"), "{error}");
+}
