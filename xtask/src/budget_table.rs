@@ -1,11 +1,12 @@
 //! The budget's layout of a results table: one row per line of `mpc budget --json` (a
 //! method and preset at the smallest N that held every seed), as docs/fewer-rollouts.md
-//! reads it. A block `<!-- results budget: FILE -->` is rendered so.
+//! reads it. A block `<!-- results budget: FILE -->` is rendered so. The lines' wall
+//! times are left out: one run's clock is not a speed figure (benchmarks time episodes).
 
 use serde_json::Value;
 
 /// The header of a budget table, and its rule.
-const HEADER: &str = "| method | preset | iters | N | model mj_steps | share of default | mean cost | first upright | wall ms |\n|---|---|---|---|---|---|---|---|---|\n";
+const HEADER: &str = "| method | preset | iters | N | model mj_steps | share of default | mean cost | first upright |\n|---|---|---|---|---|---|---|---|\n";
 
 /// The table of the lines in `files` (each a name and its text), in their order.
 pub fn budget_table(files: &[(&str, String)]) -> Result<String, String> {
@@ -21,11 +22,9 @@ pub fn budget_table(files: &[(&str, String)]) -> Result<String, String> {
             let (iters, samples, steps) = (whole("iters")?, whole("samples")?, whole("model_mj_steps")?);
             let (share, cost, first) =
                 (number("share_of_default")?, number("mean_cost")?, number("first_upright_mean")?);
-            let wall = number("wall_ms_mean")?;
-            let wall = if wall >= 100.0 { format!("{wall:.0}") } else { format!("{wall:.1}") };
             let steps = crate::results::thousands(steps);
             out += &format!(
-                "| {method} | {preset} | {iters} | {samples} | {steps} | {:.1}% | {cost:.3} | {first:.1} | {wall} |\n",
+                "| {method} | {preset} | {iters} | {samples} | {steps} | {:.1}% | {cost:.3} | {first:.1} |\n",
                 100.0 * share
             );
         }

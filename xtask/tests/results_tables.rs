@@ -184,8 +184,8 @@ fn a_budget_table_has_a_row_a_line_in_its_order() {
     .join("\n");
     let table = xtask::budget_table(&[("b.jsonl", lines)]).unwrap();
     let rows: Vec<&str> = table.lines().collect();
-    assert_eq!(rows[2], "| CEM | default | 2 | 64 | 768,000 | 100.0% | 1.295 | 75.0 | 577 |");
-    assert_eq!(rows[3], "| PS | icem | 1 | 4 | 24,000 | 3.1% | 1.297 | 76.3 | 19.4 |");
+    assert_eq!(rows[2], "| CEM | default | 2 | 64 | 768,000 | 100.0% | 1.295 | 75.0 |");
+    assert_eq!(rows[3], "| PS | icem | 1 | 4 | 24,000 | 3.1% | 1.297 | 76.3 |");
     let error = xtask::budget_table(&[("b.jsonl", r#"{"method":"cem"}"#.to_string())]).unwrap_err();
     assert!(error.contains("b.jsonl:1") && error.contains("preset"), "{error}");
 }

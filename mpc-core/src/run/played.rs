@@ -76,6 +76,26 @@ pub enum Playing<'a> {
     },
 }
 
+impl std::fmt::Debug for Playing<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Playing::LockStep => f.write_str("LockStep"),
+            Playing::Latency(latency) => f.debug_tuple("Latency").field(latency).finish(),
+            Playing::Realtime { period, .. } => {
+                f.debug_struct("Realtime").field("period", period).finish_non_exhaustive()
+            }
+            Playing::Identifying { threads, identify, .. } => f
+                .debug_struct("Identifying")
+                .field("threads", threads)
+                .field("identify", identify)
+                .finish_non_exhaustive(),
+            Playing::Sensing { sensing, .. } => {
+                f.debug_struct("Sensing").field("sensing", sensing).finish_non_exhaustive()
+            }
+        }
+    }
+}
+
 /// Plays the chapter's lock-step episode of `steps` control steps on the world `env`,
 /// planning through `sim` (`mpc --seed SEED`), then the random baseline from the same
 /// start: the same seed gives the same bits on any thread count.
