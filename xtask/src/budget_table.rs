@@ -3,8 +3,6 @@
 //! reads it. A block `<!-- results budget: FILE -->` is rendered so. The lines' wall
 //! times are left out: one run's clock is not a speed figure (benchmarks time episodes).
 
-use serde_json::Value;
-
 /// The header of a budget table, and its rule.
 const HEADER: &str = "| method | preset | iters | N | model mj_steps | share of default | mean cost | first upright |\n|---|---|---|---|---|---|---|---|\n";
 
@@ -12,9 +10,7 @@ const HEADER: &str = "| method | preset | iters | N | model mj_steps | share of 
 pub fn budget_table(files: &[(&str, String)]) -> Result<String, String> {
     let mut out = String::from(HEADER);
     for (name, text) in files {
-        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-            let at = format!("{name}:{}", i + 1);
-            let row: Value = serde_json::from_str(line).map_err(|e| format!("{at}: {e}"))?;
+        for (at, row) in crate::results::json_lines(name, text)? {
             let text = |key: &str| row[key].as_str().ok_or_else(|| format!("{at}: no `{key}`"));
             let whole = |key: &str| row[key].as_u64().ok_or_else(|| format!("{at}: no whole `{key}`"));
             let number = |key: &str| row[key].as_f64().ok_or_else(|| format!("{at}: no `{key}`"));

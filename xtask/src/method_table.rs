@@ -38,9 +38,8 @@ struct File {
 impl File {
     fn read(name: &str, text: &str) -> Result<File, String> {
         let mut lines = Vec::new();
-        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-            let at = format!("{name}:{}", i + 1);
-            match serde_json::from_str(line).map_err(|e| format!("{at}: {e}"))? {
+        for (at, value) in crate::results::json_lines(name, text)? {
+            match value {
                 Value::Object(map) => lines.push((at, map)),
                 _ => return Err(format!("{at}: not a JSON object")),
             }
@@ -113,7 +112,7 @@ pub fn method_table(files: &[(&str, String)]) -> Result<String, String> {
             cells.join(" | "),
             costs.join(" / "),
             cost(random_cost),
-            span(&steps),
+            crate::results::span(&steps, |x| crate::results::thousands(x as u64)),
         );
     }
     Ok(out)
@@ -196,16 +195,5 @@ fn cost(x: f64) -> String {
         format!("{x:.2}")
     } else {
         format!("{x:.3}")
-    }
-}
-
-/// `low-high` of whole counts with thousands separators (one value when they agree).
-fn span(values: &[f64]) -> String {
-    let low = values.iter().copied().fold(f64::INFINITY, f64::min) as u64;
-    let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max) as u64;
-    if low == high {
-        crate::results::thousands(low)
-    } else {
-        format!("{}-{}", crate::results::thousands(low), crate::results::thousands(high))
     }
 }

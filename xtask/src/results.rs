@@ -30,13 +30,21 @@ pub const RESULTS_DIR: &str = "docs/results";
 /// The header of a rendered table, and its rule.
 const HEADER: &str = "| MuJoCo | succeeded | seeds that succeed | mean cost | planner's `mj_step`s an episode | random | wall s an episode |\n|---|---|---|---|---|---|---|\n";
 
-/// One sweep's row, from the text of its results file (`name` only names it in errors).
-pub fn row_of(name: &str, text: &str) -> Result<String, String> {
+/// The JSON lines of a results file's `text`, blank lines skipped, each with where it
+/// stands (`name:line`); the one reader of every layout, its errors naming that place.
+pub(crate) fn json_lines(name: &str, text: &str) -> Result<Vec<(String, Value)>, String> {
     let mut lines = Vec::new();
     for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-        let value: Value = serde_json::from_str(line).map_err(|e| format!("{name}:{}: {e}", i + 1))?;
-        lines.push(value);
+        let at = format!("{name}:{}", i + 1);
+        let value = serde_json::from_str(line).map_err(|e| format!("{at}: {e}"))?;
+        lines.push((at, value));
     }
+    Ok(lines)
+}
+
+/// One sweep's row, from the text of its results file (`name` only names it in errors).
+pub fn row_of(name: &str, text: &str) -> Result<String, String> {
+    let lines: Vec<Value> = json_lines(name, text)?.into_iter().map(|(_, value)| value).collect();
     if lines.is_empty() {
         return Err(format!("{name}: no results"));
     }
@@ -81,7 +89,7 @@ pub fn row_of(name: &str, text: &str) -> Result<String, String> {
 }
 
 /// `low-high` of `values` as `show` writes them (one value when they agree).
-fn span(values: &[f64], show: impl Fn(f64) -> String) -> String {
+pub(crate) fn span(values: &[f64], show: impl Fn(f64) -> String) -> String {
     let low = values.iter().copied().fold(f64::INFINITY, f64::min);
     let high = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let (low, high) = (show(low), show(high));

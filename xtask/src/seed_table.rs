@@ -9,10 +9,7 @@ use serde_json::Value;
 pub fn seed_table(files: &[(&str, String)]) -> Result<String, String> {
     let mut runs: Vec<(String, Value)> = Vec::new();
     for (name, text) in files {
-        for (i, line) in text.lines().enumerate().filter(|(_, l)| !l.trim().is_empty()) {
-            let value: Value = serde_json::from_str(line).map_err(|e| format!("{name}:{}: {e}", i + 1))?;
-            runs.push((format!("{name}:{}", i + 1), value));
-        }
+        runs.extend(crate::results::json_lines(name, text)?);
     }
     if runs.is_empty() {
         return Err("no results".to_string());
