@@ -158,17 +158,8 @@ fn flag(key: &str, value: &Value) -> String {
 /// The baseline's successes, its seeds and its mean cost: one run a seed (the baseline
 /// does not depend on the method), or an error naming a line whose baseline differs.
 fn baseline(file: &File) -> Result<(usize, usize, f64), String> {
-    let mut seen: Vec<(&String, &Map<String, Value>)> = Vec::new();
-    for (at, line) in &file.lines {
-        let seed = line.get("seed").ok_or_else(|| format!("{at}: no `seed`"))?;
-        match seen.iter().find(|(_, first)| first.get("seed") == Some(seed)) {
-            Some((first_at, first)) if first.get("random") != line.get("random") => {
-                return Err(format!("{at}: seed {seed}'s random baseline differs from {first_at}'s"));
-            }
-            Some(_) => {}
-            None => seen.push((at, line)),
-        }
-    }
+    let lines = file.lines.iter().map(|(at, line)| (at.as_str(), line.get("seed"), line.get("random")));
+    let seen: Vec<_> = crate::results::first_of_each_seed(lines)?.into_iter().map(|i| &file.lines[i]).collect();
     let won = seen.iter().filter(|(_, line)| line.get("random_success") == Some(&Value::Bool(true))).count();
     let costs = seen.iter().map(|(at, line)| number(at, line, &["random", "mean_cost"]));
     Ok((won, seen.len(), mean(costs)?))

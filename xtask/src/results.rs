@@ -42,6 +42,27 @@ pub(crate) fn json_lines(name: &str, text: &str) -> Result<Vec<(String, Value)>,
     Ok(lines)
 }
 
+/// The first line of each seed, by index into the lines given as `(where, seed,
+/// random)`, in the order the seeds first come. The random baseline does not depend on
+/// the method, so every later line of a seed must carry its first line's `random`: the
+/// one check of every layout with a baseline, its error naming the line that differs.
+pub(crate) fn first_of_each_seed<'a>(
+    lines: impl IntoIterator<Item = (&'a str, Option<&'a Value>, Option<&'a Value>)>,
+) -> Result<Vec<usize>, String> {
+    let mut firsts: Vec<(usize, &str, &Value, Option<&Value>)> = Vec::new();
+    for (i, (at, seed, random)) in lines.into_iter().enumerate() {
+        let seed = seed.ok_or_else(|| format!("{at}: no `seed`"))?;
+        match firsts.iter().find(|first| first.2 == seed) {
+            Some(first) if first.3 != random => {
+                return Err(format!("{at}: seed {seed}'s random baseline differs from {}'s", first.1));
+            }
+            Some(_) => {}
+            None => firsts.push((i, at, seed, random)),
+        }
+    }
+    Ok(firsts.into_iter().map(|first| first.0).collect())
+}
+
 /// One sweep's row, from the text of its results file (`name` only names it in errors).
 pub fn row_of(name: &str, text: &str) -> Result<String, String> {
     let lines: Vec<Value> = json_lines(name, text)?.into_iter().map(|(_, value)| value).collect();

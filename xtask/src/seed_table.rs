@@ -81,15 +81,13 @@ fn random_row(
     cell: &dyn Fn(&Value, &str, bool) -> Result<String, String>,
     row_text: &dyn Fn(String, Vec<String>) -> String,
 ) -> Result<String, String> {
+    let lines = runs.iter().map(|(at, v)| (at.as_str(), v.get("seed"), v.get("random")));
+    let firsts = crate::results::first_of_each_seed(lines)?;
     let mut cells = Vec::new();
     for &seed in seeds {
-        let of_seed: Vec<&(String, Value)> = runs.iter().filter(|(_, v)| v["seed"] == seed).collect();
-        let (at, first) = of_seed[0];
-        let shown = cell(&first["random"], at, false)?;
-        if let Some((other, _)) = of_seed.iter().find(|(_, v)| v["random"] != first["random"]) {
-            return Err(format!("{other}: seed {seed}'s random baseline differs from {at}'s"));
-        }
-        cells.push(shown);
+        let first = firsts.iter().map(|&i| &runs[i]).find(|(_, v)| v["seed"] == seed);
+        let (at, first) = first.ok_or_else(|| format!("no run of seed {seed}"))?;
+        cells.push(cell(&first["random"], at, false)?);
     }
     Ok(row_text("random (no plan)".to_string(), cells))
 }
