@@ -197,7 +197,7 @@ impl FileTask {
     }
 
     /// Calls `f` with every term and its residual, `residual - target` kept to the
-    /// term's side, in the file's order.
+    /// term's side (and zero for a foot its gait lets stand), in the file's order.
     fn each_residual<M: Deref<Target = Model>>(
         &self,
         data: &Data<M>,
@@ -212,7 +212,12 @@ impl FileTask {
             target.clear();
             term.residual.read_planned(data, action, &self.goals, plan_time, &mut value);
             term.target.read_planned(data, action, &self.goals, plan_time, &mut target);
-            for (v, t) in value.iter_mut().zip(&target) {
+            for (k, (v, t)) in value.iter_mut().zip(&target).enumerate() {
+                // a gait asks nothing of a standing foot
+                if !term.target.asks_at(data.time(), k) {
+                    *v = 0.0;
+                    continue;
+                }
                 *v -= t;
                 *v = match term.only {
                     Side::Both => *v,

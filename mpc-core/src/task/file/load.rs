@@ -8,6 +8,7 @@ use crate::engine::{Data, Model, NameKind};
 use crate::error::{Error, Result};
 use crate::task::cost::Norm;
 use crate::task::file::file_task::{Check, FileTask, FileTerm, Progress, Push, Rule, Side, Start};
+use crate::task::file::gait::Gait;
 use crate::task::file::quantity::Goal;
 use crate::task::file::schema::{RawTaskFile, RawTerm};
 
@@ -101,6 +102,7 @@ impl TaskFile {
         let control_dt = model.timestep() * frame_skip as f64;
         let start = self.start(model)?;
         let goals = self.goals(model)?;
+        self.gaits()?;
         let mut terms = Vec::new();
         if raw.cost.get_ref().is_empty() {
             return self.error(raw.cost.span(), "cost", "a task needs at least one cost term");
@@ -245,6 +247,62 @@ impl TaskFile {
             goals.push(Goal { name: name.clone(), waypoints, mocap, preview: g.preview });
         }
         Ok(goals)
+    }
+
+    /// Every `[gait.NAME]`, each value checked.
+    pub(super) fn gaits(&self) -> Result<Vec<Gait>> {
+        let mut gaits = Vec::new();
+        for (name, raw) in &self.raw.gait {
+            let key = format!("gait.{name}");
+            let g = raw.get_ref();
+            let (cadence, duty, amplitude) = (*g.cadence.get_ref(), *g.duty.get_ref(), *g.amplitude.get_ref());
+            if !(cadence.is_finite() && cadence > 0.0) {
+                return self.error(
+                    g.cadence.span(),
+                    &format!("{key}.cadence"),
+                    format!("cycles a second, must be > 0, got {cadence}"),
+                );
+            }
+            if !(duty > 0.0 && duty <= 1.0) {
+                return self.error(
+                    g.duty.span(),
+                    &format!("{key}.duty"),
+                    format!("the share of a cycle a foot stands, must be in (0, 1], got {duty}"),
+                );
+            }
+            if !(amplitude.is_finite() && amplitude >= 0.0) {
+                return self.error(
+                    g.amplitude.span(),
+                    &format!("{key}.amplitude"),
+                    format!("must be finite and >= 0, got {amplitude}"),
+                );
+            }
+            if !g.ground.is_finite() {
+                return self.error(raw.span(), &format!("{key}.ground"), "must be finite");
+            }
+            let phases = g.phases.get_ref();
+            if phases.is_empty() {
+                return self.error(
+                    g.phases.span(),
+                    &format!("{key}.phases"),
+                    "a gait needs a phase for at least one foot",
+                );
+            }
+            if let Some(bad) = phases.iter().find(|p| !(**p >= 0.0 && **p < 1.0)) {
+                return self.error(
+                    g.phases.span(),
+                    &format!("{key}.phases"),
+                    format!("a phase is a share of the cycle, in [0, 1), got {bad}"),
+                );
+            }
+            gaits.push(Gait { name: name.clone(), cadence, duty, amplitude, ground: g.ground, phases: phases.clone() });
+        }
+        Ok(gaits)
+    }
+
+    /// The names of the file's gaits, for an error.
+    pub(super) fn raw_gait_names(&self) -> Vec<&str> {
+        self.raw.gait.keys().map(String::as_str).collect()
     }
 
     fn norm(&self, t: &RawTerm, key: &str) -> Result<Norm> {

@@ -48,6 +48,9 @@
 //!   the task moves through `waypoints = [{ at = 0.0, position = [x, y, z], heading = 0 }, ...]`
 //!   (and shows on a mocap body `mocap = "NAME"` where the model has one; `preview = false`
 //!   scores the planner's rollouts against the goal as it stood when the plan was made);
+//! - `gait = "NAME"` with `height`: one target height a foot, for a `[gait.NAME]` phase
+//!   clock (`cadence`, `duty`, `amplitude`, `ground`, `phases`; `gait.rs`, MJPC's
+//!   quadruped gait); a term with such a target counts only while its foot swings;
 //! - `control = true`: the action applied.
 //!
 //! and `index` keeps some of its components. A target is a number, an array, or such a
@@ -59,6 +62,7 @@
 //! physics step behind `qpos` after a step, in rollouts and the world alike.
 
 pub mod file_task;
+pub mod gait;
 pub mod load;
 pub mod quantity;
 mod resolve;

@@ -1,6 +1,6 @@
 //! A quantity read from the engine, resolved once from the names in the model: a sensor,
-//! a body's, site's or joint's pose or motion, the control, a goal the task moves, or a
-//! constant. Reading one is a few array lookups, cheap enough for every rollout step.
+//! a body's, site's or joint's pose or motion, the control, a goal the task moves, a
+//! gait's foot heights, or a constant. Reading one is a few array lookups, cheap enough for every rollout step.
 //!
 //! What state it describes: after a control step MuJoCo has computed positions, sensors
 //! and velocities at the start of the step's last `mj_step` (before its final
@@ -12,6 +12,7 @@ use std::ops::Deref;
 
 use crate::engine::{Data, Model, Sensor};
 use crate::task::cost::ResidualsRead;
+use crate::task::file::gait::Gait;
 
 /// What a body, site or joint quantity reads.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -54,6 +55,9 @@ pub enum Reading {
     GoalPosition(usize),
     /// Goal `g`'s heading as a unit vector `(cos, sin, 0)`, 3.
     GoalHeading(usize),
+    /// A gait's target height for each of its feet at the data's time
+    /// ([`Quantity::gait`]), one a foot.
+    GaitHeight,
     /// Fixed numbers.
     Constant,
 }
@@ -72,6 +76,8 @@ pub struct Quantity {
     pub full_len: usize,
     /// Bodies of the subtree and their masses (for [`Reading::SubtreeLinvel`]).
     pub subtree: Vec<(usize, f64)>,
+    /// The gait a [`Reading::GaitHeight`] reads.
+    pub gait: Option<Gait>,
 }
 
 /// A goal the task moves: piecewise constant over time.
@@ -124,6 +130,7 @@ impl Reading {
             | Reading::Control
             | Reading::GoalPosition(_)
             | Reading::GoalHeading(_)
+            | Reading::GaitHeight
             | Reading::Constant => ResidualsRead::Poses,
             Reading::SubtreeCom(_) => ResidualsRead::Positions,
             Reading::BodyLinvel(_)
@@ -139,7 +146,14 @@ impl Quantity {
     /// A constant.
     pub fn constant(values: Vec<f64>) -> Quantity {
         let full_len = values.len();
-        Quantity { reading: Reading::Constant, index: Vec::new(), constant: values, full_len, subtree: Vec::new() }
+        Quantity {
+            reading: Reading::Constant,
+            index: Vec::new(),
+            constant: values,
+            full_len,
+            subtree: Vec::new(),
+            gait: None,
+        }
     }
 
     /// How many numbers it yields.
@@ -148,6 +162,15 @@ impl Quantity {
             self.full_len
         } else {
             self.index.len()
+        }
+    }
+
+    /// Whether component `k` of a gait's heights asks anything at time `t`: its foot
+    /// swings. Always true for any other quantity.
+    pub fn asks_at(&self, t: f64, k: usize) -> bool {
+        match &self.gait {
+            None => true,
+            Some(gait) => gait.swings(t, self.index.get(k).copied().unwrap_or(k)),
         }
     }
 
@@ -172,6 +195,14 @@ impl Quantity {
         plan_time: Option<f64>,
         out: &mut Vec<f64>,
     ) {
+        if let Some(gait) = &self.gait {
+            let t = data.time();
+            match self.index.is_empty() {
+                true => out.extend((0..gait.phases.len()).map(|foot| gait.height(t, foot))),
+                false => out.extend(self.index.iter().map(|&foot| gait.height(t, foot))),
+            }
+            return;
+        }
         let mut full = [0.0; 3];
         let values: &[f64] = match self.reading {
             Reading::BodyPosition(b) => {
@@ -231,7 +262,7 @@ impl Quantity {
                 full = [heading.cos(), heading.sin(), 0.0];
                 &full
             }
-            Reading::Constant => &self.constant,
+            Reading::Constant | Reading::GaitHeight => &self.constant,
         };
         if self.index.is_empty() {
             out.extend_from_slice(values);

@@ -1,5 +1,5 @@
 //! Resolving a quantity of a task file against a model: the one source it names (a
-//! sensor, body, site, joint, goal or the control), what it reads of it, the components
+//! sensor, body, site, joint, goal, gait or the control), what it reads of it, the components
 //! it keeps; and a target, which must be as long as its residual.
 
 use toml::Spanned;
@@ -35,6 +35,7 @@ impl TaskFile {
             q.site.as_ref().map(|s| ("site", s)),
             q.joint.as_ref().map(|s| ("joint", s)),
             q.goal.as_ref().map(|s| ("goal", s)),
+            q.gait.as_ref().map(|s| ("gait", s)),
         ];
         let named: Vec<_> = sources.into_iter().flatten().collect();
         let control = q.control.as_ref().is_some_and(|c| *c.get_ref());
@@ -42,7 +43,7 @@ impl TaskFile {
             return self.error(
                 span.clone(),
                 key,
-                "give exactly one of sensor, body, site, joint, goal or control = true",
+                "give exactly one of sensor, body, site, joint, goal, gait or control = true",
             );
         }
         let what = q.quantity.as_ref().map(|s| (s.get_ref().as_str(), s.span()));
@@ -51,6 +52,7 @@ impl TaskFile {
             self.error::<Quantity>(span, &quantity_key, format!("`{what}` is not one of {allowed}"))
         };
         let mut subtree = Vec::new();
+        let mut gait = None;
         let (reading, full_len) = if control {
             if let Some((_, span)) = what {
                 return self.error(span, &quantity_key, "the control has no quantity to choose");
@@ -117,6 +119,24 @@ impl TaskFile {
                         (other, span) => return unknown(other, span, "position, velocity"),
                     }
                 }
+                "gait" => {
+                    let gaits = self.gaits()?;
+                    let Some(found) = gaits.into_iter().find(|g| &g.name == name.get_ref()) else {
+                        let have: Vec<_> = self.raw_gait_names();
+                        let have = if have.is_empty() { "none".to_string() } else { have.join(", ") };
+                        return self.error(
+                            name.span(),
+                            &format!("{key}.gait"),
+                            format!("no gait `{}` in this file (its gaits: {have})", name.get_ref()),
+                        );
+                    };
+                    let feet = found.phases.len();
+                    gait = Some(found);
+                    match what.unwrap_or(("height", span.clone())) {
+                        ("height", _) => (Reading::GaitHeight, feet),
+                        (other, span) => return unknown(other, span, "height"),
+                    }
+                }
                 _ => {
                     let Some(g) = goals.iter().position(|g| &g.name == name.get_ref()) else {
                         let have: Vec<_> = goals.iter().map(|g| g.name.as_str()).collect();
@@ -161,7 +181,7 @@ impl TaskFile {
                 out
             }
         };
-        Ok(Quantity { reading, index, constant: Vec::new(), full_len, subtree })
+        Ok(Quantity { reading, index, constant: Vec::new(), full_len, subtree, gait })
     }
 
     pub(super) fn target(

@@ -25,6 +25,8 @@ pub struct RawTaskFile {
     #[serde(default)]
     pub goal: BTreeMap<String, Spanned<RawGoal>>,
     #[serde(default)]
+    pub gait: BTreeMap<String, Spanned<RawGait>>,
+    #[serde(default)]
     pub push: Vec<Spanned<RawPush>>,
 }
 
@@ -40,7 +42,7 @@ pub struct RawStart {
 }
 
 /// A quantity read from the engine by name: exactly one of the sources, a `quantity` for
-/// a body, site, joint or goal, and optionally the components to keep.
+/// a body, site, joint, goal or gait, and optionally the components to keep.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RawQuantity {
@@ -49,6 +51,7 @@ pub struct RawQuantity {
     pub site: Option<Spanned<String>>,
     pub joint: Option<Spanned<String>>,
     pub goal: Option<Spanned<String>>,
+    pub gait: Option<Spanned<String>>,
     pub control: Option<Spanned<bool>>,
     pub quantity: Option<Spanned<String>>,
     pub index: Option<Spanned<RawIndex>>,
@@ -181,6 +184,18 @@ pub struct RawWaypoint {
     pub position: Spanned<Vec<f64>>,
     #[serde(default)]
     pub heading: f64,
+}
+
+/// `[gait.NAME]`: a phase clock for the feet (`gait.rs`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RawGait {
+    pub cadence: Spanned<f64>,
+    pub duty: Spanned<f64>,
+    pub amplitude: Spanned<f64>,
+    #[serde(default)]
+    pub ground: f64,
+    pub phases: Spanned<Vec<f64>>,
 }
 
 /// `[[push]]`: a force on a body of the world (never the planner's model) for a while.

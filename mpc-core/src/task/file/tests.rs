@@ -77,3 +77,46 @@ fn an_unknown_key_is_refused_when_read_and_a_bad_value_when_built() {
         other => panic!("{other:?}"),
     }
 }
+
+/// The cart asked to follow a gait's one "foot": up to 0.3 m at the middle of each swing.
+fn cart_on_a_gait() -> String {
+    CART.replace("target = 0.3\n", "target = { gait = \"hop\", quantity = \"height\", index = 0 }\n")
+        + "\n[gait.hop]\ncadence = 1.0\nduty = 0.5\namplitude = 0.3\nphases = [0.25]\n"
+}
+
+#[test]
+fn a_gait_target_asks_its_height_while_the_foot_swings_and_nothing_while_it_stands() {
+    let model = TaskName::Cartpole.model().unwrap();
+    let task = parsed(&cart_on_a_gait()).unwrap().build(&model).unwrap();
+    let mut data = Data::new(&model).unwrap();
+    task.reset(&mut data).unwrap();
+    data.qpos_mut()[0] = 0.1;
+    // the middle of the swing: the target is 0.3 m, the cost (0.1 - 0.3)^2
+    data.set_time(0.25);
+    assert!((task.state_cost(&data, &[0.0]) - 0.04).abs() < 1e-12, "{}", task.state_cost(&data, &[0.0]));
+    // half a cycle later the foot stands: the term asks nothing, wherever the cart is
+    data.set_time(0.75);
+    assert_eq!(task.state_cost(&data, &[0.0]), 0.0);
+}
+
+#[test]
+fn a_bad_gait_is_refused_at_its_line_and_key() {
+    let model = TaskName::Cartpole.model().unwrap();
+    let unknown = parsed(&cart_on_a_gait().replace("gait = \"hop\"", "gait = \"trot\"")).unwrap().build(&model);
+    match unknown {
+        Err(Error::TaskFile { line, key, message, .. }) => {
+            assert_eq!((line, key.as_str()), (10, "cost[0].target.gait"));
+            assert!(message.contains("trot") && message.contains("its gaits: hop"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let duty = parsed(&cart_on_a_gait().replace("duty = 0.5", "duty = 0")).unwrap().build(&model);
+    match duty {
+        Err(Error::TaskFile { key, message, .. }) => {
+            assert!(key == "gait.hop.duty" && message.contains("(0, 1]"), "{key}: {message}")
+        }
+        other => panic!("{other:?}"),
+    }
+    let phase = parsed(&cart_on_a_gait().replace("phases = [0.25]", "phases = [1.5]")).unwrap().build(&model);
+    assert!(matches!(phase, Err(Error::TaskFile { ref key, .. }) if key == "gait.hop.phases"), "{phase:?}");
+}
