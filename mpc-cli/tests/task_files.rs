@@ -72,6 +72,23 @@ fn the_walker_file_costs_what_the_built_in_walker_costs() {
     }
 }
 
+/// docs/results/go1-walk-trot.toml, the gait study: it loads over the Go1, and its trot
+/// asks a foot's height only while that foot swings, FL with RR, then FR with RL.
+#[test]
+fn the_trot_study_asks_each_foot_only_while_it_swings() {
+    let file =
+        TaskFile::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("../docs/results/go1-walk-trot.toml")).unwrap();
+    let model = Model::from_xml(file.model_path()).unwrap();
+    let task = file.build(&model).unwrap();
+    let feet: Vec<_> = task.terms.iter().filter(|t| t.name.ends_with("foot height - the trot's")).collect();
+    let names: Vec<_> = feet.iter().map(|t| &t.name[..2]).collect();
+    assert_eq!(names, ["FR", "FL", "RR", "RL"]);
+    let swinging = |t: f64| feet.iter().map(|term| term.target.asks_at(t, 0)).collect::<Vec<_>>();
+    assert_eq!(swinging(0.0), [false, true, true, false], "FL and RR mid-swing at 0 s");
+    assert_eq!(swinging(0.25), [true, false, false, true], "FR and RL half a cycle later");
+    assert_eq!(swinging(0.5), swinging(0.0), "2 Hz");
+}
+
 #[test]
 fn a_rollout_and_the_world_score_a_step_from_the_same_state() {
     for name in ["go1-stand.toml", "go1-walk.toml", "h1-balance.toml", "walker.toml"] {
