@@ -3,13 +3,11 @@
 //! Everything here is synchronous and knows nothing of gRPC: the service in
 //! `service.rs` calls it under a lock.
 
-use std::path::Path;
 use std::sync::Arc;
 
+use mpc_core::run::{task_names, TaskChoice};
 use mpc_core::task::file::quantity::Reading;
-use mpc_core::{
-    AnyTask, Data, Mocap, Model, NoiseSource, PlannerConfig, Shipped, Sim, State, Task, TaskFile, TaskName, SHIPPED,
-};
+use mpc_core::{AnyTask, Data, Mocap, Model, NoiseSource, PlannerConfig, Sim, State, Task};
 use ndarray::{Array2, Array3};
 
 use crate::error::AgentError;
@@ -52,34 +50,13 @@ impl std::fmt::Debug for Session {
 /// The task an `Init`'s `task_id` names: a built-in task, a shipped task file, or the
 /// path of a task file.
 fn load_task(task_id: &str, model: Option<Model>) -> Result<(AnyTask, Model), AgentError> {
-    let engine = |e: mpc_core::Error| AgentError::InvalidArgument(e.to_string());
-    if let Ok(name) = task_id.parse::<TaskName>() {
-        let model = match model {
-            Some(model) => model,
-            None => name.model().map_err(engine)?,
-        };
-        return Ok((AnyTask::Builtin(name.build(&model).map_err(engine)?), model));
-    }
-    let shipped = Shipped::find(task_id);
-    let file = match shipped {
-        Some(shipped) => shipped.file().map_err(engine)?,
-        None if Path::new(task_id).is_file() => TaskFile::read(task_id).map_err(engine)?,
-        None => {
-            let names: Vec<&str> =
-                TaskName::ALL.iter().map(|t| t.name()).chain(SHIPPED.iter().map(|s| s.name)).collect();
-            return Err(AgentError::NotFound(format!(
-                "unknown task `{task_id}`: expected one of {}, or the path of a task file",
-                names.join(", ")
-            )));
-        }
-    };
-    let model = match (model, shipped) {
-        (Some(model), _) => model,
-        (None, Some(shipped)) => shipped.model().map_err(engine)?,
-        (None, None) => Model::from_xml(file.model_path()).map_err(engine)?,
-    };
-    let task = file.build(&model).map_err(engine)?;
-    Ok((AnyTask::File(Arc::new(task)), model))
+    let choice = TaskChoice::named(task_id).ok_or_else(|| {
+        AgentError::NotFound(format!(
+            "unknown task `{task_id}`: expected one of {}, or the path of a task file",
+            task_names().join(", ")
+        ))
+    })?;
+    choice.load_over(model).map_err(|e| AgentError::InvalidArgument(e.to_string()))
 }
 
 impl Session {

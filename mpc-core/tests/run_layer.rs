@@ -30,6 +30,27 @@ fn a_task_is_picked_by_name_or_by_file_and_an_unknown_name_lists_the_known_ones(
 }
 
 #[test]
+fn one_word_names_a_task_or_a_task_files_path_and_a_compiled_model_replaces_the_tasks_own() {
+    // what an agent's `task_id` is: a built-in task, a shipped file, or a path on disk
+    assert_eq!(TaskChoice::named("acrobot"), Some(TaskChoice::Builtin(TaskName::Acrobot)));
+    assert_eq!(TaskChoice::named("h1-balance"), Some(TaskChoice::Shipped(Shipped::find("h1-balance").unwrap())));
+    let walker = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tasks/walker.toml");
+    let path = walker.to_str().unwrap();
+    assert_eq!(TaskChoice::named(path), Some(TaskChoice::File(walker.clone())));
+    assert_eq!(TaskChoice::named("no-such-task"), None);
+    // over a model already compiled (here the cartpole at a 5 ms step): the task is built
+    // over that model, which comes back; without one, over the task's own (10 ms)
+    let xml = TaskName::Cartpole.mjcf().replace(r#"timestep="0.01""#, r#"timestep="0.005""#);
+    let model = mpc_core::Model::from_xml_str("cartpole.xml", &xml).unwrap();
+    let (task, world) = TaskChoice::named("cartpole").unwrap().load_over(Some(model)).unwrap();
+    let (own, own_world) = TaskChoice::named("cartpole").unwrap().load_over(None).unwrap();
+    assert_eq!((task.label(), world.timestep()), (own.label(), 0.005));
+    assert_eq!(own_world.timestep(), 0.01);
+    let (file_task, file_world) = TaskChoice::named(path).unwrap().load_over(None).unwrap();
+    assert_eq!((file_task.label(), file_world.nu()), ("walker-file".to_string(), 6));
+}
+
+#[test]
 fn a_model_file_replaces_the_tasks_own_and_the_source_names_it() {
     let own = TaskChoice::of("cartpole", None).unwrap().load(None).unwrap();
     assert_eq!(own.source, ModelSource::BuiltIn(TaskName::Cartpole));

@@ -46,6 +46,19 @@ impl TaskChoice {
         })
     }
 
+    /// The task one word names, as an agent's `task_id` does: a built-in task, a task
+    /// file shipped inside the library, or the path of a task file on disk; `None` where
+    /// it is none of them.
+    pub fn named(task_id: &str) -> Option<TaskChoice> {
+        if let Ok(name) = task_id.parse::<TaskName>() {
+            return Some(TaskChoice::Builtin(name));
+        }
+        if let Some(shipped) = Shipped::find(task_id) {
+            return Some(TaskChoice::Shipped(shipped));
+        }
+        Path::new(task_id).is_file().then(|| TaskChoice::File(task_id.into()))
+    }
+
     /// The built-in task, if this is one.
     pub fn builtin(&self) -> Option<TaskName> {
         match self {
@@ -81,13 +94,29 @@ impl TaskChoice {
         let file = self.file()?;
         let source = self.source(model, file.as_ref());
         let world = source.load()?;
-        let task = match (self, &file) {
-            (TaskChoice::Builtin(name), _) => AnyTask::Builtin(name.build(&world)?),
-            (_, Some(file)) => AnyTask::File(Arc::new(file.build(&world)?)),
-            (_, None) => unreachable!("a file task has its file"),
-        };
+        let task = self.build(file.as_ref(), &world)?;
         let file_text = file.as_ref().map(|f| f.text().to_string());
         Ok(LoadedTask { source, model: world, task, file_text })
+    }
+
+    /// Builds the task over `world`, a model already compiled (what an agent's `Init`
+    /// sends), or over the task's own model where `None`; the model comes back with it.
+    pub fn load_over(&self, world: Option<Model>) -> Result<(AnyTask, Model)> {
+        let file = self.file()?;
+        let world = match world {
+            Some(world) => world,
+            None => self.source(None, file.as_ref()).load()?,
+        };
+        Ok((self.build(file.as_ref(), &world)?, world))
+    }
+
+    /// The task over `world`, from its file where it is a file task.
+    fn build(&self, file: Option<&TaskFile>, world: &Model) -> Result<AnyTask> {
+        Ok(match (self, file) {
+            (TaskChoice::Builtin(name), _) => AnyTask::Builtin(name.build(world)?),
+            (_, Some(file)) => AnyTask::File(Arc::new(file.build(world)?)),
+            (_, None) => unreachable!("a file task has its file"),
+        })
     }
 
     /// The task's defaults (episode length and planner settings), reading its file and
