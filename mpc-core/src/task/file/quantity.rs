@@ -1,6 +1,7 @@
 //! A quantity read from the engine, resolved once from the names in the model: a sensor,
 //! a body's, site's or joint's pose or motion, the control, a goal the task moves, a
-//! gait's foot heights, or a constant. Reading one is a few array lookups, cheap enough for every rollout step.
+//! gait's foot heights, or a constant. Reading one is a few array lookups, cheap enough
+//! for every rollout step.
 //!
 //! What state it describes: after a control step MuJoCo has computed positions, sensors
 //! and velocities at the start of the step's last `mj_step` (before its final
