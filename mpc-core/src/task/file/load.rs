@@ -300,11 +300,6 @@ impl TaskFile {
         Ok(gaits)
     }
 
-    /// The names of the file's gaits, for an error.
-    pub(super) fn raw_gait_names(&self) -> Vec<&str> {
-        self.raw.gait.keys().map(String::as_str).collect()
-    }
-
     fn norm(&self, t: &RawTerm, key: &str) -> Result<Norm> {
         let name = t.norm.as_ref().map_or("quadratic", |n| n.get_ref().as_str());
         let span = t.norm.as_ref().map_or(t.weight.span(), |n| n.span());

@@ -263,7 +263,8 @@ impl Quantity {
                 full = [heading.cos(), heading.sin(), 0.0];
                 &full
             }
-            Reading::Constant | Reading::GaitHeight => &self.constant,
+            Reading::Constant => &self.constant,
+            Reading::GaitHeight => unreachable!("a gait's heights are read above, from its gait"),
         };
         if self.index.is_empty() {
             out.extend_from_slice(values);

@@ -120,9 +120,9 @@ impl TaskFile {
                     }
                 }
                 "gait" => {
-                    let gaits = self.gaits()?;
-                    let Some(found) = gaits.into_iter().find(|g| &g.name == name.get_ref()) else {
-                        let have: Vec<_> = self.raw_gait_names();
+                    let mut gaits = self.gaits()?;
+                    let Some(at) = gaits.iter().position(|g| &g.name == name.get_ref()) else {
+                        let have: Vec<_> = gaits.iter().map(|g| g.name.as_str()).collect();
                         let have = if have.is_empty() { "none".to_string() } else { have.join(", ") };
                         return self.error(
                             name.span(),
@@ -130,6 +130,7 @@ impl TaskFile {
                             format!("no gait `{}` in this file (its gaits: {have})", name.get_ref()),
                         );
                     };
+                    let found = gaits.swap_remove(at);
                     let feet = found.phases.len();
                     gait = Some(found);
                     match what.unwrap_or(("height", span.clone())) {
