@@ -143,10 +143,7 @@ impl Setup {
 
     /// `sim` stepping the planner's own frame skip, when it has a timestep of its own.
     fn retimed<'m>(&self, sim: Sim<&'m Model>) -> anyhow::Result<Sim<&'m Model>> {
-        match self.physics.timestep {
-            None => Ok(sim),
-            Some(_) => sim.with_frame_skip(self.plan_frame_skip()?).map_err(anyhow::Error::from),
-        }
+        Ok(self.physics.retime(sim, self.model.timestep(), self.task.frame_skip())?)
     }
 
     /// Physics steps per control step in the planner's model: the task's, or fewer at a

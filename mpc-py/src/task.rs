@@ -26,8 +26,6 @@ pub struct Loaded {
     /// The planner's copy of the model, where the task file sets a planning physics of
     /// its own (`plan-timestep`, `plan-cone`, `plan-impratio`); else it plans through `model`.
     pub plan_model: Option<Arc<Model>>,
-    /// Physics steps per control step in the planner's model.
-    pub plan_frame_skip: usize,
 }
 
 impl Loaded {
@@ -38,20 +36,17 @@ impl Loaded {
             let LoadedTask { source, model: world, task, .. } = TaskChoice::of(name, file)?.load(model)?;
             let defaults = task.defaults()?;
             // a task file's planning physics of its own, set in the planner's copy, as the CLI's
-            let physics = defaults.physics;
-            let plan_frame_skip = physics.frame_skip(world.timestep(), task.frame_skip())?;
-            let plan_model = physics.planner_copy(&world)?.map(Arc::new);
-            Ok(Loaded { model: Arc::new(world), task, defaults, source, plan_model, plan_frame_skip })
+            defaults.physics.frame_skip(world.timestep(), task.frame_skip())?; // a timestep must divide the period
+            let plan_model = defaults.physics.planner_copy(&world)?.map(Arc::new);
+            Ok(Loaded { model: Arc::new(world), task, defaults, source, plan_model })
         })
     }
 
     /// The planner's rollouts on `threads` threads: through the world's model, or through
     /// the copy with the task file's planning physics, stepping its own frame skip.
     pub fn sim(&self, threads: usize) -> mpc_core::Result<Sim<Arc<Model>>> {
-        match &self.plan_model {
-            None => Sim::new(self.model.clone(), threads),
-            Some(model) => Sim::new(model.clone(), threads)?.with_frame_skip(self.plan_frame_skip),
-        }
+        let model = self.plan_model.as_ref().unwrap_or(&self.model);
+        self.defaults.physics.retime(Sim::new(model.clone(), threads)?, self.model.timestep(), self.task.frame_skip())
     }
 }
 

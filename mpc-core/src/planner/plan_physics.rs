@@ -8,10 +8,13 @@
 //!
 //! [`Sim::with_frame_skip`]: crate::planner::sim::Sim::with_frame_skip
 
+use std::ops::Deref;
+
 use crate::engine::model::Model;
 use crate::engine::options::Cone;
 use crate::error::{Error, Result};
 use crate::planner::settings::read::{self, ReadSettings};
+use crate::planner::sim::Sim;
 
 /// What the planner's copy of the model changes from the world's; `None` keeps the world's.
 /// A task file's `plan-*` keys, and the CLI's `--plan-*` flags, as [`PlannerSettings`] is.
@@ -98,6 +101,21 @@ impl PlanPhysics {
             )));
         }
         Ok(steps as usize)
+    }
+
+    /// `sim`, rolling through the planner's model, stepping this physics' control step:
+    /// [`PlanPhysics::frame_skip`] physics steps where it sets a timestep of its own,
+    /// else the task's `frame_skip` as it is. What both front ends plan through.
+    pub fn retime<M: Deref<Target = Model>>(
+        &self,
+        sim: Sim<M>,
+        world_timestep: f64,
+        frame_skip: usize,
+    ) -> Result<Sim<M>> {
+        match self.timestep {
+            None => Ok(sim),
+            Some(_) => sim.with_frame_skip(self.frame_skip(world_timestep, frame_skip)?),
+        }
     }
 }
 
