@@ -152,6 +152,11 @@ pub struct PlannerConfig {
     /// `derivative_skip`); the cost is still fitted at every step. 0, every step, the
     /// default.
     pub derivative_skip: usize,
+    /// The gradient step's line search tries this many step lengths at once, each its
+    /// own rollout on the planner's threads, and keeps the longest that lowers the cost:
+    /// the same plan for any batch, in fewer rounds and up to `batch - 1` more rollouts
+    /// a round. 1, one after the other, the default.
+    pub line_search_batch: usize,
 }
 
 impl Default for PlannerConfig {
@@ -175,6 +180,7 @@ impl Default for PlannerConfig {
             std_scale: StdScale::Uniform,
             derivatives: Derivatives::TaskStep,
             derivative_skip: 0,
+            line_search_batch: 1,
         }
     }
 }
@@ -206,6 +212,9 @@ impl PlannerConfig {
         }
         if !(0.0..=1.0).contains(&self.keep_elites) {
             return bad(format!("keep_elites must be in [0, 1], got {}", self.keep_elites));
+        }
+        if self.line_search_batch == 0 {
+            return bad("line_search_batch must be at least 1".into());
         }
         self.spline()?;
         match self.samples.checked_mul(self.horizon) {

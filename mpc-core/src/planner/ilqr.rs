@@ -20,8 +20,10 @@
 //! The result is the applied actions of the accepted rollout: a plan like any other,
 //! executed and shifted as the sampler's is. Steps 1 and 2 of every horizon step are
 //! independent of each other and fan out over the planner's threads, each from a
-//! restored state and gathered by index; the rollouts run on one data, in order; so its
-//! bits do not depend on the thread count. Opt-in: [`crate::PlannerConfig::gradient_iters`]
+//! restored state and gathered by index; the line search's rollouts run on one data, in
+//! order, or with [`crate::PlannerConfig::line_search_batch`] a round of step lengths at
+//! a time across the threads, the first in order that lowers the cost kept; so its bits
+//! do not depend on the thread count, nor on the batch. Opt-in: [`crate::PlannerConfig::gradient_iters`]
 //! is 0 by default, and [`crate::plan`] then never calls it.
 
 use std::ops::Deref;
@@ -50,7 +52,38 @@ const MAX_REGULARISATION: f64 = 1e8;
 /// The line search's step lengths, longest first.
 const STEP_LENGTHS: [f64; 6] = [1.0, 0.5, 0.25, 0.1, 0.03, 0.01];
 
-/// `iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `sim` (the
+/// How the gradient step runs: the settings of [`crate::PlannerConfig`] it reads.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GradientStep {
+    /// iLQR iterations ([`crate::PlannerConfig::gradient_iters`]).
+    pub iters: usize,
+    /// How the dynamics and the cost are differentiated.
+    pub derivatives: Derivatives,
+    /// The dynamics linearised at every `derivative_skip + 1`-th step and the last.
+    pub derivative_skip: usize,
+    /// Step lengths the line search tries at once ([`crate::PlannerConfig::line_search_batch`]).
+    pub line_search_batch: usize,
+}
+
+impl GradientStep {
+    /// `iters` iterations differentiated by `derivatives` at every step, the line search
+    /// one step length at a time.
+    pub fn new(iters: usize, derivatives: Derivatives) -> GradientStep {
+        GradientStep { iters, derivatives, derivative_skip: 0, line_search_batch: 1 }
+    }
+
+    /// The gradient step `config` asks for.
+    pub fn of(config: &crate::PlannerConfig) -> GradientStep {
+        GradientStep {
+            iters: config.gradient_iters,
+            derivatives: config.derivatives,
+            derivative_skip: config.derivative_skip,
+            line_search_batch: config.line_search_batch,
+        }
+    }
+}
+
+/// `step.iters` iLQR iterations on `plan` `(H, nu)` from `start`, through `sim` (the
 /// planner's model: the rollouts on its first data, the derivatives on all of them)
 /// for `task`, its dynamics linearised at every `derivative_skip + 1`-th step and the
 /// last ([`crate::PlannerConfig::derivative_skip`]). Returns the improved plan, within the actuators'
@@ -61,35 +94,61 @@ pub fn refine<M, T>(
     task: &T,
     start: &State,
     plan: ArrayView2<f64>,
-    iters: usize,
-    derivatives: Derivatives,
-    derivative_skip: usize,
+    step: GradientStep,
 ) -> Result<Array2<f64>>
 where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
 {
     let mut nominal = rollout(sim.data_mut(), task, start, plan, None)?;
-    for _ in 0..iters {
+    for _ in 0..step.iters {
         if !nominal.cost.is_finite() {
             break;
         }
-        let Some(policy) = backward(sim, task, &nominal, derivatives, derivative_skip)? else { break };
-        let mut better = None;
-        for alpha in STEP_LENGTHS {
-            let data = sim.data_mut();
-            let candidate = rollout(data, task, start, nominal.actions.view(), Some((&nominal, &policy, alpha)))?;
-            if candidate.cost < nominal.cost {
-                better = Some(candidate);
-                break;
-            }
-        }
-        match better {
+        let Some(policy) = backward(sim, task, &nominal, step.derivatives, step.derivative_skip)? else { break };
+        match line_search(sim, task, start, &nominal, &policy, step.line_search_batch)? {
             Some(candidate) => nominal = candidate,
             None => break,
         }
     }
     Ok(nominal.actions)
+}
+
+/// The rollout with `policy` at the longest of [`STEP_LENGTHS`] that costs less than
+/// `nominal`, or `None`. One at a time on the first data with a `batch` of 1; else
+/// `batch` step lengths a round, across the threads, each from a restore of `start`:
+/// the same rollout either way, so the plan does not depend on the batch or the threads.
+fn line_search<M, T>(
+    sim: &mut Sim<M>,
+    task: &T,
+    start: &State,
+    nominal: &Rollout,
+    policy: &Policy,
+    batch: usize,
+) -> Result<Option<Rollout>>
+where
+    M: Deref<Target = Model> + Send,
+    T: Task + Sync,
+{
+    let try_at = |data: &mut Data<M>, alpha: f64| {
+        rollout(data, task, start, nominal.actions.view(), Some((nominal, policy, alpha)))
+    };
+    if batch <= 1 {
+        for alpha in STEP_LENGTHS {
+            let candidate = try_at(sim.data_mut(), alpha)?;
+            if candidate.cost < nominal.cost {
+                return Ok(Some(candidate));
+            }
+        }
+        return Ok(None);
+    }
+    for round in STEP_LENGTHS.chunks(batch) {
+        let tried = sim.map_indices(round.len(), |data, i| try_at(data, round[i]))?;
+        if let Some(candidate) = tried.into_iter().find(|c| c.cost < nominal.cost) {
+            return Ok(Some(candidate));
+        }
+    }
+    Ok(None)
 }
 
 /// A plan rolled out through the model.
@@ -550,22 +609,22 @@ mod tests {
         let mut plans = Vec::new();
         for d in [Derivatives::TaskStep, Derivatives::Mujoco] {
             let mut sim = crate::Sim::new(&model, 1).unwrap();
-            let once = refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap();
+            let once = refine(&mut sim, &task, &start, zero.view(), GradientStep::new(1, d)).unwrap();
             let after = rollout_cost(&mut data, &task, &start, once.view()).unwrap();
             assert!(after < 0.99 * before, "{d}, one step: {before} -> {after}");
             assert!(once.iter().all(|u| (-1.0..=1.0).contains(u)) && once.iter().any(|u| u.abs() > 0.1), "{once}");
             assert_eq!(
-                refine(&mut sim, &task, &start, zero.view(), 1, d, 0).unwrap(),
+                refine(&mut sim, &task, &start, zero.view(), GradientStep::new(1, d)).unwrap(),
                 once,
                 "{d}: the same bits again"
             );
             let mut three = crate::Sim::new(&model, 3).unwrap();
             assert_eq!(
-                refine(&mut three, &task, &start, zero.view(), 1, d, 0).unwrap(),
+                refine(&mut three, &task, &start, zero.view(), GradientStep::new(1, d)).unwrap(),
                 once,
                 "{d}: bits on 3 threads"
             );
-            let thrice = refine(&mut sim, &task, &start, zero.view(), 3, d, 0).unwrap();
+            let thrice = refine(&mut sim, &task, &start, zero.view(), GradientStep::new(3, d)).unwrap();
             assert!(rollout_cost(&mut data, &task, &start, thrice.view()).unwrap() < after, "{d}");
             plans.push(once);
         }
@@ -590,6 +649,40 @@ mod tests {
         }
     }
 
+    /// One iteration on MuJoCo's derivatives, linearised at every `skip + 1`-th step.
+    fn skipping(skip: usize) -> GradientStep {
+        GradientStep { derivative_skip: skip, ..GradientStep::new(1, Derivatives::Mujoco) }
+    }
+
+    /// A batched line search tries its step lengths a round at a time across the
+    /// threads and keeps the same rollout as one at a time: the same plan for a batch of
+    /// 1, 2 and 6 on 1 and 3 threads, at no less work (a round finishes what it started).
+    #[test]
+    fn a_batched_line_search_keeps_the_plan_of_one_at_a_time() {
+        let model = TaskName::Acrobot.model().unwrap();
+        let (task, start) = acrobot_at(&model, 0.3);
+        let zero = Array2::zeros((50, 1));
+        let run = |threads: usize, batch: usize| {
+            let mut sim = crate::Sim::new(&model, threads).unwrap();
+            let step = GradientStep { line_search_batch: batch, ..GradientStep::new(2, Derivatives::Mujoco) };
+            let plan = refine(&mut sim, &task, &start, zero.view(), step).unwrap();
+            (plan, sim.mj_steps())
+        };
+        let (one_at_a_time, steps) = run(1, 1);
+        for threads in [1, 3] {
+            for batch in [2, 6] {
+                let (plan, batched_steps) = run(threads, batch);
+                assert_eq!(plan, one_at_a_time, "a batch of {batch} on {threads} threads");
+                assert!(batched_steps >= steps, "a batch of {batch}: {batched_steps} < {steps} mj_steps");
+            }
+        }
+        let (_, all_at_once) = run(3, 6);
+        let rollout = 50 * task.frame_skip() as u64;
+        assert!(all_at_once > steps, "six tries a round: {all_at_once} mj_steps, one at a time {steps}");
+        assert_eq!(all_at_once, run(1, 6).1, "the work does not depend on the threads");
+        assert_eq!((all_at_once - steps) % rollout, 0, "whole rollouts more");
+    }
+
     /// A skip saves MuJoCo's derivatives at the steps it skips (the acrobot's 50 steps,
     /// a skip of 4: linearised at 0, 5, ..., 45 and 49, 11 of them), still lowers the
     /// plan's cost, and keeps its bits on any thread count.
@@ -603,7 +696,7 @@ mod tests {
         let mut sim = crate::Sim::new(&model, 1).unwrap();
         let mut steps_of = |skip: usize| {
             let steps = sim.mj_steps();
-            let plan = refine(&mut sim, &task, &start, zero.view(), 1, Derivatives::Mujoco, skip).unwrap();
+            let plan = refine(&mut sim, &task, &start, zero.view(), skipping(skip)).unwrap();
             (plan, sim.mj_steps() - steps)
         };
         let ((every, every_steps), (skipped, skipped_steps)) = (steps_of(0), steps_of(4));
@@ -617,7 +710,7 @@ mod tests {
         let after = rollout_cost(&mut data, &task, &start, skipped.view()).unwrap();
         assert!(after < 0.99 * before, "a skip of 4: {before} -> {after}");
         let mut three = crate::Sim::new(&model, 3).unwrap();
-        let on_three = refine(&mut three, &task, &start, zero.view(), 1, Derivatives::Mujoco, 4).unwrap();
+        let on_three = refine(&mut three, &task, &start, zero.view(), skipping(4)).unwrap();
         assert_eq!(on_three, skipped, "bits on 3 threads");
         // any skip past the horizon linearises the first step and the last, nothing overflows
         let (past, _) = steps_of(49);

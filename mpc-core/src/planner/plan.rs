@@ -95,8 +95,8 @@ where
         // opt-in: iLQR steps from where the sampling ended (its derivatives across the
         // threads, gathered by index, so thread-count free)
         let task = sim.planning_task(task).planned_at(start.time);
-        let (iters, derivatives, skip) = (config.gradient_iters, config.derivatives, config.derivative_skip);
-        mean = crate::planner::ilqr::refine(sim, &task, start, mean.view(), iters, derivatives, skip)?;
+        let step = crate::planner::ilqr::GradientStep::of(config);
+        mean = crate::planner::ilqr::refine(sim, &task, start, mean.view(), step)?;
     }
     Ok(Plan { mean, elites: kept, first_samples, diverged })
 }

@@ -99,6 +99,10 @@ pub struct PlannerSettings {
     #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
     #[serde(default, deserialize_with = "read::count")]
     pub derivative_skip: Option<usize>,
+    /// The gradient step's line search tries N step lengths at once, across the threads, and keeps the longest that lowers the cost: the same plan for any N, in fewer rounds, with up to N-1 more rollouts a round [default: 1, one at a time].
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    #[serde(default, deserialize_with = "read::count")]
+    pub line_search_batch: Option<usize>,
     /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured; no effect in lock step [default: false].
     #[cfg_attr(feature = "clap", arg(long, num_args = 0..=1, default_missing_value = "true"))]
     #[serde(default, deserialize_with = "read::flag")]
@@ -118,6 +122,7 @@ impl PlannerSettings {
         }
         given!(method, horizon, samples, iters, init_std, std_scale, elite_frac, temperature, noise, beta);
         given!(keep_elites, nominal, knots, interp, gradient_iters, derivatives, derivative_skip, compensate_latency);
+        given!(line_search_batch);
         c
     }
 }
@@ -151,6 +156,7 @@ impl PlannerConfig {
             ("derivatives", name(c.derivatives.name()), name(d.derivatives.name()), true),
             ("derivative_skip", count(c.derivative_skip), count(d.derivative_skip), true),
             ("compensate_latency", flag(c.compensate_latency), flag(d.compensate_latency), false),
+            ("line_search_batch", count(c.line_search_batch), count(d.line_search_batch), true),
         ];
         ShownSettings(
             all.into_iter()

@@ -54,7 +54,8 @@ class Planner:
     noise ("white", "colored"), beta, keep_elites, nominal, knots, interp ("zero", "linear"),
     gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates),
     derivative_skip (the gradient step linearises every (n+1)-th step and the last),
-    compensate_latency (no effect in these lock-step episodes). Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
+    compensate_latency (no effect in these lock-step episodes), line_search_batch (the
+    gradient step's line search tries that many step lengths at once). Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
     """
 
@@ -83,6 +84,7 @@ class Planner:
         derivatives: str = ...,
         derivative_skip: int = ...,
         compensate_latency: bool = ...,
+        line_search_batch: int = ...,
     ) -> None: ...
     def plan(
         self,
