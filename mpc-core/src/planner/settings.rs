@@ -99,7 +99,7 @@ pub struct PlannerSettings {
     #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
     #[serde(default, deserialize_with = "read::count")]
     pub derivative_skip: Option<usize>,
-    /// The gradient step's line search tries N step lengths at once, across the threads, and keeps the longest that lowers the cost: the same plan for any N, in fewer rounds, with up to N-1 more rollouts a round [default: 1, one at a time].
+    /// The gradient step's line search tries N step lengths at once, across the threads, and keeps the longest that lowers the cost: the same plan for any N, in fewer rounds, with up to N-1 more rollouts a round; 1 tries them one at a time [default: the task's; 1].
     #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
     #[serde(default, deserialize_with = "read::count")]
     pub line_search_batch: Option<usize>,
