@@ -34,7 +34,7 @@ use ndarray::{Array2, ArrayView2};
 use crate::engine::data::{Data, Stages, State};
 use crate::engine::model::Model;
 use crate::error::Result;
-use crate::planner::config::Derivatives;
+use crate::planner::config::{Derivatives, PlannerConfig};
 use crate::planner::sim::Sim;
 use crate::task::cost::{Residuals, ResidualsRead};
 use crate::task::step::clipped;
@@ -52,7 +52,7 @@ const MAX_REGULARISATION: f64 = 1e8;
 /// The line search's step lengths, longest first.
 const STEP_LENGTHS: [f64; 6] = [1.0, 0.5, 0.25, 0.1, 0.03, 0.01];
 
-/// How the gradient step runs: the settings of [`crate::PlannerConfig`] it reads.
+/// How the gradient step runs: the settings of [`PlannerConfig`] it reads.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GradientStep {
     /// iLQR iterations ([`crate::PlannerConfig::gradient_iters`]).
@@ -73,7 +73,7 @@ impl GradientStep {
     }
 
     /// The gradient step `config` asks for.
-    pub fn of(config: &crate::PlannerConfig) -> GradientStep {
+    pub fn of(config: &PlannerConfig) -> GradientStep {
         GradientStep {
             iters: config.gradient_iters,
             derivatives: config.derivatives,
