@@ -36,6 +36,7 @@
 use std::path::Path;
 
 pub mod budget_table;
+pub mod latency_table;
 pub mod links;
 pub mod method_table;
 pub mod panels;
@@ -44,6 +45,7 @@ pub mod results;
 pub mod seed_table;
 
 pub use budget_table::budget_table;
+pub use latency_table::latency_table;
 pub use links::{anchors, check_links, links, slug};
 pub use method_table::method_table;
 pub use panels::{

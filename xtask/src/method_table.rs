@@ -130,9 +130,10 @@ fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<Strin
             if NOT_SETTINGS.contains(&key.as_str()) || theirs.get(key) == Some(value) {
                 continue;
             }
-            let flag = flag(key, value);
-            if !flags.contains(&flag) {
-                flags.push(flag);
+            for flag in flags_of(key, value, theirs.get(key)) {
+                if !flags.contains(&flag) {
+                    flags.push(flag);
+                }
             }
         }
     }
@@ -142,6 +143,22 @@ fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<Strin
     // in the keys' order, whether or not serde_json keeps the lines' own
     flags.sort();
     Ok(flags.join(" "))
+}
+
+/// The flags of a setting that differs from `base`'s: one, but for an object whose
+/// fields are flags of their own (`plan_physics`'s `timestep` is `--plan-timestep`), one a
+/// field that differs.
+fn flags_of(key: &str, value: &Value, base: Option<&Value>) -> Vec<String> {
+    const FIELDS_AS_FLAGS: &[(&str, &str)] = &[("plan_physics", "plan_")];
+    let prefix = FIELDS_AS_FLAGS.iter().find(|(object, _)| *object == key).map(|(_, prefix)| prefix);
+    match (prefix, value.as_object()) {
+        (Some(prefix), Some(fields)) => fields
+            .iter()
+            .filter(|(field, v)| base.and_then(|b| b.get(field.as_str())) != Some(*v))
+            .map(|(field, v)| flag(&format!("{prefix}{field}"), v))
+            .collect(),
+        _ => vec![flag(key, value)],
+    }
 }
 
 /// `--gradient-iters 1` for `gradient_iters: 1`; a true switch is the bare flag.

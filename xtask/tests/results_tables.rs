@@ -152,6 +152,14 @@ fn a_method_table_has_a_row_a_file_labelled_by_the_flags_it_differs_in() {
         rows[3],
         "| particle, `--gradient-iters 1 --knots 0 --nominal` | **1/1** | 0/1 | 0/1 | 12.00 / 123.5 / 9.500 | 1,600,000 |"
     );
+    // the planner's physics is three flags, and a row names only the ones it changes
+    let physics = |timestep: f64| format!(r#","plan_physics":{{"timestep":{timestep},"cone":"pyramidal"}}"#);
+    let coarse = xtask::method_table(&[
+        ("a.jsonl", cell("go1-walk", "ps", 0, true, 2.9, 55.2, &physics(0.01))),
+        ("b.jsonl", cell("go1-walk", "ps", 0, false, 5.0, 55.2, &physics(0.02))),
+    ])
+    .unwrap();
+    assert!(coarse.contains("| go1-walk, `--plan-timestep 0.02` | 0/1 |"), "{coarse}");
     // a block of this layout renders so, and again to the same text
     let text = "<!-- results by method: a.jsonl -->\n| stale |\n<!-- /results -->\n";
     let read = |_: &str| Ok(cell("acrobot", "ps", 4, true, 4.8, 31.36, ""));
@@ -188,4 +196,48 @@ fn a_budget_table_has_a_row_a_line_in_its_order() {
     assert_eq!(rows[3], "| PS | icem | 1 | 4 | 24,000 | 3.1% | 1.297 | 76.3 |");
     let error = xtask::budget_table(&[("b.jsonl", r#"{"method":"cem"}"#.to_string())]).unwrap_err();
     assert!(error.contains("b.jsonl:1") && error.contains("preset"), "{error}");
+}
+
+/// A run with a latency, as `mpc sweep --json` writes it (the keys the latency table reads).
+fn late(method: &str, preset: &str, seed: u32, latency: &str, success: bool, frac: f64, cost: f64) -> String {
+    format!(
+        r#"{{"task":"cartpole","method":"{method}","preset":{preset},"seed":{seed},"compensate_latency":false,"latency":{latency},"mpc":{{"mean_cost":{cost},"upright_frac":{frac}}},"success":{success}}}"#
+    )
+}
+
+#[test]
+fn a_latency_table_has_a_row_a_latency_and_a_column_a_method() {
+    let steps = |l: u32| format!(r#"{{"fixed_steps":{l},"us_per_mj_step":null,"max_steps":{l}}}"#);
+    let lines = [
+        late("cem", "null", 0, &steps(2), true, 1.0, 1.3),
+        late("cem", "null", 1, &steps(2), false, 0.5, 1.5),
+        late("cem", "\"icem\"", 0, &steps(2), true, 1.0, 1.25),
+        late("cem", "null", 0, &steps(0), true, 1.0, 1.2),
+    ]
+    .join("\n");
+    let table = xtask::latency_table(&[("l.jsonl", lines.clone())]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows[0], "| L (control steps) | cartpole CEM | cartpole icem |");
+    assert_eq!(rows[2], "| 0 | 1.000 (1/1) / 1.200 | not run |");
+    assert_eq!(rows[3], "| 2 | 0.750 (1/2) / 1.400 | 1.000 (1/1) / 1.250 |");
+    // from the work: the most steps a plan took, and no mixing of the two kinds
+    let work = |us: f64, most: u32| format!(r#"{{"fixed_steps":null,"us_per_mj_step":{us},"max_steps":{most}}}"#);
+    let lines2 = [
+        late("mppi", "null", 0, &work(10.0, 4), false, 0.2, 1.7),
+        late("mppi", "null", 1, &work(10.0, 3), false, 0.1, 1.6),
+    ]
+    .join("\n");
+    let table = xtask::latency_table(&[("w.jsonl", lines2.clone())]).unwrap();
+    assert_eq!(table.lines().nth(2), Some("| 10 | 0.150 (0/2) / 1.650, L 4 |"));
+    let error = xtask::latency_table(&[("l.jsonl", lines), ("w.jsonl", lines2)]).unwrap_err();
+    assert!(error.contains("w.jsonl:1") && error.contains("another kind of latency"), "{error}");
+    let compensated = late("cem", "null", 3, &steps(2), true, 1.0, 1.0)
+        .replace("\"compensate_latency\":false", "\"compensate_latency\":true");
+    let mixed = [late("cem", "null", 0, &steps(2), true, 1.0, 1.3), compensated].join("\n");
+    let error = xtask::latency_table(&[("m.jsonl", mixed)]).unwrap_err();
+    assert!(error.contains("m.jsonl:2") && error.contains("compensated otherwise"), "{error}");
+    let error =
+        xtask::latency_table(&[("n.jsonl", r#"{"task":"cartpole","method":"cem","latency":null}"#.to_string())])
+            .unwrap_err();
+    assert!(error.contains("n.jsonl:1") && error.contains("no `latency`"), "{error}");
 }
