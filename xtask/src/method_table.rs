@@ -147,9 +147,28 @@ fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<Strin
 
 /// The flags of a setting that differs from `base`'s: one, but for an object whose
 /// fields are flags of their own (`plan_physics`'s `timestep` is `--plan-timestep`), one a
-/// field that differs.
+/// field that differs, and for an object that reports a run's outcome beside the flag
+/// that asked for it (`realtime`, `latency`), only that flag: `--realtime` where the
+/// base ran in lock step, `--latency-steps 2` where its `fixed_steps` differs.
 fn flags_of(key: &str, value: &Value, base: Option<&Value>) -> Vec<String> {
+    /// Objects whose fields are each a flag, and the flags' common prefix.
     const FIELDS_AS_FLAGS: &[(&str, &str)] = &[("plan_physics", "plan_")];
+    /// Objects of outcomes, and which of their fields are the flags that set them.
+    const OUTCOMES: &[(&str, &[(&str, &str)])] =
+        &[("realtime", &[]), ("latency", &[("fixed_steps", "latency_steps"), ("us_per_mj_step", "latency_from_work")])];
+    let field = |v: Option<&Value>, f: &str| v.and_then(|v| v.get(f)).cloned().unwrap_or(Value::Null);
+    if let Some((_, fields)) = OUTCOMES.iter().find(|(object, _)| *object == key) {
+        let base = base.filter(|b| !b.is_null());
+        return match (value.is_null(), base) {
+            (false, None) if fields.is_empty() => vec![format!("--{}", key.replace('_', "-"))],
+            (true, _) => Vec::new(),
+            _ => fields
+                .iter()
+                .filter(|(f, _)| field(Some(value), f) != field(base, f) && !field(Some(value), f).is_null())
+                .map(|(f, name)| flag(name, &field(Some(value), f)))
+                .collect(),
+        };
+    }
     let prefix = FIELDS_AS_FLAGS.iter().find(|(object, _)| *object == key).map(|(_, prefix)| prefix);
     match (prefix, value.as_object()) {
         (Some(prefix), Some(fields)) => fields

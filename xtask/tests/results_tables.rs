@@ -160,6 +160,21 @@ fn a_method_table_has_a_row_a_file_labelled_by_the_flags_it_differs_in() {
     ])
     .unwrap();
     assert!(coarse.contains("| go1-walk, `--plan-timestep 0.02` | 0/1 |"), "{coarse}");
+    // a run's outcomes are not its flags: real time is `--realtime`, a latency its own flag
+    let clock = xtask::method_table(&[
+        (
+            "a.jsonl",
+            cell("go1-walk", "ps", 0, true, 2.9, 55.2, r#","realtime":null,"latency":{"fixed_steps":1,"plans":900}"#),
+        ),
+        ("b.jsonl", cell("go1-walk", "ps", 0, false, 5.0, 55.2, r#","realtime":{"plans":710},"latency":null"#)),
+        (
+            "c.jsonl",
+            cell("go1-walk", "ps", 0, false, 5.0, 55.2, r#","realtime":null,"latency":{"fixed_steps":2,"plans":450}"#),
+        ),
+    ])
+    .unwrap();
+    assert!(clock.contains("| go1-walk, `--realtime` | 0/1 |"), "{clock}");
+    assert!(clock.contains("| go1-walk, `--latency-steps 2` | 0/1 |"), "{clock}");
     // a block of this layout renders so, and again to the same text
     let text = "<!-- results by method: a.jsonl -->\n| stale |\n<!-- /results -->\n";
     let read = |_: &str| Ok(cell("acrobot", "ps", 4, true, 4.8, 31.36, ""));
