@@ -36,16 +36,15 @@
 use std::path::Path;
 
 pub mod budget_table;
-pub mod latency_table;
 pub mod links;
 pub mod method_table;
 pub mod panels;
 pub mod regions;
 pub mod results;
 pub mod seed_table;
+pub mod varied_table;
 
 pub use budget_table::budget_table;
-pub use latency_table::latency_table;
 pub use links::{anchors, check_links, links, slug};
 pub use method_table::method_table;
 pub use panels::{
@@ -55,6 +54,7 @@ pub use panels::{
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
 pub use seed_table::seed_table;
+pub use varied_table::{latency_table, model_error_table};
 
 /// The command that re-renders the docs' panels, quoted in every drift message.
 pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";

@@ -13,9 +13,9 @@
 //! differs from what rendering would write, so a table can no more drift from its runs
 //! than a code panel from its source. Other layouts read the same lines another way:
 //! `<!-- results by seed: FILES -->` ([`crate::seed_table`]), `<!-- results by method:
-//! FILES -->` ([`crate::method_table`]), `<!-- results by latency: FILES -->`
-//! ([`crate::latency_table`]) and `mpc budget`'s own, `<!-- results budget: FILES -->`
-//! ([`crate::budget_table`]).
+//! FILES -->` ([`crate::method_table`]), `<!-- results by latency: FILES -->` and
+//! `<!-- results by model error: FILES -->` ([`crate::varied_table`]), and `mpc
+//! budget`'s own, `<!-- results budget: FILES -->` ([`crate::budget_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -148,7 +148,8 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
         let layout = [
             ("<!-- results by seed:", crate::seed_table::seed_table as Layout),
             ("<!-- results by method:", crate::method_table::method_table as Layout),
-            ("<!-- results by latency:", crate::latency_table::latency_table as Layout),
+            ("<!-- results by latency:", crate::varied_table::latency_table as Layout),
+            ("<!-- results by model error:", crate::varied_table::model_error_table as Layout),
             ("<!-- results budget:", crate::budget_table::budget_table as Layout),
         ]
         .into_iter()

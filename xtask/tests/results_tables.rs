@@ -245,14 +245,41 @@ fn a_latency_table_has_a_row_a_latency_and_a_column_a_method() {
     let table = xtask::latency_table(&[("w.jsonl", lines2.clone())]).unwrap();
     assert_eq!(table.lines().nth(2), Some("| 10 | 0.150 (0/2) / 1.650, L 4 |"));
     let error = xtask::latency_table(&[("l.jsonl", lines), ("w.jsonl", lines2)]).unwrap_err();
-    assert!(error.contains("w.jsonl:1") && error.contains("another kind of latency"), "{error}");
+    assert!(error.contains("w.jsonl:1") && error.contains("not `L (control steps)`"), "{error}");
     let compensated = late("cem", "null", 3, &steps(2), true, 1.0, 1.0)
         .replace("\"compensate_latency\":false", "\"compensate_latency\":true");
     let mixed = [late("cem", "null", 0, &steps(2), true, 1.0, 1.3), compensated].join("\n");
     let error = xtask::latency_table(&[("m.jsonl", mixed)]).unwrap_err();
-    assert!(error.contains("m.jsonl:2") && error.contains("compensated otherwise"), "{error}");
+    assert!(error.contains("m.jsonl:2") && error.contains("`L (control steps), compensated`"), "{error}");
     let error =
         xtask::latency_table(&[("n.jsonl", r#"{"task":"cartpole","method":"cem","latency":null}"#.to_string())])
             .unwrap_err();
     assert!(error.contains("n.jsonl:1") && error.contains("no `latency`"), "{error}");
+}
+
+#[test]
+fn a_model_error_table_has_a_row_a_factor_of_one_parameter() {
+    let run = |method: &str, seed: u32, error: &str, frac: f64, cost: f64| {
+        format!(
+            r#"{{"task":"cartpole","method":"{method}","preset":null,"seed":{seed},"model_error":{error},"mpc":{{"mean_cost":{cost},"upright_frac":{frac}}},"success":{}}}"#,
+            frac >= 1.0
+        )
+    };
+    let lines = [
+        run("cem", 0, r#"["pole-length=2"]"#, 1.0, 1.1),
+        run("cem", 1, r#"["pole-length=2"]"#, 0.5, 1.3),
+        run("ps", 0, r#"["pole-length=0.25"]"#, 0.0, 2.0),
+    ]
+    .join("\n");
+    let table = xtask::model_error_table(&[("e.jsonl", lines)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows[0], "| pole-length factor | cartpole CEM | cartpole PS |");
+    assert_eq!(rows[2], "| 0.25 | not run | 0.000 (0/1) / 2.000 |");
+    assert_eq!(rows[3], "| 2 | 0.750 (1/2) / 1.200 | not run |");
+    let other = [run("cem", 0, r#"["pole-length=2"]"#, 1.0, 1.1), run("cem", 0, r#"["gear=2"]"#, 1.0, 1.1)].join("\n");
+    let error = xtask::model_error_table(&[("e.jsonl", other)]).unwrap_err();
+    assert!(error.contains("e.jsonl:2") && error.contains("`gear factor`"), "{error}");
+    let two = run("cem", 0, r#"["gear=2","damping=2"]"#, 1.0, 1.1);
+    let error = xtask::model_error_table(&[("e.jsonl", two)]).unwrap_err();
+    assert!(error.contains("e.jsonl:1") && error.contains("2 model errors, not one"), "{error}");
 }
