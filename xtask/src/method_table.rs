@@ -102,7 +102,7 @@ pub fn method_table(files: &[(&str, String)]) -> Result<String, String> {
             let won = runs.iter().filter(|(_, v)| v.get("success") == Some(&Value::Bool(true))).count();
             let count = format!("{won}/{}", runs.len());
             cells.push(if won == runs.len() { format!("**{count}**") } else { count });
-            costs.push(cost(mean(runs.iter().map(|(at, v)| number(at, v, &["mpc", "mean_cost"])))?));
+            costs.push(cost(crate::results::mean(runs.iter().map(|(at, v)| number(at, v, &["mpc", "mean_cost"])))?));
         }
         let (random_won, random_seeds, random_cost) = baseline(file)?;
         let steps: Vec<f64> =
@@ -198,7 +198,7 @@ fn baseline(file: &File) -> Result<(usize, usize, f64), String> {
     let seen: Vec<_> = crate::results::first_of_each_seed(lines)?.into_iter().map(|i| &file.lines[i]).collect();
     let won = seen.iter().filter(|(_, line)| line.get("random_success") == Some(&Value::Bool(true))).count();
     let costs = seen.iter().map(|(at, line)| number(at, line, &["random", "mean_cost"]));
-    Ok((won, seen.len(), mean(costs)?))
+    Ok((won, seen.len(), crate::results::mean(costs)?))
 }
 
 fn number(at: &str, line: &Map<String, Value>, path: &[&str]) -> Result<f64, String> {
@@ -207,11 +207,6 @@ fn number(at: &str, line: &Map<String, Value>, path: &[&str]) -> Result<f64, Str
         value = value.and_then(|v| v.get(key));
     }
     value.and_then(Value::as_f64).ok_or_else(|| format!("{at}: no number at `{}`", path.join(".")))
-}
-
-fn mean(values: impl Iterator<Item = Result<f64, String>>) -> Result<f64, String> {
-    let values: Vec<f64> = values.collect::<Result<_, _>>()?;
-    Ok(values.iter().sum::<f64>() / values.len() as f64)
 }
 
 /// A mean cost to four significant figures, as the docs have always written them.

@@ -122,6 +122,12 @@ pub(crate) fn span(values: &[f64], show: impl Fn(f64) -> String) -> String {
     }
 }
 
+/// The mean of `values`, or the first error among them.
+pub(crate) fn mean(values: impl Iterator<Item = Result<f64, String>>) -> Result<f64, String> {
+    let values: Vec<f64> = values.collect::<Result<_, _>>()?;
+    Ok(values.iter().sum::<f64>() / values.len() as f64)
+}
+
 /// `2751732` as `2,751,732`.
 pub(crate) fn thousands(n: u64) -> String {
     let digits = n.to_string();

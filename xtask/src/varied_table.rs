@@ -15,7 +15,6 @@ use serde_json::Value;
 
 /// Where a line sits: the heading of its rows (the same for every line of a block),
 /// its row's value, and whether its cells add the most steps a plan took.
-#[derive(Clone, PartialEq)]
 struct Row {
     heading: String,
     value: f64,
@@ -113,10 +112,7 @@ fn cell(runs: &[&Run]) -> Result<String, String> {
     let number = |run: &Run, path: [&str; 2]| {
         run.line[path[0]][path[1]].as_f64().ok_or_else(|| format!("{}: no number at `{}`", run.at, path.join(".")))
     };
-    let mean = |path: [&str; 2]| -> Result<f64, String> {
-        let values: Vec<f64> = runs.iter().map(|r| number(r, path)).collect::<Result<_, _>>()?;
-        Ok(values.iter().sum::<f64>() / values.len() as f64)
-    };
+    let mean = |path: [&str; 2]| crate::results::mean(runs.iter().map(|r| number(r, path)));
     let won = runs.iter().filter(|r| r.line["success"] == Value::Bool(true)).count();
     let mut text =
         format!("{:.3} ({won}/{}) / {:.3}", mean(["mpc", "upright_frac"])?, runs.len(), mean(["mpc", "mean_cost"])?);
