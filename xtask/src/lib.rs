@@ -39,6 +39,7 @@ pub mod budget_table;
 pub mod links;
 pub mod method_table;
 pub mod panels;
+pub mod realtime_table;
 pub mod regions;
 pub mod results;
 pub mod seed_table;
@@ -51,6 +52,7 @@ pub use panels::{
     check_docs, check_readme, doc_paths, parse_panels, read_docs, render_doc, render_docs, render_panel, render_readme,
     Doc, Panel,
 };
+pub use realtime_table::realtime_table;
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
 pub use seed_table::seed_table;

@@ -31,12 +31,12 @@ const NOT_SETTINGS: &[&str] = &[
 ];
 
 /// One file's lines, each with where it came from (`name:line`).
-struct File {
-    lines: Vec<(String, Map<String, Value>)>,
+pub(crate) struct File {
+    pub(crate) lines: Vec<(String, Map<String, Value>)>,
 }
 
 impl File {
-    fn read(name: &str, text: &str) -> Result<File, String> {
+    pub(crate) fn read(name: &str, text: &str) -> Result<File, String> {
         let mut lines = Vec::new();
         for (at, value) in crate::results::json_lines(name, text)? {
             match value {
@@ -50,7 +50,7 @@ impl File {
         Ok(File { lines })
     }
 
-    fn text(&self, key: &str) -> Result<&str, String> {
+    pub(crate) fn text(&self, key: &str) -> Result<&str, String> {
         let (at, first) = &self.lines[0];
         first.get(key).and_then(Value::as_str).ok_or_else(|| format!("{at}: no `{key}`"))
     }
@@ -119,7 +119,7 @@ pub fn method_table(files: &[(&str, String)]) -> Result<String, String> {
 }
 
 /// The settings in which `file`'s lines differ from `base`'s, method by method, as flags.
-fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<String, String> {
+pub(crate) fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<String, String> {
     let mut flags: Vec<String> = Vec::new();
     for method in methods {
         let (Some((_, ours)), Some((_, theirs))) = (file.of_method(method).next(), base.of_method(method).next())
@@ -201,7 +201,7 @@ fn baseline(file: &File) -> Result<(usize, usize, f64), String> {
     Ok((won, seen.len(), crate::results::mean(costs)?))
 }
 
-fn number(at: &str, line: &Map<String, Value>, path: &[&str]) -> Result<f64, String> {
+pub(crate) fn number(at: &str, line: &Map<String, Value>, path: &[&str]) -> Result<f64, String> {
     let mut value = line.get(path[0]);
     for key in &path[1..] {
         value = value.and_then(|v| v.get(key));

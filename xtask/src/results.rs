@@ -14,7 +14,8 @@
 //! than a code panel from its source. Other layouts read the same lines another way:
 //! `<!-- results by seed: FILES -->` ([`crate::seed_table`]), `<!-- results by method:
 //! FILES -->` ([`crate::method_table`]), `<!-- results by latency: FILES -->` and
-//! `<!-- results by model error: FILES -->` ([`crate::varied_table`]), and `mpc
+//! `<!-- results by model error: FILES -->` ([`crate::varied_table`]), `<!-- results real
+//! time: FILES -->` ([`crate::realtime_table`]), and `mpc
 //! budget`'s own, `<!-- results budget: FILES -->` ([`crate::budget_table`]).
 
 use std::fs;
@@ -156,6 +157,7 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             ("<!-- results by method:", crate::method_table::method_table as Layout),
             ("<!-- results by latency:", crate::varied_table::latency_table as Layout),
             ("<!-- results by model error:", crate::varied_table::model_error_table as Layout),
+            ("<!-- results real time:", crate::realtime_table::realtime_table as Layout),
             ("<!-- results budget:", crate::budget_table::budget_table as Layout),
         ]
         .into_iter()

@@ -283,3 +283,28 @@ fn a_model_error_table_has_a_row_a_factor_of_one_parameter() {
     let error = xtask::model_error_table(&[("e.jsonl", two)]).unwrap_err();
     assert!(error.contains("e.jsonl:1") && error.contains("2 model errors, not one"), "{error}");
 }
+
+/// One `--realtime` run's line: the clock's figures beside the outcome.
+fn clocked(seed: u32, won: bool, per_s: f64, p50: u32, p99: u32, extra: &str) -> String {
+    format!(
+        r#"{{"task":"go1-walk","seed":{seed},"method":"ps","samples":16{extra},"mujoco":"4.0.1","mpc":{{"mean_cost":2.5}},"success":{won},"sim_mj_steps":690000,"realtime":{{"plans":900,"plans_per_s":{per_s},"plan_age_p50":{p50},"plan_age_p99":{p99},"late_ticks":0}}}}"#
+    )
+}
+
+#[test]
+fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
+    let base = [clocked(0, true, 50.1, 0, 1, ""), clocked(1, true, 49.7, 0, 2, ""), clocked(2, false, 50.0, 0, 1, "")]
+        .join("\n");
+    let more = clocked(0, true, 48.0, 1, 2, "").replace(r#""samples":16"#, r#""samples":24"#);
+    let table = xtask::realtime_table(&[("a.jsonl", base), ("b.jsonl", more)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert!(
+        rows[0].starts_with("| run (MuJoCo 4.0.1) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 |")
+    );
+    assert_eq!(rows[2], "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | 0 / 1-2 | 0 | 2.500 | 690,000 |");
+    assert_eq!(rows[3], "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | 1 / 2 | 0 | 2.500 | 690,000 |");
+    // a lock-step line is refused by its place
+    let lock_step = clocked(0, true, 50.0, 0, 1, "").replace(r#""realtime":{"#, r#""realtime":null,"x":{"#);
+    let error = xtask::realtime_table(&[("c.jsonl", lock_step)]).unwrap_err();
+    assert!(error.contains("c.jsonl:1") && error.contains("not a real-time run"), "{error}");
+}
