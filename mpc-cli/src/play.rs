@@ -176,7 +176,9 @@ pub fn validated_config(run: &EpisodeArgs, method: Method) -> anyhow::Result<Pla
     if !run.identify.is_empty() && run.plan_physics()?.timestep.is_some() {
         return Err(anyhow::anyhow!("--identify replays the world's steps at the world's timestep: it cannot take a planning timestep of its own"));
     }
-    if config.compensate_latency && run.latency().is_none() && !run.realtime {
+    // the flag, not the task's default: a task that compensates against the clock still
+    // plays in lock step, where compensating changes nothing
+    if run.planner.compensate_latency == Some(true) && run.latency().is_none() && !run.realtime {
         return Err(anyhow::anyhow!("--compensate-latency needs --latency-steps, --latency-from-work or --realtime"));
     }
     Ok(config)

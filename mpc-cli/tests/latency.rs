@@ -88,6 +88,13 @@ fn a_bad_latency_is_one_clear_error_before_any_work() {
     let out = run_mpc_in(dir.path(), &["--steps", "2", "--samples", "4", "--no-rrd", "--json"]);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert!(v["latency"].is_null(), "no latency model unless asked for");
+    // a task whose own default compensates (go1-walk's, for the clock) still plays in lock
+    // step: only the flag asks for a latency
+    let args = ["--task", "go1-walk", "--steps", "2", "--samples", "4", "--horizon", "4", "--no-rrd", "--json"];
+    let out = run_mpc_in(dir.path(), &args);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!((v["compensate_latency"].as_bool(), v["latency"].is_null()), (Some(true), true));
 }
 
 /// With compensation, a plan started at k is planned from the state predicted for k + L

@@ -69,12 +69,15 @@ struct Request {
 
 pub fn run(args: &ServeArgs) -> anyhow::Result<()> {
     let method: Method = args.episode.method(args.method)?;
-    let config = validated_config(&args.episode, method)?;
-    if config.compensate_latency {
+    let mut config = validated_config(&args.episode, method)?;
+    if args.episode.planner.compensate_latency == Some(true) {
         return Err(anyhow::anyhow!(
             "mpc serve answers with plans for the state it is sent: --compensate-latency is for an episode"
         ));
     }
+    // a task's own default to compensate (go1-walk's) is for its episodes: a plan served
+    // is for the state the client sent
+    config.compensate_latency = false;
     if args.max_clients == 0 {
         return Err(anyhow::anyhow!("invalid configuration: max_clients must be at least 1"));
     }
