@@ -1,7 +1,8 @@
 //! `mpc serve` over real loopback sockets: four clients at once each play their own
 //! world and get exactly the answers of their own agent; malformed lines get error
 //! replies and the server keeps answering correctly; a client that vanishes mid-line,
-//! or one too many, does not disturb the others; Ctrl-C exits 130.
+//! or one too many, does not disturb the others; Ctrl-C exits 130; and a task whose
+//! own default compensates for latency is served for the state it is sent.
 
 mod common;
 
@@ -11,7 +12,7 @@ use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
 use common::{asset, mpc_binary, ChildGuard};
-use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
+use mpc_core::{Cartpole, Controller, Data, Model, PlannerConfig, SeededNoise, Sim, Task, TaskFile};
 use serde_json::{json, Value};
 
 /// The server's small planner, as flags and as the library's configuration.
@@ -206,4 +207,22 @@ fn an_async_server_answers_from_its_agents_newest_plan_with_that_plans_age() {
         assert!(action.iter().all(|a| (-1.0..=1.0).contains(a)));
         mpc_core::step_task(&mut world, &task, &action).unwrap();
     }
+}
+
+/// go1-walk compensates by default, for its episodes against the clock; a server answers
+/// for the state it is sent, so its first answer is a plan from that state, at age 0,
+/// not one stamped a tick later (which no answer for this tick could read).
+#[test]
+fn an_async_server_over_a_task_that_compensates_answers_for_the_state_it_is_sent() {
+    let (_server, port) = server(&["--async", "--task", "go1-walk"]);
+    let file = TaskFile::read(concat!(env!("CARGO_MANIFEST_DIR"), "/../mpc-core/tasks/go1-walk.toml")).unwrap();
+    let model = Model::from_xml(file.model_path()).unwrap();
+    let task = file.build(&model).unwrap();
+    assert!(task.defaults().unwrap().config.compensate_latency, "go1-walk compensates by default");
+    let mut world = Data::new(&model).unwrap();
+    task.reset(&mut world).unwrap();
+    let mut client = Client::connect(port);
+    let reply = client.ask(&state_json(&world));
+    let action = reply["action"].as_array().unwrap_or_else(|| panic!("{reply}"));
+    assert_eq!((action.len(), reply["plan_age_s"].as_f64()), (model.nu(), Some(0.0)), "{reply}");
 }
