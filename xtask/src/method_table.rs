@@ -11,7 +11,7 @@
 use serde_json::{Map, Value};
 
 /// The keys of a line that are outcomes or provenance, not settings a label would name.
-const NOT_SETTINGS: &[&str] = &[
+pub(crate) const NOT_SETTINGS: &[&str] = &[
     "task",
     "seed",
     "method",

@@ -1,19 +1,23 @@
 //! The layout of a real-time results table: one row per results file (runs under
-//! `--realtime`, a line a seed), labelled as the by-method layout labels them
+//! `--realtime`, a line a seed; a file of one run for each of several flags gives a row
+//! a flag set), labelled as the by-method layout labels them
 //! ([`crate::method_table`]), with how often the task succeeded, on which seeds, how
 //! often it succeeded with its plans young (the p99 plan age at most one control step,
 //! the clock's target), and the clock's own figures: plans a second, the plan age at p50
 //! and p99, the late ticks; then the mean cost and the planner's `mj_step`s. A block `<!-- results real time: FILES -->`
 //! is rendered so, as docs/task-files.md reads.
 
-use serde_json::Value;
+use serde_json::{Map, Value};
 
-use crate::method_table::{differing_flags, number, File};
+use crate::method_table::{differing_flags, number, File, NOT_SETTINGS};
 use crate::results::{span, thousands};
 
-/// The table of the real-time runs in `files` (each a name and its text), one row a file.
+/// The table of the real-time runs in `files` (each a name and its text): one row a
+/// file, or, in a file whose lines differ in their settings (one run of each of several
+/// flags), one row for each set of settings, in the order they first come.
 pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     let files: Vec<File> = files.iter().map(|(name, text)| File::read(name, text)).collect::<Result<_, _>>()?;
+    let files: Vec<File> = files.into_iter().flat_map(by_settings).collect();
     let release = files[0].text("mujoco")?.to_string();
     let mut out = format!(
         "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | plan age p50 / p99 (control steps) | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|\n"
@@ -61,4 +65,24 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
         );
     }
     Ok(out)
+}
+
+/// `file`'s lines in groups of the same settings (every key but the outcomes, the seed and
+/// the provenance), each group a file of its own, in the order the groups first come.
+fn by_settings(file: File) -> Vec<File> {
+    let settings = |line: &Map<String, Value>| -> Map<String, Value> {
+        line.iter()
+            .filter(|(key, _)| !NOT_SETTINGS.contains(&key.as_str()) && *key != "realtime")
+            .map(|(k, v)| (k.clone(), v.clone()))
+            .collect()
+    };
+    let mut groups: Vec<(Map<String, Value>, File)> = Vec::new();
+    for (at, line) in file.lines {
+        let ours = settings(&line);
+        match groups.iter_mut().find(|(theirs, _)| *theirs == ours) {
+            Some((_, group)) => group.lines.push((at, line)),
+            None => groups.push((ours, File { lines: vec![(at, line)] })),
+        }
+    }
+    groups.into_iter().map(|(_, group)| group).collect()
 }

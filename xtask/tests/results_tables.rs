@@ -303,6 +303,14 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     );
     assert_eq!(rows[2], "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | 0 / 1-2 | 0 | 2.500 | 690,000 |");
     assert_eq!(rows[3], "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | 1 / 2 | 0 | 2.500 | 690,000 |");
+    // one file of one run for each of several flags: a row for each set of settings
+    let probes =
+        [clocked(0, false, 20.1, 4, 7, ""), clocked(0, true, 48.7, 1, 2, r#","derivative_skip":17"#)].join("\n");
+    let table = xtask::realtime_table(&[("p.jsonl", probes)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows.len(), 4, "{table}");
+    assert!(rows[2].starts_with("| go1-walk | 0/1 | none | 0/1 | 20.1 | 4 / 7 |"), "{table}");
+    assert!(rows[3].starts_with("| go1-walk, `--derivative-skip 17` | **1/1** | 0 | 0/1 | 48.7 | 1 / 2 |"), "{table}");
     // a lock-step line is refused by its place
     let lock_step = clocked(0, true, 50.0, 0, 1, "").replace(r#""realtime":{"#, r#""realtime":null,"x":{"#);
     let error = xtask::realtime_table(&[("c.jsonl", lock_step)]).unwrap_err();

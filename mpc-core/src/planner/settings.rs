@@ -103,7 +103,7 @@ pub struct PlannerSettings {
     #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
     #[serde(default, deserialize_with = "read::count")]
     pub line_search_batch: Option<usize>,
-    /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured; no effect in lock step [default: the task's; false, go1-walk's true].
+    /// With a latency or --realtime: plan from the state predicted for when the plan is used (the world's actions meanwhile rolled through the model), not from the one measured; no effect in lock step [default: the task's; false].
     #[cfg_attr(feature = "clap", arg(long, num_args = 0..=1, default_missing_value = "true"))]
     #[serde(default, deserialize_with = "read::flag")]
     pub compensate_latency: Option<bool>,
