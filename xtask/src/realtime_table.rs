@@ -31,8 +31,11 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
             file.lines.iter().filter_map(|(_, v)| v["method"].as_str().map(String::from)).collect();
         methods.sort();
         methods.dedup();
+        // a run of the clock does not repeat: a batch run again is a row of its own
+        let again = files[..index].iter().any(|f| settings(&f.lines[0].1) == settings(&file.lines[0].1));
         let label = match files[..index].iter().find(|f| f.text("task").ok() == Some(task)) {
             None => task.to_string(),
+            Some(_) if again => format!("{task}, the same again"),
             Some(base) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
         };
         let of = |path: &[&str]| -> Result<Vec<f64>, String> {
@@ -67,15 +70,9 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     Ok(out)
 }
 
-/// `file`'s lines in groups of the same settings (every key but the outcomes, the seed and
-/// the provenance), each group a file of its own, in the order the groups first come.
+/// `file`'s lines in groups of the same [`settings`], each group a file of its own, in the
+/// order the groups first come.
 fn by_settings(file: File) -> Vec<File> {
-    let settings = |line: &Map<String, Value>| -> Map<String, Value> {
-        line.iter()
-            .filter(|(key, _)| !NOT_SETTINGS.contains(&key.as_str()) && *key != "realtime")
-            .map(|(k, v)| (k.clone(), v.clone()))
-            .collect()
-    };
     let mut groups: Vec<(Map<String, Value>, File)> = Vec::new();
     for (at, line) in file.lines {
         let ours = settings(&line);
@@ -85,4 +82,12 @@ fn by_settings(file: File) -> Vec<File> {
         }
     }
     groups.into_iter().map(|(_, group)| group).collect()
+}
+
+/// A line's settings: every key but the outcomes, the seed and the provenance.
+fn settings(line: &Map<String, Value>) -> Map<String, Value> {
+    line.iter()
+        .filter(|(key, _)| !NOT_SETTINGS.contains(&key.as_str()) && *key != "realtime")
+        .map(|(k, v)| (k.clone(), v.clone()))
+        .collect()
 }

@@ -296,8 +296,9 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     let base = [clocked(0, true, 50.1, 0, 1, ""), clocked(1, true, 49.7, 0, 2, ""), clocked(2, false, 50.0, 0, 1, "")]
         .join("\n");
     let more = clocked(0, true, 48.0, 1, 2, "").replace(r#""samples":16"#, r#""samples":24"#);
-    let table = xtask::realtime_table(&[("a.jsonl", base), ("b.jsonl", more)]).unwrap();
+    let table = xtask::realtime_table(&[("a.jsonl", base), ("b.jsonl", more.clone()), ("c.jsonl", more)]).unwrap();
     let rows: Vec<&str> = table.lines().collect();
+    assert!(rows[4].starts_with("| go1-walk, the same again | **1/1** |"), "a batch run again: {table}");
     assert!(
         rows[0].starts_with("| run (MuJoCo 4.0.1) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 |")
     );
