@@ -4,8 +4,9 @@
 //! ([`crate::method_table`]), with how often the task succeeded, on which seeds, how
 //! often it succeeded with its plans young (the p99 plan age at most one control step,
 //! the clock's target), and the clock's own figures: plans a second, the plan age at p50
-//! and p99, the late ticks; then the mean cost and the planner's `mj_step`s. A block `<!-- results real time: FILES -->`
-//! is rendered so, as docs/task-files.md reads.
+//! and p99, the late ticks; then the mean cost and the planner's `mj_step`s. A batch run
+//! again with the same settings is a row of its own, `the same again`. A block `<!--
+//! results real time: FILES -->` is rendered so, as docs/task-files.md reads.
 
 use serde_json::{Map, Value};
 
