@@ -18,12 +18,12 @@ use crate::results::{span, thousands};
 /// flags), one row for each set of settings, in the order they first come.
 pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     let files: Vec<File> = files.iter().map(|(name, text)| File::read(name, text)).collect::<Result<_, _>>()?;
-    let files: Vec<File> = files.into_iter().flat_map(by_settings).collect();
-    let release = files[0].text("mujoco")?.to_string();
+    let groups: Vec<(Map<String, Value>, File)> = files.into_iter().flat_map(by_settings).collect();
+    let release = groups[0].1.text("mujoco")?.to_string();
     let mut out = format!(
         "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | plan age p50 / p99 (control steps) | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|\n"
     );
-    for (index, file) in files.iter().enumerate() {
+    for (index, (ours, file)) in groups.iter().enumerate() {
         if file.text("mujoco")? != release {
             return Err(format!("{}: lines of another MuJoCo release than {release}", file.lines[0].0));
         }
@@ -33,11 +33,11 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
         methods.sort();
         methods.dedup();
         // a run of the clock does not repeat: a batch run again is a row of its own
-        let again = files[..index].iter().any(|f| settings(&f.lines[0].1) == settings(&file.lines[0].1));
-        let label = match files[..index].iter().find(|f| f.text("task").ok() == Some(task)) {
+        let again = groups[..index].iter().any(|(theirs, _)| theirs == ours);
+        let label = match groups[..index].iter().find(|(_, f)| f.text("task").ok() == Some(task)) {
             None => task.to_string(),
             Some(_) if again => format!("{task}, the same again"),
-            Some(base) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
+            Some((_, base)) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
         };
         let of = |path: &[&str]| -> Result<Vec<f64>, String> {
             file.lines.iter().map(|(at, line)| number(at, line, path)).collect()
@@ -71,9 +71,9 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     Ok(out)
 }
 
-/// `file`'s lines in groups of the same [`settings`], each group a file of its own, in the
-/// order the groups first come.
-fn by_settings(file: File) -> Vec<File> {
+/// `file`'s lines in groups of the same [`settings`], each group those settings and a file
+/// of its own, in the order the groups first come.
+fn by_settings(file: File) -> Vec<(Map<String, Value>, File)> {
     let mut groups: Vec<(Map<String, Value>, File)> = Vec::new();
     for (at, line) in file.lines {
         let ours = settings(&line);
@@ -82,7 +82,7 @@ fn by_settings(file: File) -> Vec<File> {
             None => groups.push((ours, File { lines: vec![(at, line)] })),
         }
     }
-    groups.into_iter().map(|(_, group)| group).collect()
+    groups
 }
 
 /// A line's settings: every key but the outcomes, the seed and the provenance.
