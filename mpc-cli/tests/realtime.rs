@@ -120,3 +120,29 @@ fn a_compensating_agent_plans_for_the_next_tick_from_where_this_ticks_action_lan
     assert_eq!(now, None, "nor is it read for the tick it was measured at");
     assert_eq!(next, Some((planned_for_next, 0)), "read at its tick, age 0: the plan from the predicted state");
 }
+
+/// Each tick's plan and the state it started from: without compensation the plan is
+/// its state's (the two ages agree); with it the plan is for a later tick than its state
+/// (the lead it predicted, at least one), so its state is older than the plan.
+#[test]
+fn a_compensating_agents_plans_are_for_later_ticks_than_their_states() {
+    use mpc_core::{run_mpc_realtime, Cartpole, Data, Model, PlannerConfig, SeededNoise, Sim, Task};
+    let model = Model::from_xml(common::asset("cartpole.xml")).unwrap();
+    let task = Cartpole::new(&model).unwrap();
+    for compensate_latency in [false, true] {
+        let config = PlannerConfig { samples: 8, compensate_latency, ..PlannerConfig::default() };
+        let mut world = Data::new(&model).unwrap();
+        task.reset(&mut world).unwrap();
+        let mut sim = Sim::new(&model, 2).unwrap();
+        let noise = SeededNoise::new(0);
+        let period = Duration::from_millis(20);
+        let (_, stats) =
+            run_mpc_realtime(&mut world, &mut sim, &task, &config, 30, noise, period, &|| false, &mut ()).unwrap();
+        assert!(stats.plan_age.len() >= 20 && stats.plan_age.len() == stats.state_age.len(), "{stats:?}");
+        let leads: Vec<usize> = stats.state_age.iter().zip(&stats.plan_age).map(|(s, p)| s - p).collect();
+        match compensate_latency {
+            false => assert!(leads.iter().all(|&l| l == 0), "{leads:?}"),
+            true => assert!(leads.iter().all(|&l| l >= 1), "{leads:?}"),
+        }
+    }
+}

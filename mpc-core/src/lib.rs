@@ -62,7 +62,7 @@ pub use control::episode::{advance_world, run_mpc, run_mpc_with, run_random, Epi
 pub use control::estimator::{Estimator, EstimatorConfig};
 pub use control::identify::{run_mpc_identifying, Identified, Identify};
 pub use control::latency::{run_mpc_with_latency, Latency, LatencyStats};
-pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats};
+pub use control::realtime::{run_mpc_realtime, with_agent, Agent, RealtimeStats, Served};
 pub use control::sensing::{run_mpc_sensing, PlanFrom, Sensing, SensingStats};
 pub use engine::{Cone, Data, EngineTime, Geom, GeomShape, Mesh, Mocap, Model, Parameter, Sensor, State};
 pub use error::{Error, Result};

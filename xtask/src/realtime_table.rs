@@ -4,7 +4,10 @@
 //! ([`crate::method_table`]), with how often the task succeeded, on which seeds, how
 //! often it succeeded with its plans young (the p99 plan age at most one control step,
 //! the clock's target), and the clock's own figures: plans a second, the plan age at p50
-//! and p99, the late ticks; then the mean cost and the planner's `mj_step`s. A batch run
+//! and p99 (ticks since the tick the plan was made for), its state's age (ticks since the
+//! state it started from was measured: more than the plan's age by the lead a
+//! compensating plan predicted; `not recorded` before builds reported it), the late
+//! ticks; then the mean cost and the planner's `mj_step`s. A batch run
 //! again with the same settings is a row of its own, `the same again`. A block `<!--
 //! results real time: FILES -->` is rendered so, as docs/task-files.md reads.
 
@@ -21,7 +24,7 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     let groups: Vec<(Map<String, Value>, File)> = files.into_iter().flat_map(by_settings).collect();
     let release = groups[0].1.text("mujoco")?.to_string();
     let mut out = format!(
-        "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | plan age p50 / p99 (control steps) | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|\n"
+        "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | plan age p50 / p99 (control steps) | its state's age p50 / p99 | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|---|\n"
     );
     for (index, (ours, file)) in groups.iter().enumerate() {
         if file.text("mujoco")? != release {
@@ -55,8 +58,18 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
         let count = |k: usize| if k == n { format!("**{k}/{n}**") } else { format!("{k}/{n}") };
         let seeds_won: Vec<String> = won.iter().map(|&i| format!("{}", seeds[i])).collect();
         let whole = |x: f64| format!("{x:.0}");
+        // a run of a build before the state's age was reported has none
+        let recorded = file.lines.iter().all(|(_, line)| line["realtime"].get("state_age_p99").is_some());
+        let state_ages = match recorded {
+            true => format!(
+                "{} / {}",
+                span(&of(&["realtime", "state_age_p50"])?, whole),
+                span(&of(&["realtime", "state_age_p99"])?, whole)
+            ),
+            false => "not recorded".to_string(),
+        };
         out += &format!(
-            "| {label} | {} | {} | {} | {} | {} / {} | {} | {} | {} |\n",
+            "| {label} | {} | {} | {} | {} | {} / {} | {state_ages} | {} | {} | {} |\n",
             count(won.len()),
             if seeds_won.is_empty() { "none".to_string() } else { seeds_won.join(", ") },
             count(young),

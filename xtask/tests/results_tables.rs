@@ -302,8 +302,19 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     assert!(
         rows[0].starts_with("| run (MuJoCo 4.0.1) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 |")
     );
-    assert_eq!(rows[2], "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | 0 / 1-2 | 0 | 2.500 | 690,000 |");
-    assert_eq!(rows[3], "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | 1 / 2 | 0 | 2.500 | 690,000 |");
+    let row2 = "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | 0 / 1-2 | not recorded | 0 | 2.500 | 690,000 |";
+    assert_eq!(rows[2], row2, "runs of a build before the state's age was reported");
+    assert_eq!(
+        rows[3],
+        "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | 1 / 2 | not recorded | 0 | 2.500 | 690,000 |"
+    );
+    // a compensating plan's state is older than the plan by its lead
+    let aged = |p50: u32, p99: u32| {
+        let line = clocked(0, true, 50.0, 0, 1, "");
+        line.replace(r#""late_ticks":0}"#, &format!(r#""late_ticks":0,"state_age_p50":{p50},"state_age_p99":{p99}}}"#))
+    };
+    let table = xtask::realtime_table(&[("s.jsonl", [aged(1, 2), aged(1, 3)].join("\n"))]).unwrap();
+    assert!(table.lines().nth(2).unwrap().contains("| 0 / 1 | 1 / 2-3 | 0 |"), "{table}");
     // one file of one run for each of several flags: a row for each set of settings
     let probes =
         [clocked(0, false, 20.1, 4, 7, ""), clocked(0, true, 48.7, 1, 2, r#","derivative_skip":17"#)].join("\n");

@@ -115,11 +115,13 @@ pub fn table(report: &Report) -> String {
         let age = |a: Option<usize>| a.map_or("-".into(), |a| a.to_string());
         let _ = writeln!(
             s,
-            "real time: {} plans ({:.1}/s), plan age p50 {} p99 {} control steps, {} ticks without a new plan, {} late",
+            "real time: {} plans ({:.1}/s), plan age p50 {} p99 {} control steps (its state's p50 {} p99 {}), {} ticks without a new plan, {} late",
             rt.plans,
             rt.plans_per_s,
             age(rt.plan_age_p50),
             age(rt.plan_age_p99),
+            age(rt.state_age_p50),
+            age(rt.state_age_p99),
             rt.ticks_without_new_plan,
             rt.late_ticks
         );

@@ -8,11 +8,16 @@
 //! is as fast as the machine: unlike [`crate::control::latency`], it does not repeat bit for bit.
 //!
 //! Every plan is at least a tick old when used, after an action it did not choose. With
-//! [`PlannerConfig::compensate_latency`] the agent plans for the next tick instead: it
-//! rolls the state measured at `k` one control step forward through its model, with the
-//! action the world read for `k` ([`Agent::action_at`] before [`Agent::observe`], zeros
-//! if there was none), and stamps the plan `k + 1`, so a plan finished within the period
-//! is used at age 0.
+//! [`PlannerConfig::compensate_latency`] the agent plans for the tick it expects to be
+//! used at instead, as [`crate::control::latency`] does in lock step: the last plan's
+//! lead, the ticks from its state to its first use (one where it finished within the
+//! period). It rolls the state measured at `k` that many control steps forward through
+//! its model, with the action the world read for `k` ([`Agent::action_at`] before
+//! [`Agent::observe`], zeros if there was none) and then the actions the plans it has
+//! finished give those ticks, and stamps the plan `k + lead`. A plan finished before its
+//! tick waits for it, the plans before it serving meanwhile; so a plan is used at age 0
+//! when it takes no longer than the last, and its state is then `lead` ticks old
+//! ([`RealtimeStats::state_age`]).
 
 use std::ops::Deref;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -34,19 +39,32 @@ use crate::planner::warm::WarmStart;
 use crate::task::step::clipped;
 use crate::task::task_trait::Task;
 
-/// A finished plan, stamped with the tick its state was measured at.
+/// A finished plan, stamped with the tick its first action is for: the tick its state
+/// was measured at, or with compensation the later tick it was predicted for.
 struct Stamped {
     tick: usize,
+    /// The tick of the measured state it was planned from.
+    measured: usize,
     mean: Array2<f64>,
     elites: Array3<f64>,
+}
+
+impl Stamped {
+    /// Its action for `tick` (clipped), or `None` before its tick or past its horizon.
+    fn action(&self, tick: usize, ranges: &[(f64, f64)]) -> Option<Vec<f64>> {
+        let row = tick.checked_sub(self.tick).filter(|&r| r < self.mean.nrows())?;
+        Some(clipped(self.mean.row(row), ranges))
+    }
 }
 
 /// What the control side and the planner thread share.
 struct Shared {
     /// The newest observed state and its tick.
     state: Option<(usize, State)>,
-    /// The newest finished plan.
+    /// The newest finished plan whose tick had come when an action was last read.
     plan: Option<Arc<Stamped>>,
+    /// Plans finished since, oldest first, each waiting for its tick.
+    pending: Vec<Arc<Stamped>>,
     /// The plan the last [`Agent::action_at`] read, and its tick: what the world
     /// applies from the state it measures at that tick (the look-ahead's first action).
     served: Option<(usize, Arc<Stamped>)>,
@@ -57,6 +75,31 @@ struct Shared {
 /// The shared state, even if a thread panicked holding it (every write is one assignment).
 fn lock(m: &Mutex<Shared>) -> MutexGuard<'_, Shared> {
     m.lock().unwrap_or_else(|p| p.into_inner())
+}
+
+impl Shared {
+    /// The plan that will serve `tick` if no other plan finishes first: the newest
+    /// finished one whose tick has come by then.
+    fn serving(&self, tick: usize) -> Option<&Arc<Stamped>> {
+        self.pending.iter().rev().chain(&self.plan).find(|p| p.tick <= tick)
+    }
+
+    /// The newest finished plan, due or not.
+    fn newest(&self) -> Option<&Arc<Stamped>> {
+        self.pending.last().or(self.plan.as_ref())
+    }
+}
+
+/// What the world reads at a tick ([`Agent::served_at`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Served {
+    /// The action for the tick, clipped to the actuators' ranges.
+    pub action: Vec<f64>,
+    /// Ticks since the tick the plan was made for (0: its first action).
+    pub age: usize,
+    /// Ticks since the state the plan started from was measured: `age` plus the lead a
+    /// compensating plan predicted (without compensation, `age`).
+    pub state_age: usize,
 }
 
 /// The control side's handle on an agent planning on its own thread ([`with_agent`]).
@@ -85,20 +128,32 @@ impl Agent<'_> {
     /// plan, with that plan's age in ticks; `None` before the first plan is done, or
     /// once `tick` is past the newest plan's horizon.
     pub fn action_at(&self, tick: usize) -> Option<(Vec<f64>, usize)> {
-        let (newest, age) = {
-            let mut shared = lock(self.shared);
-            let newest = shared.plan.clone()?;
-            let age = tick.checked_sub(newest.tick)?;
-            shared.served = Some((tick, newest.clone()));
-            (newest, age)
-        };
-        let row = (age < newest.mean.nrows()).then(|| newest.mean.row(age))?;
-        Some((clipped(row, &self.ranges), age))
+        self.served_at(tick).map(|served| (served.action, served.age))
     }
 
-    /// The tick of the newest finished plan's state, if any.
+    /// [`Agent::action_at`], with the age of the plan's state too. A plan whose tick has
+    /// not come yet does not serve; the newest whose tick has come does, from then on.
+    pub fn served_at(&self, tick: usize) -> Option<Served> {
+        let newest = {
+            let mut shared = lock(self.shared);
+            let due = shared.pending.iter().rposition(|p| p.tick <= tick);
+            if let Some(due) = due {
+                shared.plan = Some(shared.pending[due].clone());
+                shared.pending.drain(..=due);
+            }
+            let newest = shared.plan.clone()?;
+            tick.checked_sub(newest.tick)?;
+            shared.served = Some((tick, newest.clone()));
+            newest
+        };
+        let action = newest.action(tick, &self.ranges)?;
+        Some(Served { action, age: tick - newest.tick, state_age: tick - newest.measured })
+    }
+
+    /// The tick of the newest finished plan (its state's, or the tick it was predicted
+    /// for), if any.
     pub fn newest_plan_tick(&self) -> Option<usize> {
-        lock(self.shared).plan.as_ref().map(|p| p.tick)
+        lock(self.shared).newest().map(|p| p.tick)
     }
 
     /// Whether the planner stopped with an error ([`with_agent`] returns it).
@@ -125,17 +180,17 @@ where
     let nu = sim.model().nu();
     config.validate_for(nu, sim.model().nq())?;
     let ranges = sim.model().ctrl_ranges().to_vec();
-    let shared = Mutex::new(Shared { state: None, plan: None, served: None, done: false });
+    let shared = Mutex::new(Shared { state: None, plan: None, pending: Vec::new(), served: None, done: false });
     let (wake, failed) = (Condvar::new(), AtomicBool::new(false));
     let planner_ranges = ranges.clone();
     let planning = sim.planning_task(task); // the world's action meanwhile, as the planner steps it
     std::thread::scope(|scope| {
         let planner = scope.spawn(|| -> Result<usize> {
             let mut plans = 0;
-            let mut last: Option<Arc<Stamped>> = None;
             let mut last_measured: Option<usize> = None;
+            let mut lead = 1; // the ticks from the last plan's state to its first use
             loop {
-                let (measured_tick, measured, served) = {
+                let (measured_tick, measured, served, meanwhile) = {
                     let mut s = lock(&shared);
                     let newer =
                         |s: &Shared| s.state.as_ref().is_some_and(|(t, _)| last_measured.is_none_or(|m| m < *t));
@@ -146,18 +201,22 @@ where
                         return Ok(plans);
                     }
                     let (tick, state) = s.state.clone().expect("a newer state is there");
-                    (tick, state, s.served.clone().filter(|(t, _)| *t == tick).map(|(_, p)| p))
+                    let served = s.served.clone().filter(|(t, _)| *t == tick).map(|(_, p)| p);
+                    // what the world will read after this tick, until this plan is due: the plans finished so far
+                    let ahead = if config.compensate_latency { lead } else { 0 };
+                    let later = |k| s.serving(k).and_then(|p| p.action(k, &planner_ranges));
+                    let meanwhile: Vec<Option<Vec<f64>>> = (tick + 1..tick + ahead).map(later).collect();
+                    (tick, state, served, meanwhile)
                 };
                 last_measured = Some(measured_tick);
-                // with compensation: plan for the next tick, from where this tick's action takes the state
+                // with compensation: plan for the tick this plan is expected to be used at,
+                // from where the actions until then take the state
                 let (tick, state) = if config.compensate_latency {
-                    let applied = served.and_then(|p| {
-                        let row = measured_tick.checked_sub(p.tick)?;
-                        (row < p.mean.nrows()).then(|| clipped(p.mean.row(row), &planner_ranges))
-                    });
-                    let applied = applied.unwrap_or_else(|| vec![0.0; nu]);
-                    match crate::control::latency::predict(sim.data_mut(), &planning, &measured, &[applied]) {
-                        Ok(predicted) => (measured_tick + 1, predicted),
+                    let applied = served.and_then(|p| p.action(measured_tick, &planner_ranges));
+                    let actions: Vec<Vec<f64>> =
+                        std::iter::once(applied).chain(meanwhile).map(|a| a.unwrap_or_else(|| vec![0.0; nu])).collect();
+                    match crate::control::latency::predict(sim.data_mut(), &planning, &measured, &actions) {
+                        Ok(predicted) => (measured_tick + actions.len(), predicted),
                         Err(e) => {
                             failed.store(true, Ordering::SeqCst);
                             return Err(e);
@@ -166,7 +225,8 @@ where
                 } else {
                     (measured_tick, measured)
                 };
-                let warm = last.as_ref().map_or_else(
+                // warm from the plan that serves this plan's tick until it is used
+                let warm = lock(&shared).serving(tick).cloned().map_or_else(
                     || WarmStart::zeros(config.horizon, nu),
                     |p| WarmStart::aged(&p.mean, &p.elites, tick - p.tick),
                 );
@@ -178,9 +238,13 @@ where
                     }
                 };
                 plans += 1;
-                let stamped = Arc::new(Stamped { tick, mean: planned.mean, elites: planned.elites });
-                last = Some(stamped.clone());
-                lock(&shared).plan = Some(stamped);
+                let stamped =
+                    Arc::new(Stamped { tick, measured: measured_tick, mean: planned.mean, elites: planned.elites });
+                let mut s = lock(&shared);
+                // first read at the tick after the newest observed one
+                let first_use = s.state.as_ref().map_or(measured_tick, |(t, _)| *t) + 1;
+                lead = first_use.saturating_sub(measured_tick).max(1);
+                s.pending.push(stamped);
             }
         });
         let agent = Agent { shared: &shared, wake: &wake, failed: &failed, ranges };
@@ -199,8 +263,11 @@ pub struct RealtimeStats {
     pub plans: usize,
     /// Wall-clock seconds of the episode.
     pub wall_s: f64,
-    /// For each tick with a plan, the age of that plan's state, in control steps.
+    /// For each tick with a plan, that plan's age: ticks since the tick it was made for.
     pub plan_age: Vec<usize>,
+    /// For each tick with a plan, the age of the state it started from: ticks since that
+    /// state was measured (`plan_age` plus the lead a compensating plan predicted).
+    pub state_age: Vec<usize>,
     /// Ticks at which no plan newer than the last tick's was ready.
     pub ticks_without_new_plan: usize,
     /// Ticks that started late by more than a control period (the world fell behind).
@@ -275,10 +342,11 @@ impl<W: Deref<Target = Model>> Schedule<W> for Clocked<'_, '_> {
         }
         // This tick's action comes from a plan finished before now, read before the
         // state measured now is handed over, so no plan is used at its own tick.
-        let (action, newest) = match self.agent.action_at(tick) {
-            Some((action, age)) => {
-                self.stats.plan_age.push(age);
-                (action, Some(tick - age))
+        let (action, newest) = match self.agent.served_at(tick) {
+            Some(served) => {
+                self.stats.plan_age.push(served.age);
+                self.stats.state_age.push(served.state_age);
+                (served.action, Some(tick - served.age))
             }
             None => (vec![0.0; self.nu], None),
         };
@@ -288,5 +356,53 @@ impl<W: Deref<Target = Model>> Schedule<W> for Clocked<'_, '_> {
         }
         self.last_plan_tick = newest;
         Ok(action)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stamped(tick: usize, measured: usize) -> Arc<Stamped> {
+        let mean = Array2::from_shape_fn((4, 1), |(row, _)| (tick * 10 + row) as f64);
+        Arc::new(Stamped { tick, measured, mean, elites: Array3::zeros((0, 4, 1)) })
+    }
+
+    fn agent_over(shared: &Mutex<Shared>, run: impl FnOnce(&Agent<'_>)) {
+        let (wake, failed) = (Condvar::new(), AtomicBool::new(false));
+        run(&Agent { shared, wake: &wake, failed: &failed, ranges: vec![(-100.0, 100.0)] });
+    }
+
+    #[test]
+    fn a_plan_for_a_later_tick_waits_for_it_while_the_plan_before_serves() {
+        let shared = Mutex::new(Shared {
+            state: None,
+            plan: Some(stamped(2, 1)),
+            pending: vec![stamped(6, 3)], // measured at 3, predicted for 6
+            served: None,
+            done: false,
+        });
+        agent_over(&shared, |agent| {
+            assert_eq!(agent.newest_plan_tick(), Some(6), "the newest finished plan, due or not");
+            let before = agent.served_at(5).unwrap();
+            assert_eq!((before.action, before.age, before.state_age), (vec![23.0], 3, 4), "the plan before serves");
+            let due = agent.served_at(6).unwrap();
+            assert_eq!((due.action, due.age, due.state_age), (vec![60.0], 0, 3), "its first action at its tick");
+            assert_eq!(agent.served_at(5), None, "once it has served, the plan before is gone");
+            assert_eq!(agent.served_at(10), None, "past its horizon there is no action");
+        });
+    }
+
+    #[test]
+    fn the_world_is_predicted_through_the_plans_that_will_serve_meanwhile() {
+        let shared = Shared {
+            state: None,
+            plan: Some(stamped(2, 1)),
+            pending: vec![stamped(6, 3), stamped(5, 4)], // the newest is due first
+            served: None,
+            done: false,
+        };
+        let ticks = |k| shared.serving(k).map(|p| p.tick);
+        assert_eq!([ticks(1), ticks(4), ticks(5), ticks(6), ticks(9)], [None, Some(2), Some(5), Some(5), Some(5)]);
     }
 }

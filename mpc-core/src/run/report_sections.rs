@@ -41,21 +41,33 @@ pub struct RealtimeJson {
     pub ticks_without_new_plan: usize,
     /// Ticks that started more than a control period late.
     pub late_ticks: usize,
+    /// Age of the measured state each tick's plan started from, control steps: the plan's
+    /// age plus the lead a compensating plan predicted; median and 99th percentile.
+    pub state_age_p50: Option<usize>,
+    /// The 99th percentile.
+    pub state_age_p99: Option<usize>,
 }
 
 impl RealtimeJson {
     /// What `stats` saw, its plan ages as quantiles.
     pub fn new(stats: &RealtimeStats) -> RealtimeJson {
-        let mut ages = stats.plan_age.clone();
-        ages.sort_unstable();
-        let at = |q: f64| ages.get(((q * (ages.len().max(1) - 1) as f64).round()) as usize).copied();
+        let quantiles = |ages: &[usize]| {
+            let mut ages = ages.to_vec();
+            ages.sort_unstable();
+            let at = |q: f64| ages.get(((q * (ages.len().max(1) - 1) as f64).round()) as usize).copied();
+            (at(0.5), at(0.99))
+        };
+        let (plan_age_p50, plan_age_p99) = quantiles(&stats.plan_age);
+        let (state_age_p50, state_age_p99) = quantiles(&stats.state_age);
         RealtimeJson {
             plans: stats.plans,
             plans_per_s: stats.plans as f64 / stats.wall_s.max(1e-9),
-            plan_age_p50: at(0.5),
-            plan_age_p99: at(0.99),
+            plan_age_p50,
+            plan_age_p99,
             ticks_without_new_plan: stats.ticks_without_new_plan,
             late_ticks: stats.late_ticks,
+            state_age_p50,
+            state_age_p99,
         }
     }
 }
