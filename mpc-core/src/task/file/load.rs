@@ -12,6 +12,13 @@ use crate::task::file::gait::Gait;
 use crate::task::file::quantity::Goal;
 use crate::task::file::schema::{RawTaskFile, RawTerm};
 
+/// What a quantity may name besides the model: the file's goals and gaits, each read and
+/// checked once.
+pub(super) struct Sources {
+    pub goals: Vec<Goal>,
+    pub gaits: Vec<Gait>,
+}
+
 /// A task file, read and parsed but not yet resolved against a model.
 #[derive(Debug)]
 pub struct TaskFile {
@@ -101,8 +108,7 @@ impl TaskFile {
         }
         let control_dt = model.timestep() * frame_skip as f64;
         let start = self.start(model)?;
-        let goals = self.goals(model)?;
-        self.gaits()?;
+        let sources = Sources { goals: self.goals(model)?, gaits: self.gaits()? };
         let mut terms = Vec::new();
         if raw.cost.get_ref().is_empty() {
             return self.error(raw.cost.span(), "cost", "a task needs at least one cost term");
@@ -110,8 +116,8 @@ impl TaskFile {
         for (i, term) in raw.cost.get_ref().iter().enumerate() {
             let key = format!("cost[{i}]");
             let t = term.get_ref();
-            let residual = self.quantity(&t.residual, &format!("{key}.residual"), model, &goals)?;
-            let target = self.target(t.target.as_ref(), &residual, &format!("{key}.target"), model, &goals)?;
+            let residual = self.quantity(&t.residual, &format!("{key}.residual"), model, &sources)?;
+            let target = self.target(t.target.as_ref(), &residual, &format!("{key}.target"), model, &sources)?;
             let weight = *t.weight.get_ref();
             if !(weight.is_finite() && weight >= 0.0) {
                 return self.error(
@@ -136,8 +142,8 @@ impl TaskFile {
             let name = t.name.clone().unwrap_or_else(|| format!("term {i}"));
             terms.push(FileTerm { name, residual, target, only, norm, weight });
         }
-        let progress = self.progress(model, &goals)?;
-        let (rule, checks) = self.success(model, &goals, control_dt, steps as usize)?;
+        let progress = self.progress(model, &sources)?;
+        let (rule, checks) = self.success(model, &sources, control_dt, steps as usize)?;
         let pushes = self.pushes(model)?;
         let planner = raw
             .planner
@@ -156,7 +162,7 @@ impl TaskFile {
             progress,
             rule,
             checks,
-            goals,
+            goals: sources.goals,
             pushes,
             planner,
             model: model.try_clone()?,
@@ -322,9 +328,9 @@ impl TaskFile {
         }
     }
 
-    fn progress(&self, model: &Model, goals: &[Goal]) -> Result<Progress> {
+    fn progress(&self, model: &Model, sources: &Sources) -> Result<Progress> {
         let p = self.raw.progress.get_ref();
-        let residual = self.quantity(&p.residual, "progress.residual", model, goals)?;
+        let residual = self.quantity(&p.residual, "progress.residual", model, sources)?;
         let target = match &p.target {
             None => {
                 if residual.len() != 1 {
@@ -336,7 +342,7 @@ impl TaskFile {
                 }
                 None
             }
-            Some(_) => Some(self.target(p.target.as_ref(), &residual, "progress.target", model, goals)?),
+            Some(_) => Some(self.target(p.target.as_ref(), &residual, "progress.target", model, sources)?),
         };
         let threshold = *p.threshold.get_ref();
         if !threshold.is_finite() {
@@ -346,7 +352,7 @@ impl TaskFile {
         Ok(Progress { name, residual, target, threshold })
     }
 
-    fn success(&self, model: &Model, goals: &[Goal], control_dt: f64, steps: usize) -> Result<(Rule, Vec<Check>)> {
+    fn success(&self, model: &Model, sources: &Sources, control_dt: f64, steps: usize) -> Result<(Rule, Vec<Check>)> {
         let Some(raw) = &self.raw.success else { return Ok((Rule::Settle, Vec::new())) };
         let s = raw.get_ref();
         let rule = match s.rule.as_ref().map(|r| (r.get_ref().as_str(), r.span())) {
@@ -376,13 +382,13 @@ impl TaskFile {
         let mut checks = Vec::new();
         for (i, f) in s.floor.iter().enumerate() {
             let key = format!("success.floor[{i}]");
-            let quantity = self.scalar(&f.get_ref().residual, &format!("{key}.residual"), model, goals)?;
+            let quantity = self.scalar(&f.get_ref().residual, &format!("{key}.residual"), model, sources)?;
             checks.push(Check::Floor { quantity, min: *f.get_ref().min.get_ref() });
         }
         for (i, m) in s.mean.iter().enumerate() {
             let key = format!("success.mean[{i}]");
             let m = m.get_ref();
-            let quantity = self.scalar(&m.residual, &format!("{key}.residual"), model, goals)?;
+            let quantity = self.scalar(&m.residual, &format!("{key}.residual"), model, sources)?;
             let seconds = *m.seconds.get_ref();
             if !(seconds > 0.0 && seconds.is_finite()) {
                 return self.error(m.seconds.span(), &format!("{key}.seconds"), "must be finite and > 0");

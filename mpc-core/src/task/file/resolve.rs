@@ -6,8 +6,8 @@ use toml::Spanned;
 
 use crate::engine::{Model, NameKind};
 use crate::error::Result;
-use crate::task::file::load::TaskFile;
-use crate::task::file::quantity::{Goal, Quantity, Reading};
+use crate::task::file::load::{Sources, TaskFile};
+use crate::task::file::quantity::{Quantity, Reading};
 use crate::task::file::schema::{RawIndex, RawQuantity, RawTarget};
 
 impl TaskFile {
@@ -16,9 +16,9 @@ impl TaskFile {
         raw: &Spanned<RawQuantity>,
         key: &str,
         model: &Model,
-        goals: &[Goal],
+        sources: &Sources,
     ) -> Result<Quantity> {
-        self.quantity_of(raw.get_ref(), raw.span(), key, model, goals)
+        self.quantity_of(raw.get_ref(), raw.span(), key, model, sources)
     }
 
     fn quantity_of(
@@ -27,9 +27,9 @@ impl TaskFile {
         span: std::ops::Range<usize>,
         key: &str,
         model: &Model,
-        goals: &[Goal],
+        sources: &Sources,
     ) -> Result<Quantity> {
-        let sources = [
+        let given = [
             q.sensor.as_ref().map(|s| ("sensor", s)),
             q.body.as_ref().map(|s| ("body", s)),
             q.site.as_ref().map(|s| ("site", s)),
@@ -37,7 +37,7 @@ impl TaskFile {
             q.goal.as_ref().map(|s| ("goal", s)),
             q.gait.as_ref().map(|s| ("gait", s)),
         ];
-        let named: Vec<_> = sources.into_iter().flatten().collect();
+        let named: Vec<_> = given.into_iter().flatten().collect();
         let control = q.control.as_ref().is_some_and(|c| *c.get_ref());
         if named.len() + usize::from(control) != 1 {
             return self.error(
@@ -120,9 +120,8 @@ impl TaskFile {
                     }
                 }
                 "gait" => {
-                    let mut gaits = self.gaits()?;
-                    let Some(at) = gaits.iter().position(|g| &g.name == name.get_ref()) else {
-                        let have: Vec<_> = gaits.iter().map(|g| g.name.as_str()).collect();
+                    let Some(found) = sources.gaits.iter().find(|g| &g.name == name.get_ref()) else {
+                        let have: Vec<_> = sources.gaits.iter().map(|g| g.name.as_str()).collect();
                         let have = if have.is_empty() { "none".to_string() } else { have.join(", ") };
                         return self.error(
                             name.span(),
@@ -130,17 +129,16 @@ impl TaskFile {
                             format!("no gait `{}` in this file (its gaits: {have})", name.get_ref()),
                         );
                     };
-                    let found = gaits.swap_remove(at);
                     let feet = found.phases.len();
-                    gait = Some(found);
+                    gait = Some(found.clone());
                     match what.unwrap_or(("height", span.clone())) {
                         ("height", _) => (Reading::GaitHeight, feet),
                         (other, span) => return unknown(other, span, "height"),
                     }
                 }
                 _ => {
-                    let Some(g) = goals.iter().position(|g| &g.name == name.get_ref()) else {
-                        let have: Vec<_> = goals.iter().map(|g| g.name.as_str()).collect();
+                    let Some(g) = sources.goals.iter().position(|g| &g.name == name.get_ref()) else {
+                        let have: Vec<_> = sources.goals.iter().map(|g| g.name.as_str()).collect();
                         let have = if have.is_empty() { "none".to_string() } else { have.join(", ") };
                         return self.error(
                             name.span(),
@@ -191,12 +189,12 @@ impl TaskFile {
         residual: &Quantity,
         key: &str,
         model: &Model,
-        goals: &[Goal],
+        sources: &Sources,
     ) -> Result<Quantity> {
         let Some(raw) = raw else { return Ok(Quantity::constant(vec![0.0; residual.len()])) };
         let target = match raw.get_ref() {
             RawTarget::Numbers(numbers) => Quantity::constant(numbers.clone()),
-            RawTarget::Quantity(q) => self.quantity_of(q.as_ref(), raw.span(), key, model, goals)?,
+            RawTarget::Quantity(q) => self.quantity_of(q.as_ref(), raw.span(), key, model, sources)?,
         };
         if target.len() != residual.len() {
             return self.error(
@@ -213,9 +211,9 @@ impl TaskFile {
         raw: &Spanned<RawQuantity>,
         key: &str,
         model: &Model,
-        goals: &[Goal],
+        sources: &Sources,
     ) -> Result<Quantity> {
-        let q = self.quantity(raw, key, model, goals)?;
+        let q = self.quantity(raw, key, model, sources)?;
         if q.len() != 1 {
             return self.error(
                 raw.span(),
