@@ -184,15 +184,15 @@ pub fn validated_config(run: &EpisodeArgs, method: Method) -> anyhow::Result<Pla
     Ok(config)
 }
 
-/// Plays the MPC episode and the random baseline for `seed`.
+/// Plays the MPC episode and the random baseline for `seed`, planning with `config`:
+/// what [`validated_config`] gave for `run` and its method.
 pub fn play(
     setup: &Setup,
     run: &EpisodeArgs,
-    method: Method,
+    config: &PlannerConfig,
     seed: u64,
     observer: &mut dyn Observer,
 ) -> anyhow::Result<Played> {
-    let config = validated_config(run, method)?;
     // Two separate handles: `env` is the real world, `sim` the model the planner rolls through.
     let mut env = Data::new(&setup.model)?;
     let mut sim = setup.sim(run)?;
@@ -224,7 +224,7 @@ pub fn play(
     } else {
         Playing::LockStep // the chapter's
     };
-    let played = play_as(&mut env, &mut sim, &setup.task, &config, run.steps(), seed, playing, observer)?;
+    let played = play_as(&mut env, &mut sim, &setup.task, config, run.steps(), seed, playing, observer)?;
     if run.realtime && crate::output::shutting_down() {
         return Err(anyhow::anyhow!("interrupted; outputs left as they were"));
     }

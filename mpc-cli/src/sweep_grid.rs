@@ -1,5 +1,6 @@
-//! A sweep's grid ready to play: its cells' settings checked, each task's model loaded
-//! once, and any cell played into its report and table row (`mpc sweep`, its shards).
+//! A sweep's grid ready to play: its cells' settings checked and their planner's
+//! configuration built, once for each task and method, each task's model loaded once, and
+//! any cell played into its report and table row (`mpc sweep`, its shards).
 
 use crate::episode_args::EpisodeArgs;
 use crate::grid::Grid;
@@ -7,12 +8,14 @@ use crate::play::{play, validated_config, Setup};
 use crate::report::Report;
 use crate::sweep_table;
 use mpc_core::run::Played;
-use mpc_core::Method;
+use mpc_core::{Method, PlannerConfig};
 
 /// The grid and each task's loaded setup, every cell's settings checked first.
 pub struct SweepGrid {
     pub grid: Grid,
     pub setups: Vec<Setup>,
+    /// The planner's configuration of each task and method, task by task.
+    configs: Vec<PlannerConfig>,
 }
 
 impl SweepGrid {
@@ -33,22 +36,40 @@ impl SweepGrid {
         } else {
             tasks.iter().map(|t| (t.clone(), episode.for_task(t))).unzip()
         };
-        for run in &runs {
-            for &m in methods {
-                validated_config(run, m)?;
-            }
-        }
+        let configs: Vec<PlannerConfig> = (runs.iter())
+            .flat_map(|run| methods.iter().map(move |&m| validated_config(run, m)))
+            .collect::<Result<_, _>>()?;
         let setups = runs.iter().map(|run| Setup::load(run)?.with_plan_model(run)).collect::<Result<_, _>>()?;
         let grid = Grid::new(names, runs, methods, seeds)?;
-        Ok(SweepGrid { grid, setups })
+        Ok(SweepGrid { grid, setups, configs })
+    }
+
+    /// The `i`-th cell's planner configuration.
+    pub fn config(&self, i: usize) -> &PlannerConfig {
+        let methods = self.grid.methods.len();
+        let method = (i / self.grid.spec.seeds.len()) % methods;
+        &self.configs[self.grid.task_index(i) * methods + method]
+    }
+
+    /// The expected work of the `i`-th cell: control steps x samples x horizon x the plan
+    /// call's passes (iterations, gradient iterations) x ensemble members. A proxy for its
+    /// time that needs no run; the split balances it.
+    pub fn cost(&self, i: usize) -> u128 {
+        let (run, _, _) = self.grid.cell(i);
+        let config = self.config(i);
+        let passes = (config.iters + config.gradient_iters).max(1);
+        let members = if run.ensemble.is_empty() { 1 } else { run.members.max(1) };
+        [run.steps(), config.samples, config.horizon, passes, members]
+            .iter()
+            .fold(1u128, |c, &x| c.saturating_mul(x as u128))
     }
 
     /// Plays cell `i`: its episode and report, and the table's row for it.
     pub fn play(&self, i: usize) -> anyhow::Result<(Played, Report, String)> {
-        let (run, method, seed) = self.grid.cell(i);
+        let (run, _, seed) = self.grid.cell(i);
         let task = self.grid.task_index(i);
         let setup = &self.setups[task];
-        let played = play(setup, run, method, seed, &mut ())?;
+        let played = play(setup, run, self.config(i), seed, &mut ())?;
         let report = crate::report::of(run, seed, &setup.source, &played, &setup.task);
         let name = (self.grid.spec.tasks.len() > 1).then(|| self.grid.spec.tasks[task].as_str());
         let row = sweep_table::row(name, &report);

@@ -99,13 +99,14 @@ fn try_samples(
     bar: &ProgressBar,
 ) -> anyhow::Result<Option<Passed>> {
     let (mut cost, mut first, mut wall, mut model_mj_steps) = (0.0, 0.0, 0.0, 0);
+    let config = validated_config(run, method)?;
     for &seed in seeds {
         bar.set_message(format!(
             "{method} N {} iters {} seed {seed}",
             run.planner.samples.unwrap_or(0),
             run.planner.iters.unwrap_or(0)
         ));
-        let played = play(setup, run, method, seed, &mut ())?;
+        let played = play(setup, run, &config, seed, &mut ())?;
         let metrics = played.mpc.metrics(setup.task.success_threshold());
         if !setup.task.succeeded(&played.mpc.steps) {
             return Ok(None);

@@ -88,7 +88,7 @@ fn reserve_recording(args: &RunArgs) -> anyhow::Result<Option<PendingFile>> {
 pub fn run(args: &RunArgs) -> anyhow::Result<()> {
     let episode = &args.episode;
     let method = episode.method(args.method)?;
-    validated_config(episode, method)?;
+    let config = validated_config(episode, method)?;
     if args.plot.is_some() && episode.realtime {
         return Err(anyhow::anyhow!("--plot draws the planner's fan-out, which a --realtime run does not record"));
     }
@@ -140,7 +140,7 @@ pub fn run(args: &RunArgs) -> anyhow::Result<()> {
         }
         None => observer,
     };
-    let played = play(&setup, episode, method, args.seed, observer)?;
+    let played = play(&setup, episode, &config, args.seed, observer)?;
     #[cfg(feature = "rerun")]
     let sent = live.map(|live| {
         let (sent, error) = live.finish();

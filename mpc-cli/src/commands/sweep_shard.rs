@@ -29,7 +29,7 @@ pub fn run(args: &ShardOutput<'_>, realtime: bool, prepared: &SweepGrid) -> anyh
     }
     let grid = &prepared.grid;
     let (index, count) = args.shard.resolve(|name| std::env::var(name).ok())?;
-    let costs: Vec<u128> = (0..grid.len()).map(|i| grid.cost(i)).collect();
+    let costs: Vec<u128> = (0..grid.len()).map(|i| prepared.cost(i)).collect();
     let slice = partition(&costs, count);
     let done = match &args.resume {
         Some(dir) => complete_cells(dir, grid)?,

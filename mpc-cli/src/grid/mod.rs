@@ -120,19 +120,6 @@ impl Grid {
     pub fn len(&self) -> usize {
         self.runs.len() * self.methods.len() * self.spec.seeds.len()
     }
-
-    /// The expected work of the `i`-th cell: control steps x samples x horizon x the plan
-    /// call's passes (iterations, gradient iterations) x ensemble members. A proxy for its
-    /// time that needs no run; the split balances it.
-    pub fn cost(&self, i: usize) -> u128 {
-        let (run, method, _) = self.cell(i);
-        let config = run.planner_config(method);
-        let passes = (config.iters + config.gradient_iters).max(1);
-        let members = if run.ensemble.is_empty() { 1 } else { run.members.max(1) };
-        [run.steps(), config.samples, config.horizon, passes, members]
-            .iter()
-            .fold(1u128, |c, &x| c.saturating_mul(x as u128))
-    }
 }
 
 /// The flags that make a task's episodes what they are: all of them but the thread
