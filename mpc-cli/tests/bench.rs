@@ -66,3 +66,36 @@ fn bench_times_a_task_files_episode_at_the_planners_own_physics() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(out.is_empty() && !bad.exists(), "{out}");
 }
+
+/// The planner's flags change what is timed as they change an episode: the episode a
+/// bench times at `--horizon 5 --samples 8` is that run's, `mj_step` for `mj_step`; the
+/// chapter's Python reference is at its own settings only.
+#[test]
+fn bench_times_the_planner_its_flags_ask_for() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("cartpole.csv");
+    let flags = ["--horizon", "5", "--samples", "8"];
+    let bench = [
+        &["bench", "--steps", "3", "--repeats", "1", "--plan-calls", "2", "--threads", "1", "--methods", "cem"][..],
+        &["--csv", csv.to_str().unwrap()],
+        &flags,
+    ]
+    .concat();
+    let (code, out, err) = mpc(dir.path(), &bench);
+    assert_eq!(code, Some(0), "{err}");
+    assert!(out.contains("one rollout (H 5 = 10 mj_steps)"), "{out}");
+    assert!(out.contains("1 thread(s), 16 rollouts"), "8 samples x the chapter's 2 iterations: {out}");
+    let rows = std::fs::read_to_string(&csv).unwrap();
+    let row: Vec<&str> = rows.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(row[1], "rust:cartpole", "not the chapter's settings: {row:?}");
+    let run = [&["--steps", "3", "--method", "cem", "--json", "--no-rrd"][..], &flags].concat();
+    let (code, json, err) = mpc(dir.path(), &run);
+    assert_eq!(code, Some(0), "{err}");
+    let json: serde_json::Value = serde_json::from_str(&json).unwrap();
+    assert_eq!(row[5], json["mj_steps"].to_string(), "{row:?}");
+
+    let python = [&["bench", "--python", "python3", "--samples", "8"][..]].concat();
+    let (code, _, err) = mpc(dir.path(), &python);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("--python times the chapter's reference"), "{err}");
+}

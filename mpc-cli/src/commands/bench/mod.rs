@@ -1,16 +1,17 @@
 //! `mpc bench`: what one episode costs, against the physics floor and the Python
 //! reference, and whether a plan call fits the control period. A benchmark, not a
-//! test: it reports numbers and judges nothing. Any task can be timed, a task file and
-//! the planner's own physics included; the Python reference and the icem episode are the
-//! chapter's cartpole's only.
+//! test: it reports numbers and judges nothing. Any task can be timed, a task file, the
+//! planner's own physics and its settings (`--horizon`, `--samples`, ...) included; the
+//! Python reference and the icem episode are the chapter's cartpole's only, at its own
+//! settings.
 
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use clap::Args as ClapArgs;
 use mpc_core::{
-    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlanPhysics, PlannerConfig, Preset, Sim,
-    State, Task, TaskName, WarmStart,
+    plan, rollout_cost, run_mpc, step_task, Data, Episode, Method, Model, PlanPhysics, PlannerConfig, PlannerSettings,
+    Preset, Sim, State, Task, TaskName, WarmStart,
 };
 use ndarray::Array2;
 
@@ -30,7 +31,7 @@ use mpc_core::run::{PlanPhysicsJson, TaskChoice};
 /// Measure the floor, a rollout, a plan call and whole episodes; write the wall-clock table.
 #[derive(Debug, ClapArgs)]
 pub struct BenchArgs {
-    /// The task to time at its own defaults; the Python reference and the icem episode are the cartpole's only.
+    /// The task to time at its own defaults (changed by any planner flag given); the Python reference and the icem episode are the cartpole's only, at its own settings.
     #[arg(long, default_value = "cartpole")]
     pub task: String,
     /// A task file (TOML) to time instead of a named task (docs/task-files.md).
@@ -48,6 +49,9 @@ pub struct BenchArgs {
     /// The planner's own physics, as an episode takes it (the task file's `plan-*` keys apply too).
     #[command(flatten)]
     pub physics: PlanPhysics,
+    /// The planner's settings, as an episode takes them: the task's own, changed by each one given.
+    #[command(flatten)]
+    pub planner: PlannerSettings,
     /// Episodes timed per (method, threads); the median is reported.
     #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(1..))]
     pub repeats: u32,
@@ -102,7 +106,14 @@ fn mid_path(model: &Model, task: &impl Task, episode: &Episode) -> mpc_core::Res
 
 pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let choice = TaskChoice::of(&args.task, args.task_file.as_deref())?;
-    let chapter = choice.builtin() == Some(TaskName::Cartpole);
+    // the chapter's own comparisons (the Python reference, icem) are at its own settings
+    let asked = args.planner != PlannerSettings::default();
+    if asked && args.python.is_some() {
+        return Err(anyhow::anyhow!(
+            "--python times the chapter's reference at the chapter's own settings: it takes no planner flag"
+        ));
+    }
+    let chapter = choice.builtin() == Some(TaskName::Cartpole) && !asked;
     let err = anyhow::Error::from;
     let setup = Setup::load_task(args.model.as_deref(), &choice)?;
     let defaults = setup.task.defaults().map_err(err)?;
@@ -112,7 +123,8 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
     let csv_path = args.csv.clone().unwrap_or_else(|| default_csv(&name));
     let csv = PendingFile::reserve(&csv_path)?;
     let (model, task) = (&setup.model, &setup.task);
-    let config = defaults.config;
+    let config = defaults.planner(None, &args.planner);
+    config.validate()?;
     let steps = args.steps.map_or(defaults.steps, |s| s as usize);
     let (h, nu) = (config.horizon, model.nu());
     let plan_model = setup.planner_model();
