@@ -98,4 +98,7 @@ fn bench_times_the_planner_its_flags_ask_for() {
     let (code, _, err) = mpc(dir.path(), &python);
     assert_eq!(code, Some(1), "{err}");
     assert!(err.contains("--python times the chapter's reference"), "{err}");
+    let (code, _, err) = mpc(dir.path(), &["bench", "--compensate-latency"]);
+    assert_eq!(code, Some(1), "{err}");
+    assert!(err.contains("changes nothing in a bench"), "{err}");
 }

@@ -113,6 +113,11 @@ pub fn run(args: &BenchArgs) -> anyhow::Result<()> {
             "--python times the chapter's reference at the chapter's own settings: it takes no planner flag"
         ));
     }
+    if args.planner.compensate_latency == Some(true) {
+        return Err(anyhow::anyhow!(
+            "--compensate-latency changes nothing in a bench: its plans and episodes are lock step"
+        ));
+    }
     let chapter = choice.builtin() == Some(TaskName::Cartpole) && !asked;
     let err = anyhow::Error::from;
     let setup = Setup::load_task(args.model.as_deref(), &choice)?;
