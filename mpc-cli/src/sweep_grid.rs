@@ -46,9 +46,7 @@ impl SweepGrid {
 
     /// The `i`-th cell's planner configuration.
     pub fn config(&self, i: usize) -> &PlannerConfig {
-        let methods = self.grid.methods.len();
-        let method = (i / self.grid.spec.seeds.len()) % methods;
-        &self.configs[self.grid.task_index(i) * methods + method]
+        &self.configs[self.grid.task_index(i) * self.grid.methods.len() + self.grid.method_index(i)]
     }
 
     /// The expected work of the `i`-th cell: control steps x samples x horizon x the plan

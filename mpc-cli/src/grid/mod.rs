@@ -106,14 +106,14 @@ impl Grid {
         i / (self.methods.len() * self.spec.seeds.len())
     }
 
+    /// Which method (in `methods`' order) the `i`-th cell plays.
+    pub fn method_index(&self, i: usize) -> usize {
+        i / self.spec.seeds.len() % self.methods.len()
+    }
+
     /// The `i`-th cell's task flags, method and seed.
     pub fn cell(&self, i: usize) -> (&EpisodeArgs, Method, u64) {
-        let per_method = self.spec.seeds.len();
-        (
-            &self.runs[self.task_index(i)],
-            self.methods[i / per_method % self.methods.len()],
-            self.spec.seeds[i % per_method],
-        )
+        (&self.runs[self.task_index(i)], self.methods[self.method_index(i)], self.spec.seeds[i % self.spec.seeds.len()])
     }
 
     /// The cells' count.
