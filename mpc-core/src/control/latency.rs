@@ -16,9 +16,8 @@
 
 use std::ops::Deref;
 
-use ndarray::{Array2, Array3};
-
 use crate::control::episode::{run_schedule, Episode, Recorder, Schedule};
+use crate::control::timed_plan::{warm_start_from, TimedPlan};
 use crate::engine::data::Data;
 use crate::engine::data::State;
 use crate::engine::model::Model;
@@ -28,9 +27,7 @@ use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
-use crate::planner::warm::WarmStart;
 use crate::task::retimed::Retimed;
-use crate::task::step::clipped;
 use crate::task::step::step_task;
 use crate::task::task_trait::Task;
 
@@ -111,14 +108,6 @@ where
     Ok(data.snapshot())
 }
 
-/// A finished plan: the step its first action is for (the step its state was measured
-/// at, or with compensation the step it was predicted for), and what it planned.
-struct Finished {
-    started: usize,
-    mean: Array2<f64>,
-    elites: Array3<f64>,
-}
-
 /// [`crate::run_mpc_with`] with each plan taking `latency`: the planner plans back to
 /// back from the newest measured state, the world takes each step's action from the
 /// newest finished plan at that plan's age.
@@ -174,9 +163,9 @@ struct Delayed<'a, M: Deref<Target = Model>, T, N> {
     ranges: Vec<(f64, f64)>,
     nu: usize,
     stats: LatencyStats,
-    newest: Option<Finished>,
+    newest: Option<TimedPlan>,
     /// A plan started and the step it is ready at.
-    in_flight: Option<(usize, Finished)>,
+    in_flight: Option<(usize, TimedPlan)>,
 }
 
 impl<M, W, T, N> Schedule<W> for Delayed<'_, M, T, N>
@@ -194,7 +183,7 @@ where
         observer: &mut dyn Observer,
     ) -> Result<Vec<f64>> {
         let (config, nu) = (self.config, self.nu);
-        if self.in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.started <= step) {
+        if self.in_flight.as_ref().is_some_and(|(ready, plan)| *ready <= step && plan.tick <= step) {
             self.newest = self.in_flight.take().map(|(_, plan)| plan);
         }
         if self.in_flight.is_none() {
@@ -214,7 +203,7 @@ where
                 predict(self.sim.data_mut(), &self.planning, &measured, &meanwhile)?
             };
             let started = step + ahead;
-            let warm = warm_start(self.newest.as_ref(), started, config.horizon, nu);
+            let warm = warm_start_from(self.newest.as_ref(), started, config.horizon, nu);
             let work_before = self.sim.mj_steps();
             let planned = plan(self.sim, self.task, &start, &warm, config, &mut self.noise, observer)?;
             observer.on_plan(started, &start, &planned); // the step its first action is for
@@ -223,7 +212,7 @@ where
             covered(l, config.horizon)?;
             self.stats.plans += 1;
             self.stats.latency_steps.push(l);
-            let finished = Finished { started, mean: planned.mean, elites: planned.elites };
+            let finished = TimedPlan { tick: started, mean: planned.mean, elites: planned.elites };
             if l == 0 {
                 // only a fixed L of 0, which looks no step ahead: usable now
                 self.newest = Some(finished);
@@ -232,16 +221,17 @@ where
             }
         }
         match &self.newest {
-            Some(p) => self.stats.plan_age.push(step - p.started),
+            Some(p) => self.stats.plan_age.push(step - p.tick),
             None => self.stats.steps_without_plan += 1,
         }
         Ok(action_of(self.newest.as_ref(), step, &self.ranges, nu))
     }
 }
 
-/// The action for `step`: the newest finished plan's at its age (zeros before the first).
-fn action_of(newest: Option<&Finished>, step: usize, ranges: &[(f64, f64)], nu: usize) -> Vec<f64> {
-    newest.map_or_else(|| vec![0.0; nu], |p| clipped(p.mean.row(step - p.started), ranges))
+/// The action for `step`: the newest finished plan's at its age (zeros before the first;
+/// [`covered`] keeps every step within its plan's horizon).
+fn action_of(newest: Option<&TimedPlan>, step: usize, ranges: &[(f64, f64)], nu: usize) -> Vec<f64> {
+    newest.and_then(|p| p.action(step, ranges)).unwrap_or_else(|| vec![0.0; nu])
 }
 
 /// The latency a compensated plan is first predicted for, before any plan has been
@@ -251,10 +241,4 @@ fn expected(latency: Latency) -> usize {
         Latency::Steps(l) => l,
         Latency::FromWork { .. } => 1,
     }
-}
-
-/// The warm start of a plan started at `step`: the newest finished plan (and its kept
-/// elites) moved to `step`'s time, a tick per step since its state was measured.
-fn warm_start(newest: Option<&Finished>, step: usize, horizon: usize, nu: usize) -> WarmStart {
-    newest.map_or_else(|| WarmStart::zeros(horizon, nu), |p| WarmStart::aged(&p.mean, &p.elites, step - p.started))
 }

@@ -24,9 +24,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Condvar, Mutex, MutexGuard};
 use std::time::{Duration, Instant};
 
-use ndarray::{Array2, Array3};
-
 use crate::control::episode::{run_schedule, Episode, Recorder, Schedule};
+use crate::control::timed_plan::{warm_start_from, TimedPlan};
 use crate::engine::data::{Data, State};
 use crate::engine::model::Model;
 use crate::error::Result;
@@ -35,26 +34,14 @@ use crate::planner::noise::source::NoiseSource;
 use crate::planner::observer::Observer;
 use crate::planner::plan::plan;
 use crate::planner::sim::Sim;
-use crate::planner::warm::WarmStart;
-use crate::task::step::clipped;
 use crate::task::task_trait::Task;
 
-/// A finished plan, stamped with the tick its first action is for: the tick its state
-/// was measured at, or with compensation the later tick it was predicted for.
+/// A finished plan (its first action for the tick its state was measured at, or with
+/// compensation the later tick it was predicted for) and the tick of its state.
 struct Stamped {
-    tick: usize,
+    plan: TimedPlan,
     /// The tick of the measured state it was planned from.
     measured: usize,
-    mean: Array2<f64>,
-    elites: Array3<f64>,
-}
-
-impl Stamped {
-    /// Its action for `tick` (clipped), or `None` before its tick or past its horizon.
-    fn action(&self, tick: usize, ranges: &[(f64, f64)]) -> Option<Vec<f64>> {
-        let row = tick.checked_sub(self.tick).filter(|&r| r < self.mean.nrows())?;
-        Some(clipped(self.mean.row(row), ranges))
-    }
 }
 
 /// What the control side and the planner thread share.
@@ -81,7 +68,7 @@ impl Shared {
     /// The plan that will serve `tick` if no other plan finishes first: the newest
     /// finished one whose tick has come by then.
     fn serving(&self, tick: usize) -> Option<&Arc<Stamped>> {
-        self.pending.iter().rev().chain(&self.plan).find(|p| p.tick <= tick)
+        self.pending.iter().rev().chain(&self.plan).find(|p| p.plan.tick <= tick)
     }
 
     /// The newest finished plan, due or not.
@@ -136,24 +123,24 @@ impl Agent<'_> {
     pub fn served_at(&self, tick: usize) -> Option<Served> {
         let newest = {
             let mut shared = lock(self.shared);
-            let due = shared.pending.iter().rposition(|p| p.tick <= tick);
+            let due = shared.pending.iter().rposition(|p| p.plan.tick <= tick);
             if let Some(due) = due {
                 shared.plan = Some(shared.pending[due].clone());
                 shared.pending.drain(..=due);
             }
             let newest = shared.plan.clone()?;
-            tick.checked_sub(newest.tick)?;
+            tick.checked_sub(newest.plan.tick)?;
             shared.served = Some((tick, newest.clone()));
             newest
         };
-        let action = newest.action(tick, &self.ranges)?;
-        Some(Served { action, age: tick - newest.tick, state_age: tick - newest.measured })
+        let action = newest.plan.action(tick, &self.ranges)?;
+        Some(Served { action, age: tick - newest.plan.tick, state_age: tick - newest.measured })
     }
 
     /// The tick of the newest finished plan (its state's, or the tick it was predicted
     /// for), if any.
     pub fn newest_plan_tick(&self) -> Option<usize> {
-        lock(self.shared).newest().map(|p| p.tick)
+        lock(self.shared).newest().map(|p| p.plan.tick)
     }
 
     /// Whether the planner stopped with an error ([`with_agent`] returns it).
@@ -204,7 +191,7 @@ where
                     let served = s.served.clone().filter(|(t, _)| *t == tick).map(|(_, p)| p);
                     // what the world will read after this tick, until this plan is due: the plans finished so far
                     let ahead = if config.compensate_latency { lead } else { 0 };
-                    let later = |k| s.serving(k).and_then(|p| p.action(k, &planner_ranges));
+                    let later = |k| s.serving(k).and_then(|p| p.plan.action(k, &planner_ranges));
                     let meanwhile: Vec<Option<Vec<f64>>> = (tick + 1..tick + ahead).map(later).collect();
                     (tick, state, served, meanwhile)
                 };
@@ -212,7 +199,7 @@ where
                 // with compensation: plan for the tick this plan is expected to be used at,
                 // from where the actions until then take the state
                 let (tick, state) = if config.compensate_latency {
-                    let applied = served.and_then(|p| p.action(measured_tick, &planner_ranges));
+                    let applied = served.and_then(|p| p.plan.action(measured_tick, &planner_ranges));
                     let actions: Vec<Vec<f64>> =
                         std::iter::once(applied).chain(meanwhile).map(|a| a.unwrap_or_else(|| vec![0.0; nu])).collect();
                     match crate::control::latency::predict(sim.data_mut(), &planning, &measured, &actions) {
@@ -226,10 +213,7 @@ where
                     (measured_tick, measured)
                 };
                 // warm from the plan that serves this plan's tick until it is used
-                let warm = lock(&shared).serving(tick).cloned().map_or_else(
-                    || WarmStart::zeros(config.horizon, nu),
-                    |p| WarmStart::aged(&p.mean, &p.elites, tick - p.tick),
-                );
+                let warm = warm_start_from(lock(&shared).serving(tick).map(|p| &p.plan), tick, config.horizon, nu);
                 let planned = match plan(sim, task, &state, &warm, config, &mut noise, &mut ()) {
                     Ok(planned) => planned,
                     Err(e) => {
@@ -238,8 +222,8 @@ where
                     }
                 };
                 plans += 1;
-                let stamped =
-                    Arc::new(Stamped { tick, measured: measured_tick, mean: planned.mean, elites: planned.elites });
+                let plan = TimedPlan { tick, mean: planned.mean, elites: planned.elites };
+                let stamped = Arc::new(Stamped { plan, measured: measured_tick });
                 let mut s = lock(&shared);
                 // first read at the tick after the newest observed one
                 let first_use = s.state.as_ref().map_or(measured_tick, |(t, _)| *t) + 1;
@@ -361,11 +345,13 @@ impl<W: Deref<Target = Model>> Schedule<W> for Clocked<'_, '_> {
 
 #[cfg(test)]
 mod tests {
+    use ndarray::{Array2, Array3};
+
     use super::*;
 
     fn stamped(tick: usize, measured: usize) -> Arc<Stamped> {
         let mean = Array2::from_shape_fn((4, 1), |(row, _)| (tick * 10 + row) as f64);
-        Arc::new(Stamped { tick, measured, mean, elites: Array3::zeros((0, 4, 1)) })
+        Arc::new(Stamped { plan: TimedPlan { tick, mean, elites: Array3::zeros((0, 4, 1)) }, measured })
     }
 
     fn agent_over(shared: &Mutex<Shared>, run: impl FnOnce(&Agent<'_>)) {
@@ -402,7 +388,7 @@ mod tests {
             served: None,
             done: false,
         };
-        let ticks = |k| shared.serving(k).map(|p| p.tick);
+        let ticks = |k| shared.serving(k).map(|p| p.plan.tick);
         assert_eq!([ticks(1), ticks(4), ticks(5), ticks(6), ticks(9)], [None, Some(2), Some(5), Some(5), Some(5)]);
     }
 }
