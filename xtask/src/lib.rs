@@ -35,6 +35,7 @@
 
 use std::path::Path;
 
+pub mod agent_table;
 pub mod budget_table;
 pub mod links;
 pub mod method_table;
@@ -45,6 +46,7 @@ pub mod results;
 pub mod seed_table;
 pub mod varied_table;
 
+pub use agent_table::agent_table;
 pub use budget_table::budget_table;
 pub use links::{anchors, check_links, links, slug};
 pub use method_table::method_table;
