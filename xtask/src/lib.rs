@@ -37,6 +37,7 @@ use std::path::Path;
 
 pub mod agent_table;
 pub mod budget_table;
+pub mod estimate_table;
 pub mod links;
 pub mod method_table;
 pub mod panels;
@@ -48,6 +49,7 @@ pub mod varied_table;
 
 pub use agent_table::agent_table;
 pub use budget_table::budget_table;
+pub use estimate_table::estimate_table;
 pub use links::{anchors, check_links, links, slug};
 pub use method_table::method_table;
 pub use panels::{

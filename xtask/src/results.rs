@@ -17,7 +17,9 @@
 //! `<!-- results by model error: FILES -->` ([`crate::varied_table`]), `<!-- results real
 //! time: FILES -->` ([`crate::realtime_table`]), and `mpc
 //! budget`'s own, `<!-- results budget: FILES -->` ([`crate::budget_table`]); and the
-//! gRPC agent's call costs, `<!-- results agent: FILES -->` ([`crate::agent_table`]).
+//! gRPC agent's call costs, `<!-- results agent: FILES -->` ([`crate::agent_table`]);
+//! and planning from an estimate of the state, `<!-- results by estimate: FILES -->`
+//! ([`crate::estimate_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -161,6 +163,7 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             ("<!-- results real time:", crate::realtime_table::realtime_table as Layout),
             ("<!-- results budget:", crate::budget_table::budget_table as Layout),
             ("<!-- results agent:", crate::agent_table::agent_table as Layout),
+            ("<!-- results by estimate:", crate::estimate_table::estimate_table as Layout),
         ]
         .into_iter()
         .find_map(|(opening, layout)| marker(line, opening, "-->").map(|files| (files, layout)));
