@@ -46,6 +46,7 @@ pub mod regions;
 pub mod results;
 pub mod seed_table;
 pub mod varied_table;
+pub mod world_table;
 
 pub use agent_table::agent_table;
 pub use budget_table::budget_table;
@@ -61,6 +62,7 @@ pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
 pub use seed_table::seed_table;
 pub use varied_table::{latency_table, model_error_table};
+pub use world_table::world_table;
 
 /// The command that re-renders the docs' panels, quoted in every drift message.
 pub const RENDER_COMMAND: &str = "cargo run -p xtask -- render";

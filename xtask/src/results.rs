@@ -19,7 +19,8 @@
 //! budget`'s own, `<!-- results budget: FILES -->` ([`crate::budget_table`]); and the
 //! gRPC agent's call costs, `<!-- results agent: FILES -->` ([`crate::agent_table`]);
 //! and planning from an estimate of the state, `<!-- results by estimate: FILES -->`
-//! ([`crate::estimate_table`]).
+//! ([`crate::estimate_table`]); a world in another process, `<!-- results world: FILES
+//! -->` ([`crate::world_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -164,6 +165,7 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             ("<!-- results budget:", crate::budget_table::budget_table as Layout),
             ("<!-- results agent:", crate::agent_table::agent_table as Layout),
             ("<!-- results by estimate:", crate::estimate_table::estimate_table as Layout),
+            ("<!-- results world:", crate::world_table::world_table as Layout),
         ]
         .into_iter()
         .find_map(|(opening, layout)| marker(line, opening, "-->").map(|files| (files, layout)));
