@@ -39,6 +39,7 @@ pub mod agent_table;
 pub mod budget_table;
 pub mod estimate_table;
 pub mod links;
+pub mod margins_table;
 pub mod method_table;
 pub mod panels;
 pub mod realtime_table;
@@ -52,6 +53,7 @@ pub use agent_table::agent_table;
 pub use budget_table::budget_table;
 pub use estimate_table::estimate_table;
 pub use links::{anchors, check_links, links, slug};
+pub use margins_table::margins_table;
 pub use method_table::method_table;
 pub use panels::{
     check_docs, check_readme, doc_paths, parse_panels, read_docs, render_doc, render_docs, render_panel, render_readme,
@@ -61,7 +63,7 @@ pub use realtime_table::realtime_table;
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
 pub use seed_table::seed_table;
-pub use varied_table::{latency_table, model_error_table};
+pub use varied_table::{init_std_table, latency_table, model_error_table};
 pub use world_table::world_table;
 
 /// The command that re-renders the docs' panels, quoted in every drift message.

@@ -8,7 +8,8 @@
 //! state it started from was measured: more than the plan's age by the lead a
 //! compensating plan predicted; `not recorded` before builds reported it), the late
 //! ticks; then the mean cost and the planner's `mj_step`s. A batch run
-//! again with the same settings is a row of its own, `the same again`. A block `<!--
+//! again with the same settings is a row of its own: `the same again` right after the
+//! row it repeats, `row N's settings again` further down. A block `<!--
 //! results real time: FILES -->` is rendered so, as docs/task-files.md reads.
 
 use serde_json::{Map, Value};
@@ -36,10 +37,12 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
         methods.sort();
         methods.dedup();
         // a run of the clock does not repeat: a batch run again is a row of its own
-        let again = groups[..index].iter().any(|(theirs, _)| theirs == ours);
+        // `the same again` right after its twin; further down, the row it repeats by number
+        let twin = groups[..index].iter().position(|(theirs, _)| theirs == ours);
         let label = match groups[..index].iter().find(|(_, f)| f.text("task").ok() == Some(task)) {
             None => task.to_string(),
-            Some(_) if again => format!("{task}, the same again"),
+            Some(_) if groups[index - 1].0 == *ours => format!("{task}, the same again"),
+            Some(_) if twin.is_some() => format!("{task}, row {}'s settings again", twin.expect("a twin") + 1),
             Some((_, base)) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
         };
         let of = |path: &[&str]| -> Result<Vec<f64>, String> {

@@ -14,13 +14,15 @@
 //! than a code panel from its source. Other layouts read the same lines another way:
 //! `<!-- results by seed: FILES -->` ([`crate::seed_table`]), `<!-- results by method:
 //! FILES -->` ([`crate::method_table`]), `<!-- results by latency: FILES -->` and
-//! `<!-- results by model error: FILES -->` ([`crate::varied_table`]), `<!-- results real
+//! `<!-- results by model error: FILES -->` and `<!-- results by init std: FILES -->`
+//! ([`crate::varied_table`]), `<!-- results real
 //! time: FILES -->` ([`crate::realtime_table`]), and `mpc
 //! budget`'s own, `<!-- results budget: FILES -->` ([`crate::budget_table`]); and the
 //! gRPC agent's call costs, `<!-- results agent: FILES -->` ([`crate::agent_table`]);
 //! and planning from an estimate of the state, `<!-- results by estimate: FILES -->`
 //! ([`crate::estimate_table`]); a world in another process, `<!-- results world: FILES
-//! -->` ([`crate::world_table`]).
+//! -->` ([`crate::world_table`]); and how near go1-walk's batches came to missing,
+//! `<!-- results margins: FILES -->` ([`crate::margins_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -161,11 +163,13 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             ("<!-- results by method:", crate::method_table::method_table as Layout),
             ("<!-- results by latency:", crate::varied_table::latency_table as Layout),
             ("<!-- results by model error:", crate::varied_table::model_error_table as Layout),
+            ("<!-- results by init std:", crate::varied_table::init_std_table as Layout),
             ("<!-- results real time:", crate::realtime_table::realtime_table as Layout),
             ("<!-- results budget:", crate::budget_table::budget_table as Layout),
             ("<!-- results agent:", crate::agent_table::agent_table as Layout),
             ("<!-- results by estimate:", crate::estimate_table::estimate_table as Layout),
             ("<!-- results world:", crate::world_table::world_table as Layout),
+            ("<!-- results margins:", crate::margins_table::margins_table as Layout),
         ]
         .into_iter()
         .find_map(|(opening, layout)| marker(line, opening, "-->").map(|files| (files, layout)));

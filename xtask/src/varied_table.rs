@@ -7,7 +7,8 @@
 //!   most control steps any of its plans took; all lines of a block of one kind of
 //!   latency, and either all compensated (`--compensate-latency`) or none;
 //! - `<!-- results by model error: FILES -->` ([`model_error_table`]): a row per factor
-//!   of one `--model-error NAME=FACTOR`, the same NAME in every line.
+//!   of one `--model-error NAME=FACTOR`, the same NAME in every line;
+//! - `<!-- results by init std: FILES -->` ([`init_std_table`]): a row per `--init-std`.
 //!
 //! As docs/realtime.md and docs/ceiling.md read; the files are `mpc sweep --json` lines.
 
@@ -45,6 +46,12 @@ fn model_error_row(at: &str, line: &Value) -> Result<Row, String> {
     Ok(Row { heading: format!("{name} factor"), value, most_steps: false })
 }
 
+/// The row of a run by its sampling width.
+fn init_std_row(at: &str, line: &Value) -> Result<Row, String> {
+    let value = line["init_std"].as_f64().ok_or_else(|| format!("{at}: no `init_std`"))?;
+    Ok(Row { heading: "`--init-std`".to_string(), value, most_steps: false })
+}
+
 /// One run: where it stands, its row, its column and its line.
 struct Run<'a> {
     at: &'a str,
@@ -61,6 +68,11 @@ pub fn latency_table(files: &[(&str, String)]) -> Result<String, String> {
 /// The table of the runs with one model error in `files` (each a name and its text).
 pub fn model_error_table(files: &[(&str, String)]) -> Result<String, String> {
     table(files, model_error_row)
+}
+
+/// The table of the runs in `files` by their `--init-std` (each a name and its text).
+pub fn init_std_table(files: &[(&str, String)]) -> Result<String, String> {
+    table(files, init_std_row)
 }
 
 fn table(files: &[(&str, String)], row_of: fn(&str, &Value) -> Result<Row, String>) -> Result<String, String> {

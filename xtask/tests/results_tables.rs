@@ -284,6 +284,23 @@ fn a_model_error_table_has_a_row_a_factor_of_one_parameter() {
     assert!(error.contains("e.jsonl:1") && error.contains("2 model errors, not one"), "{error}");
 }
 
+#[test]
+fn an_init_std_table_has_a_row_a_sampling_width() {
+    let run = |std: f64, seed: u32, won: bool| {
+        format!(
+            r#"{{"task":"go1-walk","method":"ps","preset":null,"seed":{seed},"init_std":{std},"mpc":{{"mean_cost":2.0,"upright_frac":0.5}},"success":{won}}}"#
+        )
+    };
+    let lines = [run(0.5, 0, true), run(0.5, 1, false), run(0.18, 0, true), run(0.18, 1, true)].join("\n");
+    let table = xtask::init_std_table(&[("s.jsonl", lines)]).unwrap();
+    let rows: Vec<&str> = table.lines().collect();
+    assert_eq!(rows[0], "| `--init-std` | go1-walk PS |");
+    assert_eq!(rows[2], "| 0.18 | 0.500 (2/2) / 2.000 |");
+    assert_eq!(rows[3], "| 0.5 | 0.500 (1/2) / 2.000 |");
+    let error = xtask::init_std_table(&[("n.jsonl", r#"{"task":"go1-walk","method":"ps"}"#.to_string())]).unwrap_err();
+    assert!(error.contains("n.jsonl:1") && error.contains("no `init_std`"), "{error}");
+}
+
 /// One `--realtime` run's line: the clock's figures beside the outcome.
 fn clocked(seed: u32, won: bool, per_s: f64, p50: u32, p99: u32, extra: &str) -> String {
     format!(
@@ -296,9 +313,12 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     let base = [clocked(0, true, 50.1, 0, 1, ""), clocked(1, true, 49.7, 0, 2, ""), clocked(2, false, 50.0, 0, 1, "")]
         .join("\n");
     let more = clocked(0, true, 48.0, 1, 2, "").replace(r#""samples":16"#, r#""samples":24"#);
-    let table = xtask::realtime_table(&[("a.jsonl", base), ("b.jsonl", more.clone()), ("c.jsonl", more)]).unwrap();
+    let first = clocked(3, true, 50.0, 0, 1, "");
+    let files = [("a.jsonl", base), ("b.jsonl", more.clone()), ("c.jsonl", more), ("d.jsonl", first)];
+    let table = xtask::realtime_table(&files).unwrap();
     let rows: Vec<&str> = table.lines().collect();
     assert!(rows[4].starts_with("| go1-walk, the same again | **1/1** |"), "a batch run again: {table}");
+    assert!(rows[5].starts_with("| go1-walk, row 1's settings again | **1/1** |"), "the first row's again: {table}");
     assert!(
         rows[0].starts_with("| run (MuJoCo 4.0.1) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 |")
     );
