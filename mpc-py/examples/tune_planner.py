@@ -9,6 +9,10 @@ per miss, so the search ranks every full solve above every partial one.
     pip install "ray[tune]==2.60.0"
     python tune_planner.py --task cartpole --method mppi --trials 24          # a local Ray
     python tune_planner.py --address 127.0.0.2:6379 --trials 200              # a cluster
+
+With `--out FILE`, every trial is also written to FILE as a JSON line (its settings, the
+seeds it solved, its rollouts), in the order the search drew them: what docs/python.md's
+table is rendered from.
 """
 
 import argparse
@@ -41,6 +45,7 @@ def main() -> None:
     ap.add_argument("--trials", type=int, default=24)
     ap.add_argument("--search-seed", type=int, default=0, help="seed of the search's own draws [0]")
     ap.add_argument("--results", default="/tmp/mpc-tune", help="where Tune keeps its trials [/tmp/mpc-tune]")
+    ap.add_argument("--out", help="write every trial to this file, a JSON line each")
     args = ap.parse_args()
     ray.init(address=args.address, log_to_driver=False)
     space = {
@@ -66,6 +71,15 @@ def main() -> None:
     grid = tuner.fit()
     best = grid.get_best_result()
     keys = ("samples", "horizon", "temperature", "init_std")
+    if args.out:
+        with open(args.out, "w") as out:
+            # in the order the search drew them: Tune's trial ids end in a running count
+            results = sorted((grid[i] for i in range(len(grid))), key=lambda r: r.metrics["trial_id"])
+            for index, result in enumerate(results):
+                line = {"trial": index, "task": args.task, "method": args.method, "search_seed": args.search_seed}
+                line.update({k: result.config[k] for k in keys})
+                line.update({k: result.metrics[k] for k in ("solved", "rollouts", "mj_steps")})
+                out.write(json.dumps(line) + "\n")
     print(json.dumps({"best": {k: best.config[k] for k in keys}, **{k: best.metrics[k] for k in ("solved", "rollouts")}}))
     cmd = " ".join(f"--{k.replace('_', '-')} {best.config[k]}" for k in keys)
     print(f"check it: mpc sweep --task {args.task} --methods {args.method} --seeds 0..{args.seeds} {cmd}")

@@ -10,15 +10,6 @@ use serde_json::Value;
 /// The header of an estimate table, and its rule.
 const HEADER: &str = "| planned from | `--sensor-noise` | succeeded | misses | rms error, positions / velocities (mean over the seeds) |\n|---|---|---|---|---|\n";
 
-/// `x` to three significant figures, as an error reads.
-fn figures(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_string();
-    }
-    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
-    format!("{x:.decimals$}")
-}
-
 /// The seeds of `lines` whose `key` is false, in words.
 fn misses(lines: &[(String, Value)], key: &str) -> String {
     let missed: Vec<String> =
@@ -68,7 +59,11 @@ pub fn estimate_table(files: &[(&str, String)]) -> Result<String, String> {
                     .as_f64()
                     .ok_or_else(|| format!("{}: no `estimate.sensor_noise`", lines[0].0))?;
                 let n = lines.len() as f64;
-                (from, format!("{noise}"), format!("{} / {}", figures(sums[0] / n), figures(sums[1] / n)))
+                (
+                    from,
+                    format!("{noise}"),
+                    format!("{} / {}", crate::results::figures(sums[0] / n), crate::results::figures(sums[1] / n)),
+                )
             }
         };
         let won = lines.iter().filter(|(_, l)| l["success"] == Value::Bool(true)).count();

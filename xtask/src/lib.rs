@@ -46,6 +46,7 @@ pub mod realtime_table;
 pub mod regions;
 pub mod results;
 pub mod seed_table;
+pub mod tune_table;
 pub mod varied_table;
 pub mod world_table;
 
@@ -63,6 +64,7 @@ pub use realtime_table::realtime_table;
 pub use regions::{find_regions, parse_regions, sha256_hex, Region};
 pub use results::{check_results, render_results, render_with, row_of};
 pub use seed_table::seed_table;
+pub use tune_table::tune_table;
 pub use varied_table::{init_std_table, latency_table, model_error_table};
 pub use world_table::world_table;
 

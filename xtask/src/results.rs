@@ -22,7 +22,8 @@
 //! and planning from an estimate of the state, `<!-- results by estimate: FILES -->`
 //! ([`crate::estimate_table`]); a world in another process, `<!-- results world: FILES
 //! -->` ([`crate::world_table`]); and how near go1-walk's batches came to missing,
-//! `<!-- results margins: FILES -->` ([`crate::margins_table`]).
+//! `<!-- results margins: FILES -->` ([`crate::margins_table`]); and Ray Tune's trials,
+//! `<!-- results tune: FILES -->` ([`crate::tune_table`]).
 
 use std::fs;
 use std::path::Path;
@@ -148,6 +149,16 @@ pub(crate) fn thousands(n: u64) -> String {
     out
 }
 
+/// `x` to three significant figures (`0` for zero), as a measured error or a drawn
+/// setting reads.
+pub(crate) fn figures(x: f64) -> String {
+    if x == 0.0 {
+        return "0".to_string();
+    }
+    let decimals = (2 - x.abs().log10().floor() as i32).max(0) as usize;
+    format!("{x:.decimals$}")
+}
+
 /// A table layout: the table of the files a block names (each a name and its text).
 type Layout = fn(&[(&str, String)]) -> Result<String, String>;
 
@@ -170,6 +181,7 @@ pub fn render_with(doc: &Doc, read: &dyn Fn(&str) -> Result<String, String>) -> 
             ("<!-- results by estimate:", crate::estimate_table::estimate_table as Layout),
             ("<!-- results world:", crate::world_table::world_table as Layout),
             ("<!-- results margins:", crate::margins_table::margins_table as Layout),
+            ("<!-- results tune:", crate::tune_table::tune_table as Layout),
         ]
         .into_iter()
         .find_map(|(opening, layout)| marker(line, opening, "-->").map(|files| (files, layout)));
