@@ -114,6 +114,7 @@ proptest! {
         keep_elites in prop_oneof![-0.5f64..1.5, Just(f64::NAN)],
         knots in 0usize..14,
         (gradient_iters, derivative_skip, line_search_batch) in (0usize..2, 0usize..20, 0usize..8),
+        wide_std in prop_oneof![Just(0.0f64), -1.0f64..2.0, Just(f64::NAN)],
         (nominal, colored, linear, ranged, mujocos) in any::<(bool, bool, bool, bool, bool)>(),
     ) {
         let noise = if colored { NoiseKind::Colored } else { NoiseKind::White };
@@ -123,7 +124,7 @@ proptest! {
         let config = PlannerConfig {
             method, horizon, samples, iters, init_std, elite_frac, temperature,
             noise, beta, keep_elites, nominal, knots, interp, gradient_iters, compensate_latency: false, std_scale,
-            derivatives, derivative_skip, line_search_batch,
+            derivatives, derivative_skip, line_search_batch, wide_std,
         };
         let model = cartpole();
         let task = Cartpole::new(&model).unwrap();

@@ -157,6 +157,11 @@ pub struct PlannerConfig {
     /// the same plan for any batch, in fewer rounds and up to `batch - 1` more rollouts
     /// a round. 1, one after the other, the default.
     pub line_search_batch: usize,
+    /// Every fifth sample (MJPC's 20%: samples 4, 9, 14, ...) is drawn at this std
+    /// instead of `init_std`, in the same units and in every iteration, as MJPC's
+    /// sampler mixes a second exploration width into its draws: narrow draws to hold a
+    /// pose, a few wide ones to recover. 0, every sample at `init_std`, the default.
+    pub wide_std: f64,
 }
 
 impl Default for PlannerConfig {
@@ -181,6 +186,7 @@ impl Default for PlannerConfig {
             derivatives: Derivatives::TaskStep,
             derivative_skip: 0,
             line_search_batch: 1,
+            wide_std: 0.0,
         }
     }
 }
@@ -200,6 +206,9 @@ impl PlannerConfig {
         }
         if !(self.init_std.is_finite() && self.init_std >= 0.0) {
             return bad(format!("init_std must be finite and >= 0, got {}", self.init_std));
+        }
+        if !(self.wide_std.is_finite() && self.wide_std >= 0.0) {
+            return bad(format!("wide_std must be finite and >= 0, got {}", self.wide_std));
         }
         if !(self.elite_frac > 0.0 && self.elite_frac <= 1.0) {
             return bad(format!("elite_frac must be in (0, 1], got {}", self.elite_frac));

@@ -27,6 +27,9 @@ use crate::task::task_trait::Task;
 /// The std floor of CEM's refit: keeps the search from collapsing to zero width.
 pub const CEM_STD_FLOOR: f64 = 0.05;
 
+/// With [`PlannerConfig::wide_std`], every this-many-th sample is drawn wide: MJPC's 20%.
+pub const WIDE_EVERY: usize = 5;
+
 /// Returns the refined plan for ONE control step from `start`. `warm` is last step's
 /// plan (and any elites it kept), shifted one tick: most of the thinking carries over,
 /// so a couple of iterations is enough. The planner only ever touches `sim`.
@@ -49,6 +52,12 @@ where
     let spline = config.spline()?; // a sequence's knots -> its H actions (every step a knot by default)
     let mut mean = warm.mean.clone();
     let mut std = initial_std(config, sim.model(), h); // re-initialised every call
+                                                       // opt-in: every fifth sample drawn wider, in every iteration (MJPC's second width)
+    let wide = (config.wide_std > 0.0).then(|| {
+        spline.knots_of(
+            initial_std(&PlannerConfig { init_std: config.wide_std, ..config.clone() }, sim.model(), h).view(),
+        )
+    });
     let mut kept = warm.elites.slice(s![..config.n_kept().min(warm.kept()), .., ..]).to_owned();
     let mut draws = Array3::zeros((n, spline.len(h), nu));
     let mut costs = Array1::zeros(n);
@@ -61,8 +70,14 @@ where
         if config.uses_nominal() {
             draws.index_axis_mut(Axis(0), 0).fill(0.0); // the un-noised mean is always a candidate
         }
-        let mut knots =
-            clip_to_ctrl_range(&spline.knots_of(mean.view()) + &spline.knots_of(std.view()) * &draws, sim.model());
+        let mut offsets = &spline.knots_of(std.view()) * &draws;
+        if let Some(wide) = &wide {
+            for i in (WIDE_EVERY - 1..n).step_by(WIDE_EVERY) {
+                let wider = wide * &draws.index_axis(Axis(0), i);
+                offsets.index_axis_mut(Axis(0), i).assign(&wider);
+            }
+        }
+        let mut knots = clip_to_ctrl_range(&spline.knots_of(mean.view()) + &offsets, sim.model());
         // memory: the elites kept from the last iteration (or step, shifted) take the last slots
         knots.slice_mut(s![n - kept.len_of(Axis(0)).., .., ..]).assign(&spline.knots_of_all(kept.view()));
         let samples = spline.actions_of(knots);
@@ -220,6 +235,31 @@ mod tests {
         let mut sim = Sim::new(model, threads).unwrap();
         let warm = WarmStart::zeros(config.horizon, model.nu());
         plan(&mut sim, &task, start, &warm, config, &mut SeededNoise::new(7), observer).unwrap()
+    }
+
+    #[test]
+    fn a_wide_std_widens_every_fifth_sample_and_no_other() {
+        let (model, start) = setup();
+        let narrow = PlannerConfig {
+            method: Method::Ps,
+            samples: 12,
+            horizon: 6,
+            iters: 1,
+            init_std: 0.1,
+            ..PlannerConfig::default()
+        };
+        let wide = PlannerConfig { wide_std: 0.4, ..narrow.clone() };
+        let (a, b) = (call(&model, &start, &narrow, 1, &mut ()), call(&model, &start, &wide, 1, &mut ()));
+        for i in 0..12 {
+            let (x, y) = (a.first_samples.index_axis(Axis(0), i), b.first_samples.index_axis(Axis(0), i));
+            if i % WIDE_EVERY == WIDE_EVERY - 1 {
+                // the same draws at four times the width, from the same (zero) mean, where no clip binds
+                let scaled = x.mapv(|v| 4.0 * v);
+                assert!(y.iter().zip(&scaled).all(|(p, q)| (p - q).abs() < 1e-12), "sample {i}: {y} against 4 x {x}");
+            } else {
+                assert_eq!(x, y, "sample {i} is drawn as without the setting");
+            }
+        }
     }
 
     #[test]

@@ -51,6 +51,10 @@ pub struct PlannerSettings {
     #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
     #[serde(default, deserialize_with = "read::number")]
     pub init_std: Option<f64>,
+    /// Every fifth sample (MJPC's 20%) drawn at this std instead, in --init-std's units, in every iteration: MJPC's second exploration width; 0 draws every sample at --init-std [default: the task's; 0].
+    #[cfg_attr(feature = "clap", arg(long, allow_negative_numbers = true))]
+    #[serde(default, deserialize_with = "read::number")]
+    pub wide_std: Option<f64>,
     /// What --init-std is measured in: the actuators' own units (uniform), or a share of each actuator's half ctrlrange, as MJPC scales its noise (ctrl-range) [default: the task's; uniform].
     #[cfg_attr(feature = "clap", arg(long, value_enum))]
     #[serde(default, deserialize_with = "read::named")]
@@ -122,7 +126,7 @@ impl PlannerSettings {
         }
         given!(method, horizon, samples, iters, init_std, std_scale, elite_frac, temperature, noise, beta);
         given!(keep_elites, nominal, knots, interp, gradient_iters, derivatives, derivative_skip, compensate_latency);
-        given!(line_search_batch);
+        given!(line_search_batch, wide_std);
         c
     }
 }
@@ -157,6 +161,7 @@ impl PlannerConfig {
             ("derivative_skip", count(c.derivative_skip), count(d.derivative_skip), true),
             ("compensate_latency", flag(c.compensate_latency), flag(d.compensate_latency), false),
             ("line_search_batch", count(c.line_search_batch), count(d.line_search_batch), true),
+            ("wide_std", number(c.wide_std), number(d.wide_std), true),
         ];
         ShownSettings(
             all.into_iter()

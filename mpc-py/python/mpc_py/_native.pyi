@@ -55,7 +55,8 @@ class Planner:
     gradient_iters, derivatives ("task-step", "mujoco": how the gradient step differentiates),
     derivative_skip (the gradient step linearises every (n+1)-th step and the last),
     compensate_latency (no effect in these lock-step episodes), line_search_batch (the
-    gradient step's line search tries that many step lengths at once). Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
+    gradient step's line search tries that many step lengths at once), wide_std (every fifth
+    sample drawn at this std instead, MJPC's second width). Unset ones are the task's defaults. A bad name is a TypeError, a bad value a
     ValueError.
     """
 
@@ -85,6 +86,7 @@ class Planner:
         derivative_skip: int = ...,
         compensate_latency: bool = ...,
         line_search_batch: int = ...,
+        wide_std: float = ...,
     ) -> None: ...
     def plan(
         self,
