@@ -52,12 +52,8 @@ where
     let spline = config.spline()?; // a sequence's knots -> its H actions (every step a knot by default)
     let mut mean = warm.mean.clone();
     let mut std = initial_std(config, sim.model(), h); // re-initialised every call
-                                                       // opt-in: every fifth sample drawn wider, in every iteration (MJPC's second width)
-    let wide = (config.wide_std > 0.0).then(|| {
-        spline.knots_of(
-            initial_std(&PlannerConfig { init_std: config.wide_std, ..config.clone() }, sim.model(), h).view(),
-        )
-    });
+    let wide_config = PlannerConfig { init_std: config.wide_std, ..config.clone() }; // opt-in: MJPC's second width
+    let wide = (config.wide_std > 0.0).then(|| spline.knots_of(initial_std(&wide_config, sim.model(), h).view()));
     let mut kept = warm.elites.slice(s![..config.n_kept().min(warm.kept()), .., ..]).to_owned();
     let mut draws = Array3::zeros((n, spline.len(h), nu));
     let mut costs = Array1::zeros(n);
@@ -72,6 +68,7 @@ where
         }
         let mut offsets = &spline.knots_of(std.view()) * &draws;
         if let Some(wide) = &wide {
+            // every fifth sample drawn wider, in every iteration
             for i in (WIDE_EVERY - 1..n).step_by(WIDE_EVERY) {
                 let wider = wide * &draws.index_axis(Axis(0), i);
                 offsets.index_axis_mut(Axis(0), i).assign(&wider);
