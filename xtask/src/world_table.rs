@@ -28,12 +28,8 @@ fn median(values: &mut [f64]) -> f64 {
 
 /// `a-b` over the whole numbers given, or `a` where they are all one.
 fn span(values: &[u64]) -> String {
-    let (low, high) = (values.iter().min().expect("a line"), values.iter().max().expect("a line"));
-    if low == high {
-        format!("{low}")
-    } else {
-        format!("{low}-{high}")
-    }
+    let values: Vec<f64> = values.iter().map(|&v| v as f64).collect();
+    crate::results::span(&values, |x| format!("{x:.0}"))
 }
 
 /// The table of the files given (each a name and its text), a row each in their order.

@@ -51,9 +51,10 @@ where
     warm.check(h, nu)?;
     let spline = config.spline()?; // a sequence's knots -> its H actions (every step a knot by default)
     let mut mean = warm.mean.clone();
-    let mut std = initial_std(config, sim.model(), h); // re-initialised every call
-    let wide_config = PlannerConfig { init_std: config.wide_std, ..config.clone() }; // opt-in: MJPC's second width
-    let wide = (config.wide_std > 0.0).then(|| spline.knots_of(initial_std(&wide_config, sim.model(), h).view()));
+    let mut std = initial_std(config.init_std, config.std_scale, sim.model(), h); // re-initialised every call
+                                                                                  // opt-in: MJPC's second width, at the same scale
+    let wide = (config.wide_std > 0.0)
+        .then(|| spline.knots_of(initial_std(config.wide_std, config.std_scale, sim.model(), h).view()));
     let mut kept = warm.elites.slice(s![..config.n_kept().min(warm.kept()), .., ..]).to_owned();
     let mut draws = Array3::zeros((n, spline.len(h), nu));
     let mut costs = Array1::zeros(n);
@@ -113,16 +114,17 @@ where
     Ok(Plan { mean, elites: kept, first_samples, diverged })
 }
 
-/// The sampling std a plan call starts from, `(H, nu)`: `init_std` everywhere, or with
-/// [`StdScale::CtrlRange`] times each actuator's half range.
-fn initial_std(config: &PlannerConfig, model: &Model, h: usize) -> Array2<f64> {
-    let per_actuator: Vec<f64> = match config.std_scale {
-        StdScale::Uniform => vec![config.init_std; model.nu()],
+/// A sampling std `(H, nu)` of `width`: `width` everywhere, or with
+/// [`StdScale::CtrlRange`] times each actuator's half range (`init_std`, where a plan
+/// call starts; `wide_std`, for its wide samples).
+fn initial_std(width: f64, scale: StdScale, model: &Model, h: usize) -> Array2<f64> {
+    let per_actuator: Vec<f64> = match scale {
+        StdScale::Uniform => vec![width; model.nu()],
         StdScale::CtrlRange => model
             .ctrl_ranges()
             .iter()
             .map(|&(lo, hi)| if lo.is_finite() && hi.is_finite() { 0.5 * (hi - lo) } else { 1.0 })
-            .map(|half_range| config.init_std * half_range)
+            .map(|half_range| width * half_range)
             .collect(),
     };
     Array2::from_shape_fn((h, model.nu()), |(_, j)| per_actuator[j])
