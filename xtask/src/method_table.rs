@@ -30,6 +30,17 @@ pub(crate) const NOT_SETTINGS: &[&str] = &[
     "device",
 ];
 
+/// The opt-in settings a report leaves out while they are off (`ShownSettings` in
+/// mpc-core's `planner/settings.rs` hides each at the chapter's value), and that value as
+/// its flag takes it: a line without the key ran with the setting off.
+const OFF_WHEN_ABSENT: &[(&str, &str)] = &[
+    ("std_scale", "uniform"),
+    ("derivatives", "task-step"),
+    ("derivative_skip", "0"),
+    ("line_search_batch", "1"),
+    ("wide_std", "0"),
+];
+
 /// One file's lines, each with where it came from (`name:line`).
 pub(crate) struct File {
     pub(crate) lines: Vec<(String, Map<String, Value>)>,
@@ -134,6 +145,17 @@ pub(crate) fn differing_flags(base: &File, file: &File, methods: &[String]) -> R
                 if !flags.contains(&flag) {
                     flags.push(flag);
                 }
+            }
+        }
+        // a setting the base's line reports and this one leaves out: off here
+        let left_out = |key: &&String| !ours.contains_key(key.as_str()) && !NOT_SETTINGS.contains(&key.as_str());
+        for key in theirs.keys().filter(left_out) {
+            let Some((_, off)) = OFF_WHEN_ABSENT.iter().find(|(name, _)| name == key) else {
+                return Err(format!("{}: no `{key}`, which the row it is compared with has", file.lines[0].0));
+            };
+            let flag = format!("--{} {off}", key.replace('_', "-"));
+            if !flags.contains(&flag) {
+                flags.push(flag);
             }
         }
     }

@@ -188,6 +188,20 @@ fn a_method_table_has_a_row_a_file_labelled_by_the_flags_it_differs_in() {
 }
 
 #[test]
+fn a_row_without_an_opt_in_setting_its_first_row_has_names_the_setting_off() {
+    // a report leaves an opt-in setting out while it is off: `wide_std` absent is 0
+    let wide = cell("go1-walk", "ps", 0, true, 1.9, 55.2, r#","wide_std":0.5"#);
+    let narrow = cell("go1-walk", "ps", 0, false, 2.4, 55.2, "");
+    let table = xtask::method_table(&[("a.jsonl", wide.clone()), ("b.jsonl", narrow)]).unwrap();
+    assert!(table.contains("| go1-walk, `--wide-std 0` | 0/1 |"), "{table}");
+    // a key the first row has and no report leaves out is refused, not guessed
+    let other = cell("go1-walk", "ps", 0, true, 1.9, 55.2, r#","noise":"colored""#);
+    let plain = cell("go1-walk", "ps", 0, false, 2.4, 55.2, "");
+    let error = xtask::method_table(&[("a.jsonl", other), ("b.jsonl", plain)]).unwrap_err();
+    assert!(error.contains("b.jsonl:1") && error.contains("no `noise`"), "{error}");
+}
+
+#[test]
 fn a_method_table_refuses_a_baseline_that_differs_and_a_row_that_repeats_its_task() {
     let lines =
         [cell("walker", "cem", 0, true, 1.0, 2.0, ""), cell("walker", "mppi", 0, true, 1.0, 2.5, "")].join("\n");
