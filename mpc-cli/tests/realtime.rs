@@ -19,6 +19,9 @@ fn a_realtime_run_keeps_the_clock_and_reports_its_plans() {
     assert!((1..=25).contains(&plans), "{rt}");
     assert!(rt["plan_age_p50"].as_u64().unwrap() >= 1, "a plan is used at least a tick after its state: {rt}");
     assert!(rt["ticks_without_new_plan"].as_u64().unwrap() >= 1, "the first tick has no plan yet: {rt}");
+    let (ms_p50, ms_p99) = (rt["plan_ms_p50"].as_f64().unwrap(), rt["plan_ms_p99"].as_f64().unwrap());
+    assert!(0.0 < ms_p50 && ms_p50 <= ms_p99, "each plan's work, in ms: {rt}");
+    assert!(ms_p99 < 1e3 * v["wall_s"].as_f64().unwrap(), "no plan outlasts the episode: {rt}");
     assert_eq!(v["mpc"]["upright_frac"].as_f64().map(|f| (0.0..=1.0).contains(&f)), Some(true));
     let lockstep = run_json(&["--steps", "2", "--samples", "4", "--no-rrd"]);
     assert!(lockstep["realtime"].is_null());
@@ -62,7 +65,7 @@ fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
         .act(&state, &mut ())
         .unwrap();
     let mut sim = Sim::new(&model, 2).unwrap();
-    let ((now, later, past), plans) = with_agent(&mut sim, &task, &config, SeededNoise::new(0), |agent| {
+    let ((now, later, past), plan_times) = with_agent(&mut sim, &task, &config, SeededNoise::new(0), |agent| {
         assert_eq!(agent.action_at(0), None, "nothing is planned before a state arrives");
         agent.observe(0, state.clone());
         let t0 = Instant::now();
@@ -73,7 +76,7 @@ fn an_agent_driven_by_hand_answers_from_its_newest_plan_at_that_plans_age() {
         (agent.action_at(0), agent.action_at(3), agent.action_at(config.horizon))
     })
     .unwrap();
-    assert!(plans >= 1);
+    assert!(!plan_times.is_empty(), "the agent's plans, each with its time");
     assert_eq!(now, Some((first, 0)), "the first plan is the lock-step controller's");
     assert_eq!(later.map(|(_, age)| age), Some(3), "read three ticks later, the plan is three ticks old");
     assert_eq!(past, None, "past the newest plan's horizon there is no action");
@@ -139,6 +142,10 @@ fn a_compensating_agents_plans_are_for_later_ticks_than_their_states() {
         let (_, stats) =
             run_mpc_realtime(&mut world, &mut sim, &task, &config, 30, noise, period, &|| false, &mut ()).unwrap();
         assert!(stats.plan_age.len() >= 20 && stats.plan_age.len() == stats.state_age.len(), "{stats:?}");
+        // one planner thread, one plan at a time: their work fits in the episode's wall time
+        assert_eq!(stats.plan_time.len(), stats.plans, "a time for every plan finished");
+        let worked: f64 = stats.plan_time.iter().map(Duration::as_secs_f64).sum();
+        assert!(0.0 < worked && worked <= stats.wall_s, "{worked} s of plans in {} s", stats.wall_s);
         let leads: Vec<usize> = stats.state_age.iter().zip(&stats.plan_age).map(|(s, p)| s - p).collect();
         match compensate_latency {
             false => assert!(leads.iter().all(|&l| l == 0), "{leads:?}"),

@@ -113,11 +113,14 @@ pub fn table(report: &Report) -> String {
     );
     if let Some(rt) = &report.realtime {
         let age = |a: Option<usize>| a.map_or("-".into(), |a| a.to_string());
+        let ms = |t: Option<f64>| t.map_or("-".into(), |t| format!("{t:.1}"));
         let _ = writeln!(
             s,
-            "real time: {} plans ({:.1}/s), plan age p50 {} p99 {} control steps (its state's p50 {} p99 {}), {} ticks without a new plan, {} late",
+            "real time: {} plans ({:.1}/s, each p50 {} p99 {} ms), plan age p50 {} p99 {} control steps (its state's p50 {} p99 {}), {} ticks without a new plan, {} late",
             rt.plans,
             rt.plans_per_s,
+            ms(rt.plan_ms_p50),
+            ms(rt.plan_ms_p99),
             age(rt.plan_age_p50),
             age(rt.plan_age_p99),
             age(rt.state_age_p50),

@@ -151,14 +151,16 @@ impl Agent<'_> {
 
 /// Runs `control` with an [`Agent`] planning through `sim` on its own thread; when
 /// `control` returns, the planner is stopped and joined. Returns `control`'s result and
-/// the number of plans finished, or the planner's error.
+/// the work of each plan finished, in order (the wall time from taking its state to
+/// handing the plan over: the prediction, the warm start and [`plan`]), or the planner's
+/// error.
 pub fn with_agent<M, T, N, R>(
     sim: &mut Sim<M>,
     task: &T,
     config: &PlannerConfig,
     mut noise: N,
     control: impl FnOnce(&Agent<'_>) -> R,
-) -> Result<(R, usize)>
+) -> Result<(R, Vec<Duration>)>
 where
     M: Deref<Target = Model> + Send,
     T: Task + Sync,
@@ -172,8 +174,8 @@ where
     let planner_ranges = ranges.clone();
     let planning = sim.planning_task(task); // the world's action meanwhile, as the planner steps it
     std::thread::scope(|scope| {
-        let planner = scope.spawn(|| -> Result<usize> {
-            let mut plans = 0;
+        let planner = scope.spawn(|| -> Result<Vec<Duration>> {
+            let mut plan_times = Vec::new();
             let mut last_measured: Option<usize> = None;
             let mut lead = 1; // the ticks from the last plan's state to its first use
             loop {
@@ -185,7 +187,7 @@ where
                         s = wake.wait(s).unwrap_or_else(|p| p.into_inner());
                     }
                     if s.done {
-                        return Ok(plans);
+                        return Ok(plan_times);
                     }
                     let (tick, state) = s.state.clone().expect("a newer state is there");
                     let served = s.served.clone().filter(|(t, _)| *t == tick).map(|(_, p)| p);
@@ -196,6 +198,7 @@ where
                     (tick, state, served, meanwhile)
                 };
                 last_measured = Some(measured_tick);
+                let began = Instant::now();
                 // with compensation: plan for the tick this plan is expected to be used at,
                 // from where the actions until then take the state
                 let (tick, state) = if config.compensate_latency {
@@ -221,7 +224,6 @@ where
                         return Err(e);
                     }
                 };
-                plans += 1;
                 let plan = TimedPlan { tick, mean: planned.mean, elites: planned.elites };
                 let stamped = Arc::new(Stamped { plan, measured: measured_tick });
                 let mut s = lock(&shared);
@@ -229,14 +231,15 @@ where
                 let first_use = s.state.as_ref().map_or(measured_tick, |(t, _)| *t) + 1;
                 lead = first_use.saturating_sub(measured_tick).max(1);
                 s.pending.push(stamped);
+                plan_times.push(began.elapsed());
             }
         });
         let agent = Agent { shared: &shared, wake: &wake, failed: &failed, ranges };
         let result = control(&agent);
         lock(&shared).done = true;
         wake.notify_all();
-        let plans = planner.join().expect("the planner thread does not panic")?;
-        Ok((result, plans))
+        let plan_times = planner.join().expect("the planner thread does not panic")?;
+        Ok((result, plan_times))
     })
 }
 
@@ -256,6 +259,10 @@ pub struct RealtimeStats {
     pub ticks_without_new_plan: usize,
     /// Ticks that started late by more than a control period (the world fell behind).
     pub late_ticks: usize,
+    /// For each plan finished, in order, its work: the wall time from taking its state
+    /// to handing the plan over. Past the control period, the next plan's state is a
+    /// tick older when it is used.
+    pub plan_time: Vec<Duration>,
 }
 
 /// One real-time episode of `steps` ticks of `period` each: at each tick the world's
@@ -283,7 +290,7 @@ where
     let sim_start = sim.mj_steps();
     let nu = sim.model().nu();
     let mut stats = RealtimeStats::default();
-    let (recorder, plans) = with_agent(sim, task, config, noise, |agent| -> Result<Recorder> {
+    let (recorder, plan_time) = with_agent(sim, task, config, noise, |agent| -> Result<Recorder> {
         let mut clock =
             Clocked { agent, period, stop, nu, start: Instant::now(), last_plan_tick: None, stats: &mut stats };
         let recorder = run_schedule(env, task, steps, &mut clock, observer);
@@ -291,7 +298,8 @@ where
         recorder
     })?;
     let recorder = recorder?;
-    stats.plans = plans;
+    stats.plans = plan_time.len();
+    stats.plan_time = plan_time;
     Ok((recorder.finish(env, sim.mj_steps() - sim_start), stats))
 }
 

@@ -46,19 +46,19 @@ pub struct RealtimeJson {
     pub state_age_p50: Option<usize>,
     /// The 99th percentile.
     pub state_age_p99: Option<usize>,
+    /// Each plan's work, milliseconds from taking its state to handing the plan over:
+    /// median and 99th percentile. Over the control period, plans come late.
+    pub plan_ms_p50: Option<f64>,
+    /// The 99th percentile.
+    pub plan_ms_p99: Option<f64>,
 }
 
 impl RealtimeJson {
     /// What `stats` saw, its plan ages as quantiles.
     pub fn new(stats: &RealtimeStats) -> RealtimeJson {
-        let quantiles = |ages: &[usize]| {
-            let mut ages = ages.to_vec();
-            ages.sort_unstable();
-            let at = |q: f64| ages.get(((q * (ages.len().max(1) - 1) as f64).round()) as usize).copied();
-            (at(0.5), at(0.99))
-        };
-        let (plan_age_p50, plan_age_p99) = quantiles(&stats.plan_age);
-        let (state_age_p50, state_age_p99) = quantiles(&stats.state_age);
+        let (plan_age_p50, plan_age_p99) = quantiles(stats.plan_age.clone());
+        let (state_age_p50, state_age_p99) = quantiles(stats.state_age.clone());
+        let (plan_ms_p50, plan_ms_p99) = quantiles(stats.plan_time.iter().map(|t| t.as_secs_f64() * 1e3).collect());
         RealtimeJson {
             plans: stats.plans,
             plans_per_s: stats.plans as f64 / stats.wall_s.max(1e-9),
@@ -68,8 +68,17 @@ impl RealtimeJson {
             late_ticks: stats.late_ticks,
             state_age_p50,
             state_age_p99,
+            plan_ms_p50,
+            plan_ms_p99,
         }
     }
+}
+
+/// The median and the 99th percentile of `values` (the nearest rank), none if empty.
+fn quantiles<T: Copy + PartialOrd>(mut values: Vec<T>) -> (Option<T>, Option<T>) {
+    values.sort_unstable_by(|a, b| a.partial_cmp(b).expect("no NaN: counts and durations"));
+    let at = |q: f64| values.get(((q * (values.len().max(1) - 1) as f64).round()) as usize).copied();
+    (at(0.5), at(0.99))
 }
 
 /// The identification over the episode.
