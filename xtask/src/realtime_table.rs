@@ -3,7 +3,9 @@
 //! a flag set), labelled as the by-method layout labels them
 //! ([`crate::method_table`]), with how often the task succeeded, on which seeds, how
 //! often it succeeded with its plans young (the p99 plan age at most one control step,
-//! the clock's target), and the clock's own figures: plans a second, the plan age at p50
+//! the clock's target), and the clock's own figures: plans a second, a plan's work (the
+//! milliseconds from its state to its hand-over, at p50 and p99; `not recorded` before
+//! builds reported it), the plan age at p50
 //! and p99 (ticks since the tick the plan was made for), its state's age (ticks since the
 //! state it started from was measured: more than the plan's age by the lead a
 //! compensating plan predicted; `not recorded` before builds reported it), the late
@@ -25,7 +27,7 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
     let groups: Vec<(Map<String, Value>, File)> = files.into_iter().flat_map(by_settings).collect();
     let release = groups[0].1.text("mujoco")?.to_string();
     let mut out = format!(
-        "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | plan age p50 / p99 (control steps) | its state's age p50 / p99 | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|---|\n"
+        "| run (MuJoCo {release}) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 | plans a second | a plan's work p50 / p99, ms | plan age p50 / p99 (control steps) | its state's age p50 / p99 | late ticks | mean cost | planner's `mj_step`s an episode |\n|---|---|---|---|---|---|---|---|---|---|---|\n"
     );
     for (index, (ours, file)) in groups.iter().enumerate() {
         if file.text("mujoco")? != release {
@@ -71,8 +73,18 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
             ),
             false => "not recorded".to_string(),
         };
+        // nor one before each plan's work was
+        let timed = file.lines.iter().all(|(_, line)| line["realtime"].get("plan_ms_p99").is_some());
+        let plan_ms = match timed {
+            true => format!(
+                "{} / {}",
+                span(&of(&["realtime", "plan_ms_p50"])?, |x| format!("{x:.1}")),
+                span(&of(&["realtime", "plan_ms_p99"])?, |x| format!("{x:.1}"))
+            ),
+            false => "not recorded".to_string(),
+        };
         out += &format!(
-            "| {label} | {} | {} | {} | {} | {} / {} | {state_ages} | {} | {} | {} |\n",
+            "| {label} | {} | {} | {} | {} | {plan_ms} | {} / {} | {state_ages} | {} | {} | {} |\n",
             count(won.len()),
             if seeds_won.is_empty() { "none".to_string() } else { seeds_won.join(", ") },
             count(young),

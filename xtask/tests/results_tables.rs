@@ -336,11 +336,12 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     assert!(
         rows[0].starts_with("| run (MuJoCo 4.0.1) | succeeded | seeds that succeed | succeeded at p99 plan age <= 1 |")
     );
-    let row2 = "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | 0 / 1-2 | not recorded | 0 | 2.500 | 690,000 |";
-    assert_eq!(rows[2], row2, "runs of a build before the state's age was reported");
+    let row2 =
+        "| go1-walk | 2/3 | 0, 1 | 1/3 | 49.7-50.1 | not recorded | 0 / 1-2 | not recorded | 0 | 2.500 | 690,000 |";
+    assert_eq!(rows[2], row2, "runs of a build before the state's age and a plan's work were reported");
     assert_eq!(
         rows[3],
-        "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | 1 / 2 | not recorded | 0 | 2.500 | 690,000 |"
+        "| go1-walk, `--samples 24` | **1/1** | 0 | 0/1 | 48.0 | not recorded | 1 / 2 | not recorded | 0 | 2.500 | 690,000 |"
     );
     // a compensating plan's state is older than the plan by its lead
     let aged = |p50: u32, p99: u32| {
@@ -349,14 +350,24 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
     };
     let table = xtask::realtime_table(&[("s.jsonl", [aged(1, 2), aged(1, 3)].join("\n"))]).unwrap();
     assert!(table.lines().nth(2).unwrap().contains("| 0 / 1 | 1 / 2-3 | 0 |"), "{table}");
+    // each plan's work, at p50 and p99, spanned over the runs
+    let timed = |p50: f64, p99: f64| {
+        let line = clocked(0, true, 50.0, 0, 1, "");
+        line.replace(r#""late_ticks":0}"#, &format!(r#""late_ticks":0,"plan_ms_p50":{p50},"plan_ms_p99":{p99}}}"#))
+    };
+    let table = xtask::realtime_table(&[("t.jsonl", [timed(13.04, 17.5), timed(14.96, 23.0)].join("\n"))]).unwrap();
+    assert!(table.lines().nth(2).unwrap().contains("| 50.0 | 13.0-15.0 / 17.5-23.0 | 0 / 1 |"), "{table}");
     // one file of one run for each of several flags: a row for each set of settings
     let probes =
         [clocked(0, false, 20.1, 4, 7, ""), clocked(0, true, 48.7, 1, 2, r#","derivative_skip":17"#)].join("\n");
     let table = xtask::realtime_table(&[("p.jsonl", probes)]).unwrap();
     let rows: Vec<&str> = table.lines().collect();
     assert_eq!(rows.len(), 4, "{table}");
-    assert!(rows[2].starts_with("| go1-walk | 0/1 | none | 0/1 | 20.1 | 4 / 7 |"), "{table}");
-    assert!(rows[3].starts_with("| go1-walk, `--derivative-skip 17` | **1/1** | 0 | 0/1 | 48.7 | 1 / 2 |"), "{table}");
+    assert!(rows[2].starts_with("| go1-walk | 0/1 | none | 0/1 | 20.1 | not recorded | 4 / 7 |"), "{table}");
+    assert!(
+        rows[3].starts_with("| go1-walk, `--derivative-skip 17` | **1/1** | 0 | 0/1 | 48.7 | not recorded | 1 / 2 |"),
+        "{table}"
+    );
     // a lock-step line is refused by its place
     let lock_step = clocked(0, true, 50.0, 0, 1, "").replace(r#""realtime":{"#, r#""realtime":null,"x":{"#);
     let error = xtask::realtime_table(&[("c.jsonl", lock_step)]).unwrap_err();
