@@ -120,6 +120,9 @@ impl Model {
     }
 
     /// The keyframe `name`'s state.
+    // `nkey` is an `int` in MuJoCo 2.x and 3.x and an `mjtSize` (i64) from 4.0: the
+    // conversion is needed on the first two and a no-op on the last.
+    #[allow(clippy::useless_conversion)]
     pub fn keyframe(&self, name: &str) -> Result<Keyframe> {
         let id = self.find(NameKind::Keyframe, name)?;
         let raw = self.raw();
