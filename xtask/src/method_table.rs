@@ -133,32 +133,48 @@ pub fn method_table(files: &[(&str, String)]) -> Result<String, String> {
 pub(crate) fn differing_flags(base: &File, file: &File, methods: &[String]) -> Result<String, String> {
     let mut flags: Vec<String> = Vec::new();
     for method in methods {
-        let (Some((_, ours)), Some((_, theirs))) = (file.of_method(method).next(), base.of_method(method).next())
+        let (Some((at, ours)), Some((_, theirs))) = (file.of_method(method).next(), base.of_method(method).next())
         else {
             continue;
         };
-        for (key, value) in ours {
-            if NOT_SETTINGS.contains(&key.as_str()) || theirs.get(key) == Some(value) {
-                continue;
-            }
-            for flag in flags_of(key, value, theirs.get(key)) {
-                if !flags.contains(&flag) {
-                    flags.push(flag);
-                }
-            }
-        }
-        // a setting the base's line reports and this one leaves out: off here
-        let left_out = |key: &&String| !ours.contains_key(key.as_str()) && !NOT_SETTINGS.contains(&key.as_str());
-        for key in theirs.keys().filter(left_out) {
-            let Some((_, off)) = OFF_WHEN_ABSENT.iter().find(|(name, _)| name == key) else {
-                return Err(format!("{}: no `{key}`, which the row it is compared with has", file.lines[0].0));
-            };
-            let flag = format!("--{} {off}", key.replace('_', "-"));
-            if !flags.contains(&flag) {
-                flags.push(flag);
-            }
-        }
+        line_flags(at, ours, theirs, &mut flags)?;
     }
+    joined(file, flags)
+}
+
+/// The flags in which one line's settings differ from another's, added to `flags` once
+/// each: its own values, and an opt-in setting `theirs` reports and `ours` leaves out
+/// (off in `ours`).
+pub(crate) fn line_flags(
+    at: &str,
+    ours: &Map<String, Value>,
+    theirs: &Map<String, Value>,
+    flags: &mut Vec<String>,
+) -> Result<(), String> {
+    let mut add = |flag: String| {
+        if !flags.contains(&flag) {
+            flags.push(flag);
+        }
+    };
+    for (key, value) in ours {
+        if NOT_SETTINGS.contains(&key.as_str()) || theirs.get(key) == Some(value) {
+            continue;
+        }
+        flags_of(key, value, theirs.get(key)).into_iter().for_each(&mut add);
+    }
+    // a setting the base's line reports and this one leaves out: off here
+    let left_out = |key: &&String| !ours.contains_key(key.as_str()) && !NOT_SETTINGS.contains(&key.as_str());
+    for key in theirs.keys().filter(left_out) {
+        let Some((_, off)) = OFF_WHEN_ABSENT.iter().find(|(name, _)| name == key) else {
+            return Err(format!("{at}: no `{key}`, which the row it is compared with has"));
+        };
+        add(format!("--{} {off}", key.replace('_', "-")));
+    }
+    Ok(())
+}
+
+/// `flags` sorted and joined, or an error naming `file` when there are none.
+pub(crate) fn joined(file: &File, mut flags: Vec<String>) -> Result<String, String> {
     if flags.is_empty() {
         return Err(format!("{}: the same settings as an earlier row of its task", file.lines[0].0));
     }

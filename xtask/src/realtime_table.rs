@@ -16,7 +16,7 @@
 
 use serde_json::{Map, Value};
 
-use crate::method_table::{differing_flags, number, File, NOT_SETTINGS};
+use crate::method_table::{joined, line_flags, number, File, NOT_SETTINGS};
 use crate::results::{span, thousands};
 
 /// The table of the real-time runs in `files` (each a name and its text): one row a
@@ -34,10 +34,6 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
             return Err(format!("{}: lines of another MuJoCo release than {release}", file.lines[0].0));
         }
         let task = file.text("task")?;
-        let mut methods: Vec<String> =
-            file.lines.iter().filter_map(|(_, v)| v["method"].as_str().map(String::from)).collect();
-        methods.sort();
-        methods.dedup();
         // a run of the clock does not repeat: a batch run again is a row of its own
         // `the same again` right after its twin; further down, the row it repeats by number
         let twin = groups[..index].iter().position(|(theirs, _)| theirs == ours);
@@ -45,7 +41,7 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
             None => task.to_string(),
             Some(_) if groups[index - 1].0 == *ours => format!("{task}, the same again"),
             Some(_) if twin.is_some() => format!("{task}, row {}'s settings again", twin.expect("a twin") + 1),
-            Some((_, base)) => format!("{task}, `{}`", differing_flags(base, file, &methods)?),
+            Some((theirs, base)) => format!("{task}, `{}`", flags_against(ours, theirs, base, file)?),
         };
         let of = |path: &[&str]| -> Result<Vec<f64>, String> {
             file.lines.iter().map(|(at, line)| number(at, line, path)).collect()
@@ -113,10 +109,30 @@ fn by_settings(file: File) -> Vec<(Map<String, Value>, File)> {
     groups
 }
 
-/// A line's settings: every key but the outcomes, the seed and the provenance.
+/// A line's settings: every key but the outcomes, the seed and the provenance; its
+/// method is one of them here (a row a run, not a column a method).
 fn settings(line: &Map<String, Value>) -> Map<String, Value> {
     line.iter()
-        .filter(|(key, _)| !NOT_SETTINGS.contains(&key.as_str()) && *key != "realtime")
+        .filter(|(key, _)| (!NOT_SETTINGS.contains(&key.as_str()) || *key == "method") && *key != "realtime")
         .map(|(k, v)| (k.clone(), v.clone()))
         .collect()
+}
+
+/// The flags of a row whose settings `ours` differ from its task's first row's `theirs`
+/// (`base`): `--method` where the method does, then the other settings that differ.
+fn flags_against(
+    ours: &Map<String, Value>,
+    theirs: &Map<String, Value>,
+    base: &File,
+    file: &File,
+) -> Result<String, String> {
+    let mut flags = Vec::new();
+    if let Some(method) =
+        ours.get("method").and_then(Value::as_str).filter(|_| ours.get("method") != theirs.get("method"))
+    {
+        flags.push(format!("--method {method}"));
+    }
+    let (at, line) = &file.lines[0];
+    line_flags(at, line, &base.lines[0].1, &mut flags)?;
+    joined(file, flags)
 }

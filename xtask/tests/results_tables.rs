@@ -368,6 +368,10 @@ fn a_real_time_table_counts_the_wins_whose_plans_stayed_young() {
         rows[3].starts_with("| go1-walk, `--derivative-skip 17` | **1/1** | 0 | 0/1 | 48.7 | not recorded | 1 / 2 |"),
         "{table}"
     );
+    // a run of another method is a row of its own, named by its method
+    let mppi = clocked(0, true, 50.0, 1, 1, "").replace(r#""method":"ps""#, r#""method":"mppi""#);
+    let table = xtask::realtime_table(&[("a.jsonl", clocked(0, true, 50.0, 1, 1, "")), ("m.jsonl", mppi)]).unwrap();
+    assert!(table.lines().nth(3).unwrap().starts_with("| go1-walk, `--method mppi` | **1/1** |"), "{table}");
     // a lock-step line is refused by its place
     let lock_step = clocked(0, true, 50.0, 0, 1, "").replace(r#""realtime":{"#, r#""realtime":null,"x":{"#);
     let error = xtask::realtime_table(&[("c.jsonl", lock_step)]).unwrap_err();
