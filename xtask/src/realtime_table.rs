@@ -59,26 +59,16 @@ pub fn realtime_table(files: &[(&str, String)]) -> Result<String, String> {
         let count = |k: usize| if k == n { format!("**{k}/{n}**") } else { format!("{k}/{n}") };
         let seeds_won: Vec<String> = won.iter().map(|&i| format!("{}", seeds[i])).collect();
         let whole = |x: f64| format!("{x:.0}");
-        // a run of a build before the state's age was reported has none
-        let recorded = file.lines.iter().all(|(_, line)| line["realtime"].get("state_age_p99").is_some());
-        let state_ages = match recorded {
-            true => format!(
-                "{} / {}",
-                span(&of(&["realtime", "state_age_p50"])?, whole),
-                span(&of(&["realtime", "state_age_p99"])?, whole)
-            ),
-            false => "not recorded".to_string(),
+        // a figure's p50 / p99 spans; `not recorded` where a build before it reported none
+        let quantiles = |name: &str, shown: &dyn Fn(f64) -> String| -> Result<String, String> {
+            let (p50, p99) = (format!("{name}_p50"), format!("{name}_p99"));
+            if !file.lines.iter().all(|(_, line)| line["realtime"].get(&p99).is_some()) {
+                return Ok("not recorded".to_string());
+            }
+            Ok(format!("{} / {}", span(&of(&["realtime", &p50])?, shown), span(&of(&["realtime", &p99])?, shown)))
         };
-        // nor one before each plan's work was
-        let timed = file.lines.iter().all(|(_, line)| line["realtime"].get("plan_ms_p99").is_some());
-        let plan_ms = match timed {
-            true => format!(
-                "{} / {}",
-                span(&of(&["realtime", "plan_ms_p50"])?, |x| format!("{x:.1}")),
-                span(&of(&["realtime", "plan_ms_p99"])?, |x| format!("{x:.1}"))
-            ),
-            false => "not recorded".to_string(),
-        };
+        let state_ages = quantiles("state_age", &whole)?;
+        let plan_ms = quantiles("plan_ms", &|x| format!("{x:.1}"))?;
         out += &format!(
             "| {label} | {} | {} | {} | {} | {plan_ms} | {} / {} | {state_ages} | {} | {} | {} |\n",
             count(won.len()),
